@@ -1,0 +1,179 @@
+"""Plugin ``airspaces``: convex polyhedral restricted airspaces, (2.15')–(2.16').
+
+An airspace ``q`` is ``{x : c_{q,i} · x ≤ c^{rhs}_{q,i}}``. Binary ``side[u,q,i,k]`` = 1 says
+that on coarse step ``k`` the UAV is on the outer side of half-space ``i``; at least one side
+per (u, q, k) must be chosen (2.16'), and every fine point of step ``k`` must then lie on that
+side (2.15').
+
+``inter_sample`` (default on) also holds the first fine point of step ``k+1`` to step ``k``'s
+sides. Every segment between consecutive fine points then has both ends in one outer half-space,
+which is convex, so the straight line between samples stays outside — no corner cutting, the
+paper's open problem. The flown constant-acceleration arc leaves that straight line by at most
+``‖a‖Δt_f²/8``; ``margin`` (km, or ``auto`` = ``ā_u Δt_f²/8``) enlarges every airspace to cover it.
+``inter_sample: false`` is the paper's formulation exactly.
+
+Index pruning from the reach boxes: (u, q, k) whose reach boxes lie outside one half-space get
+no binaries; sides that the UAV can never be on get none; rows that hold anywhere in the box are
+left out; every big-M is ``c^{rhs} − min_{box} c·x``.
+
+Components: ``airspaces.side[u,q,i,k]``, ``airspaces.sides[u,q,i,k,t]`` (2.15'),
+``airspaces.outside[u,q,k]`` (2.16').
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+import pyomo.environ as pyo
+from pydantic import Field
+
+from uavdsl.build.context import BuildContext
+from uavdsl.build.plugin import BuildError, Plugin, family
+from uavdsl.linear import box_max_dot, box_min_dot
+from uavdsl.mission.base import Km, Section
+from uavdsl.mission.model import Identifier
+from uavdsl.mission.loader import LoadedMission
+from uavdsl.mission.problems import Problem, error, warning
+from uavdsl.mission.shapes import HalfSpace3, ShapeSpec, interior_volume, signed_depth
+
+
+class Airspace(ShapeSpec):
+    """A restricted airspace: an id and one convex shape."""
+
+    id: Identifier
+    """Unique name."""
+
+
+class AirspacesConfig(Section):
+    """Restricted airspaces that no UAV may enter."""
+
+    inter_sample: bool = True
+    """Hold the first fine point of the next coarse step to the current sides (no corner cutting)."""
+    margin: Km | Literal["auto"] = 0.0
+    """Enlarge every airspace by this distance (km); ``auto`` = ``ā_u Δt_f²/8`` per UAV, the most the
+    flown arc can leave the straight line between samples."""
+    zones: list[Airspace] = Field(default_factory=list)
+    """The airspaces."""
+
+
+def margin_for(cfg: AirspacesConfig, max_acceleration: float, dt_fine: float) -> float:
+    """The safety margin of one UAV (km)."""
+    return max_acceleration * dt_fine**2 / 8 if cfg.margin == "auto" else float(cfg.margin)
+
+
+class AirspacesPlugin(Plugin):
+    """Restricted airspaces (2.15')–(2.16')."""
+
+    name = "airspaces"
+    Config = AirspacesConfig
+    summary = "convex polyhedral restricted airspaces, (2.15')-(2.16'), without corner cutting"
+
+    def check(self, mission: LoadedMission, cfg: AirspacesConfig) -> list[Problem]:
+        out: list[Problem] = []
+        seen: set[str] = set()
+        area = mission.spec.area
+        for qi, q in enumerate(cfg.zones):
+            path = ("airspaces", "zones", qi)
+            if q.id in seen:
+                out.append(error((*path, "id"), f"airspace id {q.id!r} is used twice"))
+            seen.add(q.id)
+            hs = q.halfspaces_list()
+            if not interior_volume(hs, area.min, area.max):
+                out.append(warning(path, f"airspace {q.id} has no volume inside the mission area"))
+                continue
+            for ui, u in enumerate(mission.spec.uavs):
+                params = mission.uavs[u.id]
+                pad = margin_for(cfg, params.max_acceleration, mission.grid.dt_fine)
+                for key in ("start", "end"):
+                    p = getattr(params, key)
+                    if signed_depth(hs, p) < pad - 1e-9:
+                        out.append(
+                            error(("uavs", ui, key), f"{key} {list(p)} lies inside airspace {q.id}")
+                        )
+            for wi, w in enumerate(mission.spec.waypoints):
+                if signed_depth(hs, w.position) < 0:
+                    out.append(
+                        warning(
+                            ("waypoints", wi, "position"),
+                            f"waypoint {w.id} lies inside airspace {q.id}; it can only be seen from outside",
+                        )
+                    )
+        return out
+
+    def derive(self, ctx: BuildContext, cfg: AirspacesConfig) -> None:
+        dt = ctx.grid.dt_fine
+        shapes: dict[str, list[HalfSpace3]] = {}
+        for q in cfg.zones:
+            if interior_volume(q.halfspaces_list(), ctx.mission.spec.area.min, ctx.mission.spec.area.max):
+                shapes[q.id] = q.halfspaces_list()
+        ctx.state[self.name] = shapes
+        for uid, u in ctx.uavs.items():
+            ctx.record(self.name, uid, margin=margin_for(cfg, u.max_acceleration, dt),
+                       arc_deviation_bound=u.max_acceleration * dt * dt / 8)
+
+    def _points(self, ctx: BuildContext, k: int, cfg: AirspacesConfig) -> list[int]:
+        """Fine points held to coarse step k's sides."""
+        pts = list(ctx.grid.fine_in(k))
+        if cfg.inter_sample and k < ctx.grid.steps:
+            pts.append(ctx.grid.fine_of(k + 1))
+        return pts
+
+    def declare(self, ctx: BuildContext, block: Any, cfg: AirspacesConfig) -> None:
+        shapes: dict[str, list[HalfSpace3]] = ctx.state[self.name]
+        sides: list[tuple[str, str, int, int]] = []
+        groups: list[tuple[str, str, int]] = []
+        rows: dict[tuple[str, str, int, int, int], float] = {}
+        for uid, u in ctx.uavs.items():
+            pad = margin_for(cfg, u.max_acceleration, ctx.grid.dt_fine)
+            for qid, hs in shapes.items():
+                for k in ctx.grid.K:
+                    pts = self._points(ctx, k, cfg)
+                    boxes = [ctx.reach[uid][t] for t in pts]
+                    # Outside via one half-space at every point already: nothing to decide.
+                    if any(all(box_min_dot(n, *b) >= o + pad for b in boxes) for n, o in hs):
+                        continue
+                    usable = [
+                        i for i, (n, o) in enumerate(hs) if all(box_max_dot(n, *b) >= o + pad for b in boxes)
+                    ]
+                    if not usable:
+                        raise BuildError(
+                            f"UAV {uid} cannot keep out of airspace {qid} at t = "
+                            f"{ctx.grid.coarse_time(k):g} h: every position it can reach then lies inside"
+                        )
+                    groups.append((uid, qid, k))
+                    for i in usable:
+                        n, o = hs[i]
+                        sides.append((uid, qid, i, k))
+                        for t in pts:
+                            big_m = o + pad - box_min_dot(n, *ctx.reach[uid][t])
+                            if big_m > 1e-9:
+                                rows[(uid, qid, i, k, t)] = big_m
+        block.side = pyo.Var(sides, domain=pyo.Binary, doc="outside airspace q via half-space i on step k")
+        ctx.state[self.name] = (shapes, groups, rows)
+
+    @family("(2.15')")
+    def sides(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
+        """c_{q,i} · r_u(t) ≥ c^{rhs}_{q,i} − M(1 − side) for the fine points of step k (+ inter-sample)."""
+        shapes, _, rows = ctx.state[self.name]
+        core = ctx.block("core")
+
+        def rule(_m: Any, u: str, q: str, i: int, k: int, t: int) -> Any:
+            n, o = shapes[q][i]
+            pad = margin_for(cfg, ctx.uavs[u].max_acceleration, ctx.grid.dt_fine)
+            lhs = sum(c * v for c, v in zip(n, (core.x[u, t], core.y[u, t], core.z[u, t]), strict=True) if abs(c) > 1e-12)
+            return lhs >= o + pad - rows[(u, q, i, k, t)] * (1 - m.side[u, q, i, k])
+
+        m.sides = pyo.Constraint(list(rows), rule=rule, doc="(2.15') outside the chosen half-space")
+
+    @family("(2.16')")
+    def outside(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
+        """Σ_i side_{u,q,i}(k) ≥ 1: outside at least one half-space of every airspace."""
+        _, groups, _ = ctx.state[self.name]
+        by_group: dict[tuple[str, str, int], list[int]] = {}
+        for u, q, i, k in m.side:
+            by_group.setdefault((u, q, k), []).append(i)
+        m.outside = pyo.Constraint(
+            groups,
+            rule=lambda _m, u, q, k: sum(m.side[u, q, i, k] for i in by_group[(u, q, k)]) >= 1,
+            doc="(2.16') outside every airspace",
+        )

@@ -1,0 +1,132 @@
+"""Semantic checks of the core sections (after the schema has accepted the file)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from uavdsl.mission.loader import LoadedMission
+from uavdsl.mission.problems import Problem, YamlPath, error, warning
+from uavdsl_plugins.core.reach import horizontal_distance
+
+
+def check_core(mission: LoadedMission) -> list[Problem]:
+    spec, grid = mission.spec, mission.grid
+    out: list[Problem] = []
+    out += _unique([u.id for u in spec.uavs], "uavs", "UAV")
+    out += _unique([w.id for w in spec.waypoints], "waypoints", "waypoint")
+    lo, hi = spec.area.min, spec.area.max
+
+    def inside(p: Sequence[float], path: YamlPath, what: str) -> None:
+        if any(not lo[i] - 1e-9 <= p[i] <= hi[i] + 1e-9 for i in range(3)):
+            out.append(error(path, f"{what} {list(p)} lies outside the area {list(lo)}–{list(hi)}"))
+
+    for idx, u in enumerate(spec.uavs):
+        params = mission.uavs.get(u.id)
+        for key in ("start", "end", "ground_station"):
+            p = getattr(u, key)
+            if p is not None:
+                inside(p, ("uavs", idx, key), key.replace("_", " "))
+        if params is None:
+            continue
+        for key in ("start", "end"):
+            z = getattr(params, key)[2]
+            if 0 < z < params.min_altitude or z > params.max_altitude:
+                out.append(
+                    error(
+                        ("uavs", idx, key),
+                        f"altitude {z:g} km: a UAV is on the ground (0) or flies within "
+                        f"[{params.min_altitude:g}, {params.max_altitude:g}] km",
+                    )
+                )
+        reach = params.max_acceleration * grid.dt_fine
+        if u.start[2] == 0 and reach < min(params.throttle_speeds) * 0.999:
+            out.append(
+                warning(
+                    ("uavs", idx),
+                    f"UAV {u.id} cannot reach its slowest band speed {min(params.throttle_speeds):g} km/h "
+                    f"in one fine step (ā·Δt_f = {reach:.1f} km/h) and will never take off; use fewer "
+                    "fine steps, a larger dt, or the flight_dynamics plugin",
+                )
+            )
+        trip = horizontal_distance(params.start, params.end)
+        if trip > params.max_speed * grid.horizon:
+            out.append(
+                error(
+                    ("uavs", idx, "end"),
+                    f"end is {trip:.1f} km from the start, more than {params.max_speed:g} km/h can "
+                    f"cover in the horizon of {grid.horizon:g} h",
+                )
+            )
+
+    uav_ids = {u.id for u in spec.uavs}
+    type_names = {u.type for u in spec.uavs}
+    for idx, w in enumerate(spec.waypoints):
+        inside(w.position, ("waypoints", idx, "position"), "position")
+        if isinstance(w.radius, dict):
+            for key in w.radius:
+                if key not in uav_ids and key not in type_names:
+                    out.append(
+                        error(("waypoints", idx, "radius", key), f"{key!r} is neither a UAV id nor a type in use")
+                    )
+        if w.window is not None:
+            opens, closes = w.window
+            if opens < -1e-9 or closes > grid.horizon + 1e-9:
+                out.append(
+                    error(
+                        ("waypoints", idx, "window"),
+                        f"window [{opens:g}, {closes:g}] h leaves the horizon [0, {grid.horizon:g}] h",
+                    )
+                )
+                continue
+            if not grid.coarse_in_window(opens, closes):
+                out.append(
+                    warning(
+                        ("waypoints", idx, "window"),
+                        f"window [{opens:g}, {closes:g}] h holds no coarse step (every {grid.dt:g} h): "
+                        "the waypoint can never be visited",
+                    )
+                )
+                continue
+        if not _reachable(mission, idx):
+            out.append(
+                warning(
+                    ("waypoints", idx),
+                    f"waypoint {w.id} cannot be reached by any UAV within its window, even at "
+                    "maximum speed",
+                )
+            )
+    return out
+
+
+def _unique(ids: list[str], section: str, what: str) -> list[Problem]:
+    seen: dict[str, int] = {}
+    out = []
+    for i, name in enumerate(ids):
+        if name in seen:
+            out.append(error((section, i, "id"), f"{what} id {name!r} is already used by {section}[{seen[name]}]"))
+        else:
+            seen[name] = i
+    return out
+
+
+def _reachable(mission: LoadedMission, w_index: int) -> bool:
+    """Some UAV, flying straight at v̄ from its start and back to its end, gets within δ in time."""
+    from uavdsl_plugins.core.plugin import sensor_radius
+
+    grid = mission.grid
+    w = mission.spec.waypoints[w_index]
+    opens, closes = w.window or (0.0, grid.horizon)
+    for u in mission.uavs.values():
+        delta = sensor_radius(mission, w_index, u)
+        dz = max(0.0, w.position[2] - u.max_altitude)  # altitudes 0 and [h_min, h_max] are open
+        if dz > delta:
+            continue
+        flat = math.sqrt(max(delta**2 - dz**2, 0.0))
+        go = max(0.0, horizontal_distance(u.start, w.position) - flat)
+        back = max(0.0, horizontal_distance(w.position, u.end) - flat)
+        for k in grid.coarse_in_window(opens, closes):
+            tk = grid.coarse_time(k)
+            if go <= u.max_speed * tk + 1e-9 and back <= u.max_speed * (grid.horizon - tk) + 1e-9:
+                return True
+    return False

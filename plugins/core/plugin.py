@@ -1,0 +1,500 @@
+"""Plugin ``core``: model (2) of the paper on the two-level time grid, objective (3).
+
+Components in block ``core`` (index ``u`` = UAV id, ``t`` = fine step, ``k`` = coarse index):
+
+* positions ``x, y, z[u,t]``, velocities ``vx, vy[u,t]``, accelerations ``ax, ay[u,t]`` (t ∈ T_f^-),
+  climb / descent rates ``climb, descent[u,t]`` (t ∈ T_f^-), fuel ``fuel[u,t]``;
+* binaries ``b[u,k]`` (airborne), ``s[u,i,j,k]`` (altitude band i, throttle band j),
+  ``heading[u,t,l]`` (which polygon edge the velocity lies on, for the speed equality (2.22)),
+  ``d[u,w,k]`` (visit, only for the (u, w, k) that the window and reachability allow);
+* ``b_plus, b_minus[u,k]`` of (2.10)–(2.12) are continuous in [0, 1]: with ``b`` binary they are
+  integral at every vertex that matters, so they need no branching;
+* expression ``speed[u,t] = Σ θ_{u,j} s_{u,i,j}(⟦t⟧)``: the speed defined by (2.22).
+
+Deviation from the literal model (documented in docs/model.md): the acceleration of the last
+fine step before a coarse step ``k+1`` is gated by ``b⁺(k+1) + b⁻(k) − 1`` instead of ``b(k)``,
+which is 1 while airborne *and* on the take-off roll. Read literally, (2.8)–(2.9) pin ``v = a = 0``
+on the last grounded fine step, so the first airborne point would have ``v = 0`` against
+``‖v‖ ≥ v̲``: no UAV could take off. With the gate, a UAV takes off whenever ``v̲ ≤ ā Δt_f``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import pyomo.environ as pyo
+
+from uavdsl.build.context import BuildContext, Envelope
+from uavdsl.build.plugin import BuildError, Plugin, family, objective_term
+from uavdsl.linear import box_max_dot
+from uavdsl.mission.fleet import UavParams
+from uavdsl.mission.loader import LoadedMission
+from uavdsl.mission.problems import Problem
+from uavdsl_plugins.core.checks import check_core
+from uavdsl_plugins.core.reach import box_distance, reach_boxes
+
+
+@dataclass(frozen=True)
+class CoreIndex:
+    """The core's sparse index lists, shared with other plugins via :func:`core_index`."""
+
+    flyable: dict[str, set[int]]
+    """Coarse indices ``k`` on which each UAV may be airborne."""
+    fly_t: list[tuple[str, int]]
+    """``(u, t)`` with ``⟦t⟧`` flyable: where speed, heading and band rows exist."""
+    visits: list[tuple[str, str, int]]
+    """``(u, w, k)`` of the visit binaries."""
+
+
+def core_index(ctx: BuildContext) -> CoreIndex:
+    idx: CoreIndex = ctx.state["core"]
+    return idx
+
+
+def sensor_radius(mission: LoadedMission, w_index: int, u: UavParams) -> float:
+    """``δ_{u,w}``: the waypoint's radius for this UAV id, its type, or the type's sensor radius."""
+    r = mission.spec.waypoints[w_index].radius
+    if r is None:
+        return u.sensor_radius
+    if isinstance(r, dict):
+        return r.get(u.id, r.get(u.type_name, u.sensor_radius))
+    return float(r)
+
+
+class CorePlugin(Plugin):
+    """The paper's model (2): motion, limits, airborne block, visits, fuel and bands."""
+
+    name = "core"
+    default_active = True
+    summary = "model (2) on the two-level time grid and objective (3)"
+
+    # --- checks / derived parameters --------------------------------------------------------
+    def check(self, mission: LoadedMission, cfg: Any) -> list[Problem]:
+        return check_core(mission)
+
+    def derive(self, ctx: BuildContext, cfg: Any) -> None:
+        area = ctx.mission.spec.area
+        for uid, u in ctx.uavs.items():
+            ctx.envelopes[uid] = Envelope(
+                max_ground_speed=u.max_speed,  # inscribed polygons: true ‖v‖ ≤ v̄
+                max_climb_rate=u.max_climb_rate,
+                max_descent_rate=u.max_descent_rate,
+                lo=list(area.min),
+                hi=[area.max[0], area.max[1], min(area.max[2], u.max_altitude)],
+            )
+            ctx.record(
+                "core",
+                uid,
+                max_acceleration=u.max_acceleration,
+                max_altitude=u.max_altitude,
+                takeoff_speed_reach=u.max_acceleration * ctx.grid.dt_fine,
+            )
+
+    # --- variables ---------------------------------------------------------------------------
+    def declare(self, ctx: BuildContext, block: Any, cfg: Any) -> None:
+        grid, m = ctx.grid, block
+        for uid, u in ctx.uavs.items():
+            boxes = reach_boxes(u, ctx.envelopes[uid], grid)
+            if isinstance(boxes, str):
+                raise BuildError(boxes)
+            ctx.reach[uid] = boxes
+        U = list(ctx.uavs)
+        ut = [(u, t) for u in U for t in grid.T_f]
+        ut_minus = [(u, t) for u in U for t in grid.T_f_minus]
+        uk = [(u, k) for u in U for k in grid.K]
+
+        def pos_bounds(axis: int) -> Any:
+            return lambda _m, u, t: (ctx.reach[u][t][0][axis], ctx.reach[u][t][1][axis])
+
+        m.x = pyo.Var(ut, bounds=pos_bounds(0), doc="position x (km)")
+        m.y = pyo.Var(ut, bounds=pos_bounds(1), doc="position y (km)")
+        m.z = pyo.Var(ut, bounds=pos_bounds(2), doc="altitude (km)")
+        vmax = {u: p.max_speed for u, p in ctx.uavs.items()}
+        amax = {u: p.max_acceleration for u, p in ctx.uavs.items()}
+        m.vx = pyo.Var(ut, bounds=lambda _m, u, t: (-vmax[u], vmax[u]), doc="airspeed x (km/h)")
+        m.vy = pyo.Var(ut, bounds=lambda _m, u, t: (-vmax[u], vmax[u]), doc="airspeed y (km/h)")
+        m.ax = pyo.Var(ut_minus, bounds=lambda _m, u, t: (-amax[u], amax[u]), doc="acceleration x")
+        m.ay = pyo.Var(ut_minus, bounds=lambda _m, u, t: (-amax[u], amax[u]), doc="acceleration y")
+        m.climb = pyo.Var(
+            ut_minus, bounds=lambda _m, u, t: (0, ctx.uavs[u].max_climb_rate), doc="climb rate v^{z,+}"
+        )
+        m.descent = pyo.Var(
+            ut_minus, bounds=lambda _m, u, t: (0, ctx.uavs[u].max_descent_rate), doc="descent rate v^{z,-}"
+        )
+        m.fuel = pyo.Var(ut, bounds=lambda _m, u, t: (0, ctx.uavs[u].fuel_capacity), doc="fuel g (kg)")
+        m.b = pyo.Var(uk, domain=pyo.Binary, doc="airborne b_u(t)")
+        m.b_plus = pyo.Var(uk, bounds=(0, 1), doc="task started b^+ (integral given b)")
+        m.b_minus = pyo.Var(uk, bounds=(0, 1), doc="still on its way b^- (integral given b)")
+        bands = [
+            (u, ctx.uavs[u].band_names[i], ctx.uavs[u].throttle_names[j], k)
+            for u in U
+            for (i, j) in ctx.uavs[u].bands
+            for k in grid.K
+        ]
+        m.s = pyo.Var(bands, domain=pyo.Binary, doc="altitude band i and throttle band j s_{u,i,j}")
+
+        # Coarse steps on which a UAV may be airborne: not the first / last if it starts / ends
+        # on the ground (then (2.4) forces b = 0 there anyway; fixing it prunes the model).
+        flyable: dict[str, set[int]] = {}
+        for uid, u in ctx.uavs.items():
+            ks = set(grid.K)
+            if u.start[2] < u.min_altitude:
+                ks.discard(0)
+            if u.end[2] < u.min_altitude:
+                ks.discard(grid.steps)
+            flyable[uid] = ks
+            for k in grid.K:
+                if k not in ks:
+                    m.b[uid, k].fix(0)
+                    for i, j in u.bands:
+                        m.s[uid, u.band_names[i], u.throttle_names[j], k].fix(0)
+                    for t in grid.fine_in(k):
+                        m.vx[uid, t].fix(0)
+                        m.vy[uid, t].fix(0)
+        fly_t = [(u, t) for u, t in ut if grid.coarse(t) in flyable[u]]
+        visits = visit_index(ctx)
+        idx = CoreIndex(flyable, fly_t, visits)
+        ctx.state["core"] = idx
+        pk = ctx.polygon.size
+        m.heading = pyo.Var(
+            [(u, t, edge) for u, t in fly_t for edge in range(pk)],
+            domain=pyo.Binary,
+            doc="velocity on polygon edge l (speed equality (2.22))",
+        )
+        m.speed = pyo.Expression(
+            ut,
+            rule=lambda _m, u, t: self.band_sum(ctx, m, u, grid.coarse(t), lambda i, j: ctx.uavs[u].throttle_speeds[j]),
+            doc="(2.22) speed sum_j theta_{u,j} s_{u,i,j}(⟦t⟧) (km/h)",
+        )
+        m.d = pyo.Var(visits, domain=pyo.Binary, doc="visit d_{u,w}(t)")
+
+    # --- helpers shared with other plugins ---------------------------------------------------
+    @staticmethod
+    def band_sum(ctx: BuildContext, m: Any, u: str, k: int, coef: Any) -> Any:
+        """``Σ_{i,j} coef(i, j) · s_{u,i,j}(k)``."""
+        p = ctx.uavs[u]
+        return sum(coef(i, j) * m.s[u, p.band_names[i], p.throttle_names[j], k] for i, j in p.bands)
+
+    @staticmethod
+    def accel_gate(ctx: BuildContext, m: Any, u: str, t: int) -> Any:
+        """Who may accelerate at fine step ``t``: ``b(⟦t⟧)``, and on the last fine step before a
+        coarse step ``k+1`` also the take-off roll: ``b⁺(k+1) + b⁻(k) − 1`` (see module doc)."""
+        grid = ctx.grid
+        k = grid.coarse(t)
+        if grid.is_last_fine_of_coarse(t):
+            return m.b_plus[u, k + 1] + m.b_minus[u, k] - 1
+        return m.b[u, k]
+
+    # --- constraint families -----------------------------------------------------------------
+    @family("(2.1)")
+    def start(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """Start location r_u(0) = R^0_u."""
+        rows = [(u, axis) for u in ctx.uavs for axis in range(3)]
+        var = (m.x, m.y, m.z)
+        m.start = pyo.Constraint(
+            rows, rule=lambda _m, u, a: var[a][u, 0] == ctx.uavs[u].start[a], doc="(2.1) start location"
+        )
+
+    @family("(2.2)")
+    def end(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """End location r_u((n_f+1)T) = R^T_u."""
+        n = ctx.grid.n_fine
+        rows = [(u, axis) for u in ctx.uavs for axis in range(3)]
+        var = (m.x, m.y, m.z)
+        m.end = pyo.Constraint(
+            rows, rule=lambda _m, u, a: var[a][u, n] == ctx.uavs[u].end[a], doc="(2.2) end location"
+        )
+
+    @family("(2.4)")
+    def altitude_limits(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """Altitude within [h̲_u, h̄_u] while airborne, 0 on the ground."""
+        g = ctx.grid
+        hmax = {u: ctx.envelopes[u].hi[2] for u in ctx.uavs}
+        m.altitude_limits_lo = pyo.Constraint(
+            core_index(ctx).fly_t,
+            rule=lambda _m, u, t: ctx.uavs[u].min_altitude * m.b[u, g.coarse(t)] <= m.z[u, t],
+            doc="(2.4) minimum altitude while airborne",
+        )
+        m.altitude_limits_hi = pyo.Constraint(
+            [(u, t) for u in ctx.uavs for t in g.T_f],
+            rule=lambda _m, u, t: m.z[u, t] <= hmax[u] * m.b[u, g.coarse(t)],
+            doc="(2.4) maximum altitude while airborne, 0 on the ground",
+        )
+
+    @family("(2.5)")
+    def motion_horizontal(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """Horizontal equation of motion with the drift slot w̃ of (2.5')."""
+        dt = ctx.grid.dt_fine
+        drift = ctx.slots.drift
+        rows = [(u, t, axis) for u in ctx.uavs for t in ctx.grid.T_f_minus for axis in (0, 1)]
+        pos, vel, acc = (m.x, m.y), (m.vx, m.vy), (m.ax, m.ay)
+
+        def rule(_m: Any, u: str, t: int, a: int) -> Any:
+            wind = sum(term[a] for term in drift.get((u, t), ()))
+            return pos[a][u, t + 1] == (
+                pos[a][u, t] + dt * vel[a][u, t] + dt * wind + dt * dt / 2 * acc[a][u, t]
+            )
+
+        m.motion_horizontal = pyo.Constraint(rows, rule=rule, doc="(2.5)/(2.5') horizontal motion")
+
+    @family("(2.6)")
+    def velocity_update(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """Velocity integrates the acceleration."""
+        dt = ctx.grid.dt_fine
+        rows = [(u, t, axis) for u in ctx.uavs for t in ctx.grid.T_f_minus for axis in (0, 1)]
+        vel, acc = (m.vx, m.vy), (m.ax, m.ay)
+        m.velocity_update = pyo.Constraint(
+            rows,
+            rule=lambda _m, u, t, a: vel[a][u, t + 1] == vel[a][u, t] + dt * acc[a][u, t],
+            doc="(2.6) velocity update",
+        )
+
+    @family("(2.7)")
+    def motion_vertical(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """Altitude integrates climb minus descent (over T_f^-, the paper's T_f is a typo)."""
+        dt = ctx.grid.dt_fine
+        rows = [(u, t) for u in ctx.uavs for t in ctx.grid.T_f_minus]
+        m.motion_vertical = pyo.Constraint(
+            rows,
+            rule=lambda _m, u, t: m.z[u, t + 1] == m.z[u, t] + dt * (m.climb[u, t] - m.descent[u, t]),
+            doc="(2.7) vertical motion",
+        )
+
+    @family("(2.8)")
+    def speed_limits(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """‖v‖ ≤ v̄_u b_u(⟦t⟧) (inscribed polygon); the lower side is implied by (2.22)."""
+        poly, g = ctx.polygon, ctx.grid
+        m.speed_limits = pyo.Constraint(
+            [(u, t, e) for u, t in core_index(ctx).fly_t for e in range(poly.size)],
+            rule=lambda _m, u, t, e: poly.dot(e, m.vx[u, t], m.vy[u, t])
+            <= poly.factor * ctx.uavs[u].max_speed * m.b[u, g.coarse(t)],
+            doc="(2.8) maximum speed while airborne",
+        )
+
+    @family("(2.9)")
+    def acceleration_limits(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """‖a‖ ≤ ā_u · gate(t): airborne, or rolling for take-off (see module doc)."""
+        poly, g = ctx.polygon, ctx.grid
+        rows = []
+        for u in ctx.uavs:
+            fly = core_index(ctx).flyable[u]
+            for t in g.T_f_minus:
+                k = g.coarse(t)
+                movable = k in fly or (g.is_last_fine_of_coarse(t) and k + 1 in fly)
+                if not movable:
+                    m.ax[u, t].fix(0)
+                    m.ay[u, t].fix(0)
+                    continue
+                rows += [(u, t, e) for e in range(poly.size)]
+        m.acceleration_limits = pyo.Constraint(
+            rows,
+            rule=lambda _m, u, t, e: poly.dot(e, m.ax[u, t], m.ay[u, t])
+            <= poly.factor * ctx.uavs[u].max_acceleration * self.accel_gate(ctx, m, u, t),
+            doc="(2.9) maximum acceleration (airborne or take-off roll)",
+        )
+
+    @family("(2.10)")
+    def airborne_definition(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """b = b⁺ + b⁻ − 1."""
+        m.airborne_definition = pyo.Constraint(
+            [(u, k) for u in ctx.uavs for k in ctx.grid.K],
+            rule=lambda _m, u, k: m.b[u, k] == m.b_plus[u, k] + m.b_minus[u, k] - 1,
+            doc="(2.10) airborne = started and not finished",
+        )
+
+    @family("(2.11)")
+    def landing_once(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """b⁻ never increases: once landed, a UAV stays on the ground."""
+        m.landing_once = pyo.Constraint(
+            [(u, k) for u in ctx.uavs for k in ctx.grid.K[:-1]],
+            rule=lambda _m, u, k: m.b_minus[u, k + 1] <= m.b_minus[u, k],
+            doc="(2.11) lands at most once",
+        )
+
+    @family("(2.12)")
+    def takeoff_once(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """b⁺ never decreases: a UAV takes off at most once."""
+        m.takeoff_once = pyo.Constraint(
+            [(u, k) for u in ctx.uavs for k in ctx.grid.K[:-1]],
+            rule=lambda _m, u, k: m.b_plus[u, k] <= m.b_plus[u, k + 1],
+            doc="(2.12) takes off at most once",
+        )
+
+    @family("(2.13)")
+    def visit_distance(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """‖r_u(t) − p_w‖₃ ≤ δ_{u,w} + M(1 − d_{u,w}(t)), M per row from the reach box."""
+        sph, g = ctx.sphere, ctx.grid
+        wps = {w.id: (i, w) for i, w in enumerate(ctx.mission.spec.waypoints)}
+        rows: list[tuple[str, str, int, int]] = []
+        big_m: dict[tuple[str, str, int, int], float] = {}
+        for u, w, k in core_index(ctx).visits:
+            i, wp = wps[w]
+            t = g.fine_of(k)
+            lo, hi = ctx.reach[u][t]
+            reach = sph.factor * sensor_radius(ctx.mission, i, ctx.uavs[u])
+            rel_lo = [lo[a] - wp.position[a] for a in range(3)]
+            rel_hi = [hi[a] - wp.position[a] for a in range(3)]
+            for e in range(sph.size):
+                worst = box_max_dot(sph.directions[e], rel_lo, rel_hi)
+                if worst > reach:  # otherwise the row holds anywhere in the reach box
+                    rows.append((u, w, k, e))
+                    big_m[(u, w, k, e)] = worst - reach
+
+        def rule(_m: Any, u: str, w: str, k: int, e: int) -> Any:
+            i, wp = wps[w]
+            t = g.fine_of(k)
+            rel = (m.x[u, t] - wp.position[0], m.y[u, t] - wp.position[1], m.z[u, t] - wp.position[2])
+            reach = sph.factor * sensor_radius(ctx.mission, i, ctx.uavs[u])
+            return sph.dot(e, *rel) <= reach + big_m[(u, w, k, e)] * (1 - m.d[u, w, k])
+
+        m.visit_distance = pyo.Constraint(rows, rule=rule, doc="(2.13) within sensor range when visiting")
+
+    @family("(2.14)")
+    def visit_once(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """Every waypoint is visited at most once."""
+        by_w: dict[str, list[tuple[str, str, int]]] = {}
+        for key in core_index(ctx).visits:
+            by_w.setdefault(key[1], []).append(key)
+        m.visit_once = pyo.Constraint(
+            sorted(by_w), rule=lambda _m, w: sum(m.d[k] for k in by_w[w]) <= 1, doc="(2.14) one visit"
+        )
+
+    @family("(2.19)")
+    def fuel_start(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """Take off with a full tank: g_u(0) = F_u."""
+        m.fuel_start = pyo.Constraint(
+            list(ctx.uavs), rule=lambda _m, u: m.fuel[u, 0] == ctx.uavs[u].fuel_capacity, doc="(2.19) full tank"
+        )
+
+    @family("(2.20)")
+    def fuel_balance(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """g(t+1) = g(t) − Δt_f (ξ_u v^{z,+}(t) + Σ η_{u,i,j} s_{u,i,j}(⟦t⟧))."""
+        g = ctx.grid
+        dt = g.dt_fine
+
+        def rule(_m: Any, u: str, t: int) -> Any:
+            p = ctx.uavs[u]
+            burn = self.band_sum(ctx, m, u, g.coarse(t), lambda i, j: p.fuel_flow[i][j])
+            return m.fuel[u, t + 1] == m.fuel[u, t] - dt * (p.climb_fuel * m.climb[u, t] + burn)
+
+        m.fuel_balance = pyo.Constraint(
+            [(u, t) for u in ctx.uavs for t in g.T_f_minus], rule=rule, doc="(2.20) fuel balance"
+        )
+
+    @family("(2.21)")
+    def band_choice(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """Exactly one (altitude, throttle) band while airborne: Σ s = b."""
+        m.band_choice = pyo.Constraint(
+            [(u, k) for u in ctx.uavs for k in ctx.grid.K],
+            rule=lambda _m, u, k: self.band_sum(ctx, m, u, k, lambda i, j: 1) == m.b[u, k],
+            doc="(2.21) one band while airborne",
+        )
+
+    @family("(2.22)")
+    def speed_definition(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """‖v‖ = Σ θ_{u,j} s_{u,i,j}: v on the boundary of the inscribed polygon of that radius."""
+        poly, g = ctx.polygon, ctx.grid
+        rows = [(u, t, e) for u, t in core_index(ctx).fly_t for e in range(poly.size)]
+        m.speed_definition_le = pyo.Constraint(
+            rows,
+            rule=lambda _m, u, t, e: poly.dot(e, m.vx[u, t], m.vy[u, t]) <= poly.factor * m.speed[u, t],
+            doc="(2.22) speed at most theta (inscribed polygon)",
+        )
+        big_m = {u: poly.ge_big_m(max(p.throttle_speeds), max(p.throttle_speeds)) for u, p in ctx.uavs.items()}
+        m.speed_definition_ge = pyo.Constraint(
+            rows,
+            rule=lambda _m, u, t, e: poly.dot(e, m.vx[u, t], m.vy[u, t])
+            >= poly.factor * m.speed[u, t] - big_m[u] * (1 - m.heading[u, t, e]),
+            doc="(2.22) speed at least theta*cos(pi/K) on the chosen edge",
+        )
+        m.speed_definition_edge = pyo.Constraint(
+            core_index(ctx).fly_t,
+            rule=lambda _m, u, t: sum(m.heading[u, t, e] for e in range(poly.size)) == m.b[u, g.coarse(t)],
+            doc="(2.22) one polygon edge while airborne",
+        )
+
+    @family("(2.23)")
+    def altitude_bands(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """The altitude lies in the chosen altitude band: H_{i-1} ≤ z ≤ H_i."""
+        g = ctx.grid
+
+        def lo(_m: Any, u: str, t: int) -> Any:
+            p = ctx.uavs[u]
+            return self.band_sum(ctx, m, u, g.coarse(t), lambda i, j: p.band_floors[i]) <= m.z[u, t]
+
+        def hi(_m: Any, u: str, t: int) -> Any:
+            p = ctx.uavs[u]
+            return m.z[u, t] <= self.band_sum(ctx, m, u, g.coarse(t), lambda i, j: p.band_ceilings[i])
+
+        m.altitude_bands_lo = pyo.Constraint(core_index(ctx).fly_t, rule=lo, doc="(2.23) band floor")
+        m.altitude_bands_hi = pyo.Constraint(core_index(ctx).fly_t, rule=hi, doc="(2.23) band ceiling")
+
+    @family("(2.8), (2.29)", name="extra_caps")
+    def extra_caps(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """Speed / acceleration caps other plugins put into the core's slots (e.g. (2.28), (2.29))."""
+        poly = ctx.polygon
+        for cap, (xv, yv) in [
+            *((c, (m.vx, m.vy)) for c in ctx.slots.speed_caps),
+            *((c, (m.ax, m.ay)) for c in ctx.slots.accel_caps),
+        ]:
+            keys = [(u, t, e) for (u, t) in cap.bounds for e in range(poly.size)]
+            owner = ctx.block(cap.owner)
+            owner.add_component(
+                cap.name,
+                pyo.Constraint(
+                    keys,
+                    rule=lambda _m, u, t, e, cap=cap, xv=xv, yv=yv: poly.dot(e, xv[u, t], yv[u, t])
+                    <= poly.factor * cap.bounds[(u, t)],
+                    doc=f"{cap.equations} {cap.name}",
+                ),
+            )
+
+    # --- objective (3) ----------------------------------------------------------------------
+    @objective_term("(3)")
+    def score(self, ctx: BuildContext, m: Any, cfg: Any) -> Any:
+        """Σ S_w d_{u,w}(t): score of the visited waypoints."""
+        score = {w.id: w.score for w in ctx.mission.spec.waypoints}
+        return sum(score[w] * m.d[u, w, k] for (u, w, k) in core_index(ctx).visits)
+
+    @objective_term("(3)")
+    def airtime(self, ctx: BuildContext, m: Any, cfg: Any) -> Any:
+        """−1/((n_f+1)T) Σ t/M_air · b_u(t): late airborne steps cost more (land early)."""
+        g, w = ctx.grid, ctx.mission.spec.objective
+        return -sum(g.fine_of(k) / (g.n_fine * w.M_air) * m.b[u, k] for u in ctx.uavs for k in g.K)
+
+    @objective_term("(3)")
+    def fuel(self, ctx: BuildContext, m: Any, cfg: Any) -> Any:
+        """1/|T_f| Σ g_u(t)/(M_fuel F_u): remaining fuel, normalised by F_u as in (3')."""
+        g, w = ctx.grid, ctx.mission.spec.objective
+        n = len(g.T_f)
+        return sum(
+            m.fuel[u, t] / (n * w.M_fuel * ctx.uavs[u].fuel_capacity) for u in ctx.uavs for t in g.T_f
+        )
+
+    @objective_term("(3)")
+    def altitude(self, ctx: BuildContext, m: Any, cfg: Any) -> Any:
+        """1/|T_f| Σ r^z_u(t)/M_alt: flying high saves fuel."""
+        g, w = ctx.grid, ctx.mission.spec.objective
+        n = len(g.T_f)
+        return sum(m.z[u, t] / (n * w.M_alt) for u in ctx.uavs for t in g.T_f)
+
+    @objective_term("(3)")
+    def speed(self, ctx: BuildContext, m: Any, cfg: Any) -> Any:
+        """−1/|T_f| Σ ‖v_u(t)‖/M_vel, with ‖v‖ the speed of (2.22)."""
+        g, w = ctx.grid, ctx.mission.spec.objective
+        n = len(g.T_f)
+        return -sum(m.speed[u, t] / (n * w.M_vel) for u, t in core_index(ctx).fly_t)
+
+
+def visit_index(ctx: BuildContext) -> list[tuple[str, str, int]]:
+    """(u, w, k) with k in the window of w and w's sensor ball touching u's reach box at k."""
+    g = ctx.grid
+    out = []
+    for i, w in enumerate(ctx.mission.spec.waypoints):
+        opens, closes = w.window or (0.0, g.horizon)
+        for k in g.coarse_in_window(opens, closes):
+            for uid, u in ctx.uavs.items():
+                if box_distance(w.position, ctx.reach[uid][g.fine_of(k)]) <= sensor_radius(ctx.mission, i, u):
+                    out.append((uid, w.id, k))
+    return out

@@ -1,0 +1,142 @@
+"""Polygonal and polyhedral linearisations of Euclidean norms.
+
+A norm bound ``‖x‖ ≤ R`` is replaced by ``d_k · x ≤ c·R`` for a set of unit directions ``d_k``.
+``c`` decides which side the approximation errs on:
+
+* **inscribed** (default for every limit that must hold): ``c = 1/ρ`` where ``ρ`` is the largest
+  vertex norm of ``{x : d_k·x ≤ 1}``. All vertices then lie on the sphere of radius ``R``, so the
+  true norm never exceeds ``R``; points with true norm up to ``c·R`` are always admitted.
+  For the regular ``K``-gon ``c = cos(π/K)``.
+* **circumscribed** (``c = 1``): the polygon contains the ball, so nothing with ``‖x‖ ≤ R`` is cut
+  off, and the true norm is at most ``R/cos(π/K)``.
+
+``‖x‖ ≥ R`` and ``‖x‖ = R`` need one binary ``λ_k`` per direction, ``Σ_k λ_k = 1``:
+``d_k·x ≥ c·R − M(1 − λ_k)`` puts ``x`` on or outside edge ``k`` of the inscribed polygon. Together
+with the ``≤`` side this pins ``x`` onto the polygon's boundary, so its true norm lies in
+``[c·R, R]`` — a relative tolerance of ``1 − c`` (7.6 % for K = 8, 1.9 % for K = 16).
+
+This module is pure arithmetic: the dot products work on floats as well as on Pyomo
+expressions, so plugins build constraints over their own sparse index sets.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+
+
+def polygon_directions(k: int, offset: float = 0.0) -> tuple[tuple[float, float], ...]:
+    """``k`` unit vectors at angles ``offset + 2πi/k`` (edge normals of a regular k-gon)."""
+    if k < 3:
+        raise ValueError("a polygon needs at least 3 directions")
+    return tuple(
+        (math.cos(offset + 2 * math.pi * i / k), math.sin(offset + 2 * math.pi * i / k))
+        for i in range(k)
+    )
+
+
+def sphere_directions(k: int) -> tuple[tuple[float, float, float], ...]:
+    """Unit directions covering the sphere, ``k`` of them on the equator.
+
+    Latitude rings at ``±90°·i/(L+1)`` (``L = max(1, k // 4)`` rings per hemisphere) carry about
+    ``k·cos(latitude)`` directions each, rotated by half a step against their neighbours, plus the
+    two poles. The set is symmetric under ``z → −z`` so climbing and descending err alike.
+    """
+    if k < 3:
+        raise ValueError("a polyhedron needs at least 3 equatorial directions")
+    rings = max(1, k // 4)
+    dirs: list[tuple[float, float, float]] = [(x, y, 0.0) for x, y in polygon_directions(k)]
+    for i in range(1, rings + 1):
+        lat = math.pi / 2 * i / (rings + 1)
+        n = max(3, round(k * math.cos(lat)))
+        off = math.pi / n if i % 2 else 0.0
+        for x, y in polygon_directions(n, off):
+            for sign in (1.0, -1.0):
+                dirs.append((x * math.cos(lat), y * math.cos(lat), sign * math.sin(lat)))
+    dirs += [(0.0, 0.0, 1.0), (0.0, 0.0, -1.0)]
+    return tuple(dirs)
+
+
+def inscribed_factor(directions: Sequence[Sequence[float]]) -> float:
+    """``c = 1/ρ`` with ``ρ`` the largest vertex norm of ``{x : d·x ≤ 1 ∀ d}``.
+
+    Exact: vertices are enumerated as intersections of ``n`` planes (``n`` = dimension). The
+    result is ``cos(covering radius)`` of the directions; ``cos(π/K)`` for a regular K-gon.
+    """
+    d = np.asarray(directions, dtype=float)
+    dim = d.shape[1]
+    best = 0.0
+    for combo in itertools.combinations(range(len(d)), dim):
+        a = d[list(combo)]
+        if abs(np.linalg.det(a)) < 1e-9:
+            continue
+        x = np.linalg.solve(a, np.ones(dim))
+        if np.all(d @ x <= 1 + 1e-9):
+            best = max(best, float(np.linalg.norm(x)))
+    if best == 0.0:
+        raise ValueError("directions do not bound a polytope")
+    return 1.0 / best
+
+
+@dataclass(frozen=True)
+class NormPolytope:
+    """A norm linearisation: directions ``d_k`` and the factor ``c`` of ``d_k·x ≤ c·R``."""
+
+    directions: tuple[tuple[float, ...], ...]
+    inscribed: bool = True
+
+    @classmethod
+    def polygon(cls, k: int, inscribed: bool = True) -> NormPolytope:
+        """Regular ``k``-gon for the 2-D norm ``‖(x, y)‖``."""
+        return cls(polygon_directions(k), inscribed)
+
+    @classmethod
+    def polyhedron(cls, k: int, inscribed: bool = True) -> NormPolytope:
+        """Polyhedron with ``k`` equatorial directions for the 3-D norm ``‖(x, y, z)‖``."""
+        return cls(sphere_directions(k), inscribed)
+
+    @property
+    def size(self) -> int:
+        """Number of directions (rows per norm constraint)."""
+        return len(self.directions)
+
+    @property
+    def dim(self) -> int:
+        return len(self.directions[0])
+
+    @cached_property
+    def inner_factor(self) -> float:
+        """``cos`` of the covering radius: the inscribed polytope's inradius per unit ``R``."""
+        return inscribed_factor(self.directions)
+
+    @property
+    def factor(self) -> float:
+        """The ``c`` in ``d_k·x ≤ c·R`` (inscribed: ``inner_factor``; circumscribed: 1)."""
+        return self.inner_factor if self.inscribed else 1.0
+
+    @property
+    def relative_error(self) -> float:
+        """Worst relative error of the approximated norm: ``1 − inner_factor``.
+
+        Inscribed: true norm in ``[c·R, R]`` on the boundary. Circumscribed: in ``[R, R/c]``.
+        """
+        return 1.0 - self.inner_factor
+
+    def dot(self, k: int, *coords: Any) -> Any:
+        """``d_k · x`` for floats or Pyomo expressions (zero components are left out)."""
+        terms = [c * x for c, x in zip(self.directions[k], coords, strict=True) if abs(c) > 1e-12]
+        return sum(terms[1:], terms[0]) if terms else 0.0
+
+    def approx_norm(self, *coords: float) -> float:
+        """The polytope's gauge of ``x``: the smallest ``R`` with ``d_k·x ≤ c·R`` for all k."""
+        return max(float(self.dot(k, *coords)) for k in range(self.size)) / self.factor
+
+    def ge_big_m(self, r_max: float, x_max: float) -> float:
+        """Big-M for ``d_k·x ≥ c·R − M(1−λ_k)``: vacuous for ``R ≤ r_max`` and ``‖x‖ ≤ x_max``."""
+        return self.factor * r_max + x_max

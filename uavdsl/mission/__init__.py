@@ -1,0 +1,1 @@
+"""The mission language: YAML with positions, pydantic models, units, semantic checks."""

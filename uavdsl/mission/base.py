@@ -1,0 +1,66 @@
+"""Shared pydantic building blocks for the mission language (core and plugin sections)."""
+
+from __future__ import annotations
+
+from typing import Annotated, Generic, TypeVar
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from uavdsl.mission.units import Quantity
+
+Km = Quantity("km")
+Hours = Quantity("h")
+Seconds = Quantity("s")
+Speed = Quantity("km/h")
+Acceleration = Quantity("km/h^2")
+Mass = Quantity("kg")
+FuelFlow = Quantity("kg/h")
+FuelPerClimb = Quantity("kg/km")
+Force = Quantity("kgf")
+
+#: A point ``[x, y, z]`` in km.
+Vec3 = Annotated[tuple[Km, Km, Km], Field(description="[x, y, z] in km")]
+#: A horizontal vector ``[x, y]``.
+Vec2 = Annotated[tuple[Km, Km], Field(description="[x, y] in km")]
+
+
+class Section(BaseModel):
+    """Base of every mission-language model: strict, immutable, docstrings as descriptions."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, use_attribute_docstrings=True)
+
+
+T = TypeVar("T")
+
+
+class PerUav(Section, Generic[T]):
+    """A per-UAV parameter: a default, overridden per UAV type, overridden per UAV id."""
+
+    default: T | None = None
+    """Value for every UAV not matched below (``null``: the plugin's built-in default)."""
+    types: dict[str, T] = Field(default_factory=dict)
+    """Value per UAV type name."""
+    uavs: dict[str, T] = Field(default_factory=dict)
+    """Value per UAV id (wins over ``types``)."""
+
+    def resolve(self, uav_id: str, type_name: str, fallback: T) -> T:
+        """The value for one UAV: its id, then its type, then ``default``, then ``fallback``."""
+        if uav_id in self.uavs:
+            return self.uavs[uav_id]
+        if type_name in self.types:
+            return self.types[type_name]
+        return self.default if self.default is not None else fallback
+
+    def references(self) -> list[tuple[str, str]]:
+        """``(kind, name)`` pairs this parameter names, for reference checks."""
+        return [("types", t) for t in self.types] + [("uavs", u) for u in self.uavs]
+
+
+
+def per_uav(value: T | PerUav[T] | None, uav_id: str, type_name: str, fallback: T) -> T:
+    """Resolve a field that is either one value for all UAVs or a :class:`PerUav` table."""
+    if value is None:
+        return fallback
+    if isinstance(value, PerUav):
+        return value.resolve(uav_id, type_name, fallback)
+    return value

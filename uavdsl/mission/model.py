@@ -1,0 +1,242 @@
+"""The core sections of the mission language (pydantic v2, strict and immutable).
+
+Plain numbers are model units (km, h, kg, km/h, km/h², kg/h); strings such as ``"8 m/s"`` are
+converted once when the file is loaded (:mod:`uavdsl.mission.units`). Plugin sections are added
+to :class:`CoreMission` by :func:`uavdsl.mission.loader.mission_model` from the registry.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import Field, field_validator, model_validator
+
+from uavdsl.mission.base import (
+    Acceleration,
+    Force,
+    FuelFlow,
+    FuelPerClimb,
+    Hours,
+    Km,
+    Mass,
+    Section,
+    Seconds,
+    Speed,
+    Vec3,
+)
+
+Identifier = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.\-]+$")]
+
+
+class TimeSpec(Section):
+    """The two-level time grid of Sect. 2."""
+
+    steps: int = Field(ge=1, le=2000)
+    """Number of coarse time steps ``T`` (binary decisions happen on these)."""
+    dt: Hours = Field(gt=0)
+    """Length ``Δt`` of one coarse step (hours, or a string such as ``"6 min"``)."""
+    fine_steps: int = Field(default=0, ge=0, le=50)
+    """Number ``n_f`` of fine steps between two coarse steps (continuous dynamics only)."""
+
+
+class Area(Section):
+    """The mission box; every position must lie inside it (km)."""
+
+    min: Vec3
+    """Lower corner ``[x, y, z]``."""
+    max: Vec3
+    """Upper corner ``[x, y, z]``; ``z`` caps every UAV's altitude."""
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Area:
+        if any(lo >= hi for lo, hi in zip(self.min, self.max, strict=True)):
+            raise ValueError("area.min must be below area.max in every coordinate")
+        return self
+
+
+class ThrottleBand(Section):
+    """A throttle band ``j ∈ V_u``: the UAV flies at its velocity ``θ_{u,j}``."""
+
+    name: Identifier
+    """Band name, e.g. ``loiter``, ``cruise``, ``military``."""
+    speed: Speed = Field(gt=0)
+    """Velocity ``θ_{u,j}`` flown in this band (km/h)."""
+
+
+class AltitudeBand(Section):
+    """An altitude band ``i ∈ L_u`` from the previous ceiling (or ``min_altitude``) up to ``ceiling``.
+
+    Lists run over the type's throttle bands, in their order.
+    """
+
+    name: Identifier | None = None
+    """Optional band name."""
+    ceiling: Km = Field(gt=0)
+    """Altitude limit ``H_{u,i}`` (km): top of the band."""
+    fuel_flow: list[FuelFlow]
+    """Fuel consumption ``η_{u,i,j}`` per throttle band (kg/h, or e.g. ``"2.08 kg/min"``)."""
+    descent_rate: list[Speed] | None = None
+    """Maximum descent rate ``v̄^{z,-}_{u,i,j}`` per throttle band (Tables 7–8)."""
+    climb_rate: list[Speed] | None = None
+    """Maximum climb rate ``v̄^{z,+}_{u,i,j}`` per throttle band (default: ``initial_climb_rate``)."""
+    speed: list[Speed] | None = None
+    """Velocity ``θ_{u,i,j}`` per throttle band when it differs from the throttle band's ``speed``."""
+    max_speed: Speed | None = None
+    """Maximum velocity ``v̄_{u,i}`` in this band (default: the fastest ``θ_{u,i,j}``)."""
+
+    @field_validator("fuel_flow", "descent_rate", "climb_rate", "speed")
+    @classmethod
+    def _non_negative(cls, v: list[float] | None) -> list[float] | None:
+        if v is not None and any(x < 0 for x in v):
+            raise ValueError("values must be >= 0")
+        return v
+
+
+class UavTypeSpec(Section):
+    """A UAV type: technical data of Tables 6–8. With ``base``, only the fields that differ."""
+
+    base: str | None = None
+    """Built-in or earlier-defined type to start from (e.g. ``heron-tp``); fields below override it."""
+    description: str | None = None
+    """Free text."""
+    min_speed: Speed | None = Field(default=None, gt=0)
+    """Minimum (stall) velocity ``v̲_u``."""
+    max_speed: Speed | None = Field(default=None, gt=0)
+    """Maximum velocity ``v̄_u``."""
+    max_acceleration: Acceleration | None = Field(default=None, gt=0)
+    """Maximum horizontal acceleration ``ā_u`` (km/h²). Default: eq. (28) from ``static_thrust``."""
+    static_thrust: Force | None = Field(default=None, gt=0)
+    """Military static thrust at sea level ``F^N_u`` (kp = kgf), used by eq. (28)."""
+    acceleration_mass: Literal["gross", "empty"] | None = None
+    """Mass in eq. (28): ``gross`` = ``m_u + F_u`` (reproduces the paper's ā values) or ``empty``."""
+    initial_climb_rate: Speed | None = Field(default=None, gt=0)
+    """Maximum climb rate at take-off ``v̄^{z,+,0}_u``."""
+    max_climb_rate: Speed | None = Field(default=None, gt=0)
+    """Maximum climb rate ``v̄^{z,+}_u`` of the core model (default: ``initial_climb_rate``)."""
+    max_descent_rate: Speed | None = Field(default=None, gt=0)
+    """Maximum descent rate ``v̄^{z,-}_u`` of the core model (default: fastest band descent rate)."""
+    fuel_capacity: Mass | None = Field(default=None, gt=0)
+    """Maximum fuel ``F_u`` (kg)."""
+    empty_mass: Mass | None = Field(default=None, gt=0)
+    """Empty weight ``m_u`` including a small fuel reserve (kg)."""
+    climb_fuel: FuelPerClimb | None = Field(default=None, ge=0)
+    """Fuel surplus for climbing ``ξ_u`` in kg per km climbed; the paper's "0.2 kg/min" reads as
+    ``"0.2 kg/min/(m/s)"`` (3.33 kg/km), since (2.20) multiplies it by the climb rate."""
+    min_altitude: Km | None = Field(default=None, gt=0)
+    """Minimum flight altitude ``h̲_u = H_{u,0}``: floor of the lowest altitude band."""
+    sensor_radius: Km | None = Field(default=None, gt=0)
+    """Default operational distance ``δ_{u,w}`` to a waypoint (3-D, km)."""
+    throttle_bands: list[ThrottleBand] | None = Field(default=None, min_length=1)
+    """Throttle bands ``V_u``, slowest first."""
+    altitude_bands: list[AltitudeBand] | None = Field(default=None, min_length=1)
+    """Altitude bands ``L_u``, lowest first; the top ceiling is the service ceiling ``h̄_u``."""
+
+
+class UavSpec(Section):
+    """One UAV of the fleet."""
+
+    id: Identifier
+    """Unique name, used in outputs and per-UAV parameters."""
+    type: str
+    """A built-in type (``heron-tp``, ``rq-5a-hunter``) or one defined under ``uav_types``."""
+    start: Vec3
+    """Start location ``R^0_u`` (km)."""
+    end: Vec3 | None = None
+    """End location ``R^T_u`` (default: ``start``)."""
+    ground_station: Vec3 | None = None
+    """Ground control station ``G_u`` (default: ``start``)."""
+    overrides: UavTypeSpec | None = None
+    """Per-UAV changes to the type's data (same fields as ``uav_types``, without ``base``)."""
+
+    @field_validator("overrides")
+    @classmethod
+    def _no_base(cls, v: UavTypeSpec | None) -> UavTypeSpec | None:
+        if v is not None and v.base is not None:
+            raise ValueError("overrides cannot name a base; set the UAV's type instead")
+        return v
+
+
+class Waypoint(Section):
+    """A scored waypoint with a time window (team orienteering with time windows)."""
+
+    id: Identifier
+    """Unique name."""
+    position: Vec3
+    """Location ``p_w`` (km)."""
+    score: float = Field(default=1.0, gt=0)
+    """Score ``S_w`` gained when some UAV visits it."""
+    window: tuple[Hours, Hours] | None = None
+    """``[open, close]`` in hours; visits happen on coarse steps inside it (default: whole horizon)."""
+    radius: Km | dict[str, Km] | None = None
+    """Operational distance ``δ_{u,w}`` (3-D): one value, or per UAV id / type name. Default: the
+    type's ``sensor_radius``."""
+
+    @field_validator("window")
+    @classmethod
+    def _ordered(cls, v: tuple[float, float] | None) -> tuple[float, float] | None:
+        if v is not None and v[0] > v[1]:
+            raise ValueError("window opens after it closes")
+        return v
+
+
+class ObjectiveWeights(Section):
+    """Weights of the subordinate objective terms of (3)/(3'); defaults are the paper's Sect. 4."""
+
+    M_air: float = Field(default=1.0e2, gt=0)
+    """Divides the airborne-time penalty."""
+    M_fuel: float = Field(default=1.0e1, gt=0)
+    """Divides the fuel term (fuel is normalised by ``F_u``, as in (3'))."""
+    M_alt: float = Field(default=1.0e3, gt=0)
+    """Divides the altitude reward."""
+    M_vel: float = Field(default=1.0e5, gt=0)
+    """Divides the speed penalty."""
+
+
+class SolverOptions(Section):
+    """HiGHS settings; the command-line flags win over these."""
+
+    time_limit: Seconds | None = Field(default=None, gt=0)
+    """Wall-clock limit (seconds, or e.g. ``"10 min"``); the best incumbent is kept."""
+    gap: float = Field(default=1.0e-4, ge=0)
+    """Relative MIP gap at which the search stops."""
+    threads: int | None = Field(default=None, ge=1)
+    """HiGHS threads (the MIP search itself is single-threaded)."""
+    seed: int = Field(default=0, ge=0)
+    """Random seed."""
+    options: dict[str, bool | int | float | str] = Field(default_factory=dict)
+    """Further raw HiGHS options, e.g. ``{mip_heuristic_effort: 0.2}``."""
+
+
+class Linearization(Section):
+    """Polygonal linearisation of the Euclidean norms (:mod:`uavdsl.linear`)."""
+
+    directions: int = Field(default=8, ge=3, le=64)
+    """Directions ``K`` of the 2-D polygons (speed, acceleration, range): true speeds lie in
+    ``[θ cos(π/K), θ]``."""
+    sphere_directions: int = Field(default=8, ge=4, le=32)
+    """Equatorial directions of the 3-D polyhedron of the visit distance (2.13)."""
+
+
+class CoreMission(Section):
+    """A mission: fleet, waypoints, time grid and settings; plugins add their own sections."""
+
+    name: Identifier
+    """Mission name; also the default output folder of ``uavdsl solve``."""
+    description: str | None = None
+    """Free text."""
+    time: TimeSpec
+    """Time grid."""
+    area: Area
+    """Mission box."""
+    uav_types: dict[Identifier, UavTypeSpec] = Field(default_factory=dict)
+    """User-defined UAV types, by name."""
+    uavs: list[UavSpec] = Field(min_length=1)
+    """The fleet ``U``."""
+    waypoints: list[Waypoint] = Field(default_factory=list)
+    """Waypoints ``W``."""
+    objective: ObjectiveWeights = Field(default_factory=ObjectiveWeights)
+    """Objective weights."""
+    solver: SolverOptions = Field(default_factory=SolverOptions)
+    """Solver settings."""
+    linearization: Linearization = Field(default_factory=Linearization)
+    """Norm linearisation."""

@@ -1,0 +1,189 @@
+"""Convex polyhedra of the mission language (restricted airspaces, wind zones).
+
+A shape is given in exactly one of three ways and always compiles to half-spaces
+``n_i · x ≤ o_i`` with unit normals ``n_i`` (so a safety margin is simply added to ``o_i``):
+
+* ``halfspaces``: the paper's form (11)/(13), a list of ``{normal, offset}``;
+* ``box``: an axis-parallel box ``{min, max}`` (6 half-spaces);
+* ``prism``: a convex polygon ``footprint`` extruded from ``floor`` to ``ceiling``.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from pydantic import Field, model_validator
+
+from uavdsl.mission.base import Km, Section, Vec2, Vec3
+
+HalfSpace3 = tuple[tuple[float, float, float], float]
+
+
+class HalfSpaceSpec(Section):
+    """``normal · x ≤ offset`` holds inside the shape."""
+
+    normal: tuple[float, float, float]
+    """Outward normal (any length; normalised at load time)."""
+    offset: Km
+    """Right-hand side, in km times the normal's length."""
+
+    @model_validator(mode="after")
+    def _nonzero(self) -> HalfSpaceSpec:
+        if math.hypot(*self.normal) < 1e-12:
+            raise ValueError("normal must not be the zero vector")
+        return self
+
+
+class BoxSpec(Section):
+    """Axis-parallel box."""
+
+    min: Vec3
+    """Lower corner (km)."""
+    max: Vec3
+    """Upper corner (km)."""
+
+    @model_validator(mode="after")
+    def _ordered(self) -> BoxSpec:
+        if any(a >= b for a, b in zip(self.min, self.max, strict=True)):
+            raise ValueError("box min must be below max in every coordinate")
+        return self
+
+
+class PrismSpec(Section):
+    """Vertical prism over a convex polygon."""
+
+    footprint: list[Vec2] = Field(min_length=3)
+    """Corners ``[x, y]`` of a convex polygon, in either orientation (km)."""
+    floor: Km = 0.0
+    """Bottom altitude (km)."""
+    ceiling: Km
+    """Top altitude (km)."""
+
+    @model_validator(mode="after")
+    def _valid(self) -> PrismSpec:
+        if self.floor >= self.ceiling:
+            raise ValueError("floor must lie below ceiling")
+        if not _is_convex(self.footprint):
+            raise ValueError("footprint must be a convex polygon with distinct corners")
+        return self
+
+
+class ShapeSpec(Section):
+    """A convex polyhedron: give exactly one of ``halfspaces``, ``box`` or ``prism``."""
+
+    halfspaces: list[HalfSpaceSpec] | None = Field(default=None, min_length=1)
+    """Half-spaces ``normal · x ≤ offset`` whose intersection is the shape."""
+    box: BoxSpec | None = None
+    """Axis-parallel box shorthand."""
+    prism: PrismSpec | None = None
+    """Vertical prism over a convex polygon."""
+
+    @model_validator(mode="after")
+    def _exactly_one(self) -> ShapeSpec:
+        given = [k for k in ("halfspaces", "box", "prism") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError(
+                "give exactly one of halfspaces, box, prism" + (f" (got {', '.join(given)})" if given else "")
+            )
+        return self
+
+    def halfspaces_list(self) -> list[HalfSpace3]:
+        """The shape as unit-normal half-spaces ``n · x ≤ o``."""
+        if self.halfspaces is not None:
+            out = []
+            for h in self.halfspaces:
+                n = math.hypot(*h.normal)
+                normal = (h.normal[0] / n, h.normal[1] / n, h.normal[2] / n)
+                out.append((normal, h.offset / n))
+            return out
+        if self.box is not None:
+            return box_halfspaces(self.box.min, self.box.max)
+        assert self.prism is not None
+        return prism_halfspaces(self.prism.footprint, self.prism.floor, self.prism.ceiling)
+
+
+def _cross(o: Sequence[float], a: Sequence[float], b: Sequence[float]) -> float:
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def _is_convex(poly: Sequence[Sequence[float]]) -> bool:
+    n = len(poly)
+    signs = {
+        math.copysign(1.0, c)
+        for i in range(n)
+        if abs(c := _cross(poly[i], poly[(i + 1) % n], poly[(i + 2) % n])) > 1e-12
+    }
+    if len(signs) != 1:
+        return False
+    # a convex polygon winds once: the angles turned sum to 2π (rules out star shapes)
+    total = 0.0
+    for i in range(n):
+        a, b, c = poly[i], poly[(i + 1) % n], poly[(i + 2) % n]
+        d1 = math.atan2(b[1] - a[1], b[0] - a[0])
+        d2 = math.atan2(c[1] - b[1], c[0] - b[0])
+        total += (d2 - d1 + math.pi) % (2 * math.pi) - math.pi
+    return abs(abs(total) - 2 * math.pi) < 1e-6
+
+
+def prism_halfspaces(footprint: Sequence[Sequence[float]], floor: float, ceiling: float) -> list[HalfSpace3]:
+    """Edges of a convex polygon (either orientation) with outward unit normals, plus floor/ceiling."""
+    n = len(footprint)
+    area2 = sum(_cross((0.0, 0.0), footprint[i], footprint[(i + 1) % n]) for i in range(n))
+    sign = 1.0 if area2 > 0 else -1.0  # counter-clockwise: outward normal is (dy, −dx)
+    out: list[HalfSpace3] = []
+    for i in range(n):
+        a, b = footprint[i], footprint[(i + 1) % n]
+        nx, ny = sign * (b[1] - a[1]), sign * -(b[0] - a[0])
+        length = math.hypot(nx, ny)
+        if length < 1e-12:
+            continue
+        nx, ny = nx / length, ny / length
+        out.append(((nx, ny, 0.0), nx * a[0] + ny * a[1]))
+    out += [((0.0, 0.0, 1.0), ceiling), ((0.0, 0.0, -1.0), -floor)]
+    return out
+
+
+def signed_depth(halfspaces: Sequence[HalfSpace3], p: Sequence[float]) -> float:
+    """``max_i (n_i · p − o_i)``: negative strictly inside, the (upper bound of the) distance outside."""
+    return max(sum(n[a] * p[a] for a in range(3)) - o for n, o in halfspaces)
+
+
+def clip_to_box(halfspaces: Sequence[HalfSpace3], lo: Sequence[float], hi: Sequence[float]) -> list[np.ndarray]:
+    """Vertices of the shape intersected with the box ``[lo, hi]`` (empty: they do not meet)."""
+    planes = [*halfspaces, *box_halfspaces(lo, hi)]
+    a = np.array([n for n, _ in planes], dtype=float)
+    b = np.array([o for _, o in planes], dtype=float)
+    verts = []
+    for combo in itertools.combinations(range(len(planes)), 3):
+        sub = a[list(combo)]
+        if abs(np.linalg.det(sub)) < 1e-10:
+            continue
+        x = np.linalg.solve(sub, b[list(combo)])
+        if np.all(a @ x <= b + 1e-7):
+            verts.append(x)
+    return verts
+
+
+def box_halfspaces(lo: Sequence[float], hi: Sequence[float]) -> list[HalfSpace3]:
+    """The six unit-normal half-spaces of the box ``[lo, hi]``."""
+    return [
+        ((1.0, 0.0, 0.0), hi[0]),
+        ((-1.0, 0.0, 0.0), -lo[0]),
+        ((0.0, 1.0, 0.0), hi[1]),
+        ((0.0, -1.0, 0.0), -lo[1]),
+        ((0.0, 0.0, 1.0), hi[2]),
+        ((0.0, 0.0, -1.0), -lo[2]),
+    ]
+
+
+def interior_volume(halfspaces: Sequence[HalfSpace3], lo: Sequence[float], hi: Sequence[float]) -> bool:
+    """True when the shape has interior points inside the box (not just a face or an edge)."""
+    verts = clip_to_box(halfspaces, lo, hi)
+    if len(verts) < 4:
+        return False
+    pts = np.array(verts)
+    centred = pts - pts.mean(axis=0)
+    return bool(np.linalg.matrix_rank(centred, tol=1e-6) == 3)

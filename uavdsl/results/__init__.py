@@ -1,0 +1,1 @@
+"""Solutions as plain data, and their JSON/CSV files."""

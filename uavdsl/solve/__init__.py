@@ -1,0 +1,1 @@
+"""Solving with HiGHS through Pyomo, and writing LP/MPS files."""
