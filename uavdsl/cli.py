@@ -1,0 +1,404 @@
+"""Command line: ``uavdsl validate | schema | build | export | solve | derive | docs | plugins | verify``.
+
+Exit codes (also in ``uavdsl --help`` and docs/cli.md):
+
+====  =====================================================================
+0     success; for ``solve``: proven optimal within the gap
+1     internal error (a bug: please report it)
+2     invalid input (mission, flags, refused overwrite)
+3     ``solve``: feasible solution, optimality not proven (limit reached)
+4     ``solve``: the model is infeasible
+5     ``solve``: no solution found within the limits
+6     ``solve``: the solver failed; ``verify``: the solution violates the physics
+====  =====================================================================
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import os
+import sys
+from collections.abc import Callable
+from enum import Enum
+from pathlib import Path
+from typing import Annotated, Any, TypeVar
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+EXIT_OK = 0
+EXIT_INTERNAL = 1
+EXIT_INVALID = 2
+EXIT_FEASIBLE = 3
+EXIT_INFEASIBLE = 4
+EXIT_NO_SOLUTION = 5
+EXIT_SOLVER_ERROR = 6
+STATUS_EXIT = {
+    "optimal": EXIT_OK,
+    "feasible": EXIT_FEASIBLE,
+    "infeasible": EXIT_INFEASIBLE,
+    "no_solution": EXIT_NO_SOLUTION,
+    "error": EXIT_SOLVER_ERROR,
+}
+
+app = typer.Typer(
+    name="uavdsl",
+    help="Mission and flight planning for inhomogeneous UAV fleets (Schmidt & Fügenschuh 2023).\n\n"
+    "Exit codes: 0 ok/optimal, 1 internal error, 2 invalid input, 3 feasible (not proven "
+    "optimal), 4 infeasible, 5 no solution within limits, 6 solver failure / verification failed.",
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    add_completion=False,
+)
+def _console(stderr: bool) -> Console:
+    """Wide tables when piped (rich would default to 80 columns)."""
+    probe = Console(stderr=stderr)
+    return Console(stderr=stderr, highlight=False, width=None if probe.is_terminal else 160)
+
+
+out = _console(stderr=False)
+err = _console(stderr=True)
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+MissionArg = Annotated[Path, typer.Argument(help="Mission YAML file.", show_default=False)]
+DisableOpt = Annotated[
+    list[str] | None, typer.Option("--disable", help="Turn off a plugin (repeatable).", show_default=False)
+]
+
+
+def handled(fn: F) -> F:
+    """Turn every expected failure into a message and an exit code; never show a traceback."""
+
+    @functools.wraps(fn)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        from uavdsl.build.plugin import BuildError
+        from uavdsl.build.registry import PluginError
+        from uavdsl.mission.problems import MissionError
+        from uavdsl.results.files import OutputExistsError
+
+        try:
+            return fn(*args, **kwargs)
+        except MissionError as exc:
+            for p in exc.problems:
+                err.print(p.format(exc.file), markup=False, soft_wrap=True)
+            n = sum(p.is_error for p in exc.problems)
+            err.print(f"{exc.file}: {n} error{'s' if n != 1 else ''}", markup=False)
+            raise typer.Exit(EXIT_INVALID) from None
+        except (PluginError, BuildError, OutputExistsError) as exc:
+            err.print(f"error: {exc}", markup=False, soft_wrap=True)
+            raise typer.Exit(EXIT_INVALID) from None
+        except KeyboardInterrupt:
+            err.print("interrupted")
+            raise typer.Exit(130) from None
+        except typer.Exit:
+            raise
+        except Exception as exc:
+            if os.environ.get("UAVDSL_DEBUG"):
+                raise
+            err.print(
+                f"internal error: {type(exc).__name__}: {exc}\n(set UAVDSL_DEBUG=1 for the traceback)",
+                markup=False,
+                soft_wrap=True,
+            )
+            raise typer.Exit(EXIT_INTERNAL) from None
+
+    return wrapper  # type: ignore[return-value]
+
+
+def _load(path: Path, disable: list[str] | None) -> Any:
+    from uavdsl.mission.loader import load_mission
+
+    mission = load_mission(path, disabled=disable or ())
+    for w in mission.warnings:
+        err.print(w.format(mission.file), markup=False, soft_wrap=True)
+    return mission
+
+
+# --- validate / schema / plugins -------------------------------------------------------------
+
+
+@app.command()
+@handled
+def validate(mission: MissionArg, disable: DisableOpt = None) -> None:
+    """Check a mission file; print every problem as FILE:LINE:COL: yaml.path: message."""
+    loaded = _load(mission, disable)
+    out.print(
+        f"{loaded.file}: ok — {len(loaded.uavs)} UAV(s), {len(loaded.spec.waypoints)} waypoint(s), "
+        f"plugins: {', '.join(loaded.active)}",
+        markup=False,
+    )
+
+
+@app.command()
+@handled
+def schema(
+    output: Annotated[Path, typer.Option("-o", "--output", help="Folder for the schema files.")] = Path("schemas"),
+) -> None:
+    """Write mission.schema.json and solution.schema.json (core plus every registered plugin)."""
+    from uavdsl.schema import write_schemas
+
+    for path in write_schemas(output):
+        out.print(f"wrote {path}", markup=False)
+
+
+@app.command()
+@handled
+def plugins() -> None:
+    """List the registered plugins: YAML section, paper equations, dependencies, replacements."""
+    from uavdsl.build.registry import discover
+
+    reg = discover()
+    table = Table(title="uavdsl plugins")
+    for col in ("plugin", "YAML section", "equations", "requires", "replaces / removes", "origin"):
+        table.add_column(col)
+    for p in reg:
+        section = "(always)" if p.name == "core" else (p.name if p.Config else "-")
+        if p.default_active and p.name != "core":
+            section += " (default on)"
+        changes = [f"{t} → {what}" for t, what in p.replaces.items()] + [f"{t} removed" for t in p.removes]
+        table.add_row(
+            p.name,
+            section,
+            ", ".join(dict.fromkeys(p.equations)),
+            ", ".join(p.requires) or "-",
+            "\n".join(changes) or "-",
+            reg.origins[p.name].removeprefix("entry point "),
+        )
+    out.print(table)
+
+
+# --- build / export / derive -----------------------------------------------------------------
+
+
+@app.command()
+@handled
+def build(
+    mission: MissionArg,
+    stats: Annotated[bool, typer.Option("--stats", help="Rows/columns/binaries/nonzeros per family.")] = False,
+    disable: DisableOpt = None,
+) -> None:
+    """Build the model and report its size and build time."""
+    from uavdsl.build.builder import build_model
+    from uavdsl.results.extract import model_size
+
+    loaded = _load(mission, disable)
+    built = build_model(loaded)
+    size = model_size(built)
+    out.print(
+        f"{loaded.name}: {size['rows']} rows, {size['columns']} columns, {size['binaries']} binaries; "
+        f"built in {built.seconds:.2f} s "
+        f"({', '.join(f'{k} {v:.2f}' for k, v in built.phase_seconds.items())})",
+        markup=False,
+    )
+    if stats:
+        _print_stats(built)
+
+
+def _print_stats(built: Any) -> None:
+    from uavdsl.build.stats import family_stats, variable_stats
+
+    t = Table(title="constraint families")
+    for col in ("plugin", "family", "paper", "rows", "nonzeros", "seconds", "status"):
+        t.add_column(col, justify="right" if col in ("rows", "nonzeros", "seconds") else "left")
+    for f in family_stats(built):
+        t.add_row(
+            f.plugin,
+            f.family,
+            f.equations,
+            str(f.rows) if not f.replaced_by else "-",
+            str(f.nonzeros) if not f.replaced_by else "-",
+            f"{f.seconds:.3f}",
+            f"replaced ({f.replaced_by})" if f.replaced_by else "built",
+        )
+    for rec in built.records:
+        if rec.member.kind == "objective":
+            t.add_row(rec.plugin, f"objective.{rec.member.name}", rec.member.equations, "", "", "",
+                      f"replaced ({rec.replaced_by})" if rec.replaced_by else "built")
+    out.print(t)
+    v = Table(title="variables")
+    for col in ("plugin", "variable", "columns", "binaries", "fixed"):
+        v.add_column(col, justify="right" if col in ("columns", "binaries", "fixed") else "left")
+    for s in variable_stats(built):
+        v.add_row(s.plugin, s.name, str(s.columns), str(s.binaries), str(s.fixed))
+    out.print(v)
+
+
+class ExportFormat(str, Enum):
+    lp = "lp"
+    mps = "mps"
+
+
+@app.command()
+@handled
+def export(
+    mission: MissionArg,
+    output: Annotated[Path, typer.Option("-o", "--output", help="File to write.", show_default=False)],
+    fmt: Annotated[ExportFormat, typer.Option("--format", help="lp or mps.")] = ExportFormat.lp,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
+    disable: DisableOpt = None,
+) -> None:
+    """Write the model as LP or MPS with readable names (for HiGHS, SCIP, Gurobi, CPLEX)."""
+    from uavdsl.build.builder import build_model
+    from uavdsl.results.files import OutputExistsError
+    from uavdsl.solve.export import write_model
+
+    if output.exists() and not force:
+        raise OutputExistsError(f"{output} exists; pass --force to overwrite it")
+    loaded = _load(mission, disable)
+    built = build_model(loaded)
+    write_model(built, output, fmt.value)
+    out.print(f"wrote {output} ({fmt.value}, maximise)", markup=False)
+
+
+@app.command()
+@handled
+def derive(
+    mission: MissionArg,
+    as_json: Annotated[bool, typer.Option("--json", help="Machine-readable output.")] = False,
+    disable: DisableOpt = None,
+) -> None:
+    """Print every parameter the model derives per UAV before solving."""
+    from uavdsl.derive import derived_parameters
+
+    loaded = _load(mission, disable)
+    data = derived_parameters(loaded)
+    if as_json:
+        out.print_json(json.dumps(data))
+        return
+    for uav, groups in data.items():
+        t = Table(title=f"derived parameters of {uav}")
+        t.add_column("plugin")
+        t.add_column("parameter")
+        t.add_column("value", justify="right")
+        for plugin, values in groups.items():
+            for name, value in values.items():
+                t.add_row(plugin, name, f"{value:.6g}" if isinstance(value, float) else str(value))
+        out.print(t)
+
+
+# --- solve / verify / docs -------------------------------------------------------------------
+
+
+@app.command()
+@handled
+def solve(
+    mission: MissionArg,
+    output: Annotated[
+        Path | None, typer.Option("-o", "--output", help="Output folder (default: a new folder named after the mission).", show_default=False)
+    ] = None,
+    time_limit: Annotated[float | None, typer.Option("--time-limit", help="Seconds.", show_default=False)] = None,
+    gap: Annotated[float | None, typer.Option("--gap", help="Relative MIP gap.", show_default=False)] = None,
+    threads: Annotated[int | None, typer.Option("--threads", show_default=False)] = None,
+    seed: Annotated[int | None, typer.Option("--seed", show_default=False)] = None,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite existing outputs.")] = False,
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress display.")] = False,
+    disable: DisableOpt = None,
+) -> None:
+    """Build and solve with HiGHS; write solution.json, trajectory.csv and solver.log."""
+    from uavdsl.build.builder import build_model
+    from uavdsl.pipeline import settings_for
+    from uavdsl.results.extract import extract_solution
+    from uavdsl.results.files import default_output_dir, prepare_output_dir, write_outputs
+    from uavdsl.solve.highs import solve_model
+    from uavdsl.solve.progress import ProgressDisplay
+
+    loaded = _load(mission, disable)
+    for name, value in (("--time-limit", time_limit), ("--gap", gap)):
+        if value is not None and value < 0:
+            err.print(f"error: {name} must be >= 0")
+            raise typer.Exit(EXIT_INVALID)
+    folder = output if output is not None else default_output_dir(loaded.name)
+    prepare_output_dir(folder, force)  # before solving: never lose a solve to a refused write
+    settings = settings_for(loaded, time_limit, gap, threads, seed)
+    built = build_model(loaded)
+    with ProgressDisplay(enabled=not quiet, name=loaded.name) as display:
+        outcome = solve_model(built.model, settings, folder / "solver.log", display.update)
+    solution = extract_solution(built, outcome, settings)
+    write_outputs(folder, solution, log=None)
+    _summary(solution, folder)
+    raise typer.Exit(STATUS_EXIT[solution.status])
+
+
+def _summary(solution: Any, folder: Path) -> None:
+    t = Table(title=f"{solution.mission_name}: {solution.status}")
+    t.add_column("UAV")
+    t.add_column("visits")
+    t.add_column("airborne (h)", justify="right")
+    t.add_column("fuel used (kg)", justify="right")
+    dt = solution.time_grid.dt
+    for u in solution.uavs:
+        visits = ", ".join(f"{v.waypoint}@{v.time:g}h" for v in u.visits) or "-"
+        t.add_row(u.id, visits, f"{sum(u.airborne) * dt:.2f}", f"{u.fuel[0] - u.fuel[-1]:.1f}")
+    out.print(t)
+
+    def fmt(x: float | None, spec: str = ".6g") -> str:
+        return "-" if x is None else format(x, spec)
+
+    out.print(
+        f"objective {fmt(solution.objective)}  bound {fmt(solution.bound)}  gap {fmt(solution.gap, '.2e')}  "
+        f"build {solution.build_seconds:.2f} s  solve {solution.solve_seconds:.2f} s\n"
+        f"outputs in {folder}/",
+        markup=False,
+    )
+
+
+@app.command()
+@handled
+def verify(
+    solution: Annotated[Path, typer.Argument(help="solution.json or its folder.", show_default=False)],
+    mission: Annotated[Path | None, typer.Option("--mission", help="Check against this mission file instead of the embedded one.", show_default=False)] = None,
+) -> None:
+    """Replay a solution with true Euclidean norms and physics; list every violation."""
+    from uavdsl.results.files import read_solution
+    from uavdsl.verify import verify_solution
+
+    sol = read_solution(solution)
+    loaded = _load(mission, None) if mission else None
+    report = verify_solution(sol, loaded)
+    for line in report.lines():
+        out.print(line, markup=False, soft_wrap=True)
+    raise typer.Exit(EXIT_OK if report.ok else EXIT_SOLVER_ERROR)
+
+
+@app.command()
+@handled
+def docs(
+    output: Annotated[Path, typer.Option("-o", "--output", help="Docs folder.")] = Path("docs"),
+    check: Annotated[bool, typer.Option("--check", help="Fail if the pages are stale instead of writing.")] = False,
+) -> None:
+    """Regenerate the equation table and the mission-language reference from the plugins."""
+    from uavdsl.docsgen import render_pages
+
+    stale = []
+    for name, text in render_pages().items():
+        path = output / name
+        if check:
+            if not path.exists() or path.read_text(encoding="utf-8") != text:
+                stale.append(str(path))
+            continue
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="utf-8")
+        out.print(f"wrote {path}", markup=False)
+    if stale:
+        err.print("stale: " + ", ".join(stale) + " (run `uavdsl docs`)")
+        raise typer.Exit(EXIT_INVALID)
+
+
+def main() -> None:
+    """Console-script entry point."""
+    try:
+        app()
+    except SystemExit:
+        raise
+    except BaseException as exc:  # pragma: no cover - last line of defence
+        if os.environ.get("UAVDSL_DEBUG"):
+            raise
+        print(f"internal error: {type(exc).__name__}: {exc}", file=sys.stderr)
+        sys.exit(EXIT_INTERNAL)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

@@ -1,0 +1,70 @@
+"""The pipeline as functions: load → build → solve → solution, used by the CLI and by tests."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from uavdsl.build.builder import BuiltModel, build_model
+from uavdsl.build.registry import Registry, discover
+from uavdsl.mission.loader import LoadedMission, load_mission, load_mission_text
+from uavdsl.results.extract import extract_solution
+from uavdsl.results.solution import Solution
+from uavdsl.solve.highs import Progress, SolveOutcome, SolveSettings, solve_model
+
+
+def settings_for(
+    mission: LoadedMission,
+    time_limit: float | None = None,
+    gap: float | None = None,
+    threads: int | None = None,
+    seed: int | None = None,
+) -> SolveSettings:
+    """The mission's ``solver`` section with command-line values winning."""
+    s = mission.spec.solver
+    return SolveSettings(
+        time_limit=time_limit if time_limit is not None else s.time_limit,
+        gap=gap if gap is not None else s.gap,
+        threads=threads if threads is not None else s.threads,
+        seed=seed if seed is not None else s.seed,
+        options=dict(s.options),
+    )
+
+
+@dataclass
+class Solved:
+    mission: LoadedMission
+    built: BuiltModel
+    outcome: SolveOutcome
+    solution: Solution
+
+
+def solve_loaded(
+    mission: LoadedMission,
+    settings: SolveSettings | None = None,
+    registry: Registry | None = None,
+    log_path: Path | None = None,
+    on_progress: Callable[[Progress], None] | None = None,
+) -> Solved:
+    built = build_model(mission, registry)
+    settings = settings or settings_for(mission)
+    outcome = solve_model(built.model, settings, log_path, on_progress)
+    return Solved(mission, built, outcome, extract_solution(built, outcome, settings))
+
+
+def solve_file(
+    path: str | Path,
+    settings: SolveSettings | None = None,
+    disabled: Sequence[str] = (),
+    registry: Registry | None = None,
+) -> Solved:
+    """Load, build and solve a mission file (no files written)."""
+    registry = registry or discover()
+    return solve_loaded(load_mission(path, registry, disabled), settings, registry)
+
+
+def solve_text(text: str, settings: SolveSettings | None = None, registry: Registry | None = None) -> Solved:
+    """Load, build and solve mission YAML text (tests)."""
+    registry = registry or discover()
+    return solve_loaded(load_mission_text(text, registry=registry), settings, registry)

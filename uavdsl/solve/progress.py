@@ -1,0 +1,75 @@
+"""Live solver progress on the terminal (elapsed time, incumbent, bound, gap).
+
+Pyomo captures file descriptors 1 and 2 while HiGHS runs (its log goes to ``solver.log``), so
+the display writes to a duplicate of the original stderr descriptor taken before the solve.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from types import TracebackType
+from typing import Any
+
+from rich.console import Console
+from rich.live import Live
+from rich.text import Text
+
+from uavdsl.solve.highs import Progress
+
+
+class ProgressDisplay:
+    """Context manager: a one-line live status on a TTY, a line per new incumbent otherwise."""
+
+    def __init__(self, enabled: bool = True, name: str = "") -> None:
+        self.enabled = enabled
+        self.name = name
+        self._live: Live | None = None
+        self._stream: Any = None
+        self._last_incumbent: float | None = None
+        self._last_print = 0.0
+        self._progress: Progress | None = None
+
+    def __enter__(self) -> ProgressDisplay:
+        if not self.enabled:
+            return self
+        self._stream = os.fdopen(os.dup(sys.stderr.fileno()), "w", buffering=1, encoding="utf-8")
+        console = Console(file=self._stream, highlight=False)
+        if console.is_terminal:
+            self._live = Live(self._render(None), console=console, refresh_per_second=4, transient=True)
+            self._live.start()
+        return self
+
+    def _render(self, p: Progress | None) -> Text:
+        if p is None:
+            return Text(f"solving {self.name} …")
+        inc = "-" if p.incumbent is None or abs(p.incumbent) == float("inf") else f"{p.incumbent:.6g}"
+        bnd = "-" if p.bound is None or abs(p.bound) == float("inf") else f"{p.bound:.6g}"
+        nodes = "" if p.nodes is None else f"  nodes {p.nodes}"
+        return Text(
+            f"solving {self.name}: {p.elapsed:6.1f} s  {p.phase}  incumbent {inc}  bound {bnd}  "
+            f"gap {p.gap or '-'}{nodes}"
+        )
+
+    def update(self, p: Progress) -> None:
+        if not self.enabled:
+            return
+        self._progress = p
+        if self._live is not None:
+            self._live.update(self._render(p))
+            return
+        now = time.monotonic()
+        if p.incumbent != self._last_incumbent or now - self._last_print > 10:
+            self._last_incumbent = p.incumbent
+            self._last_print = now
+            if self._stream is not None:
+                print(self._render(p).plain, file=self._stream)
+
+    def __exit__(
+        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+    ) -> None:
+        if self._live is not None:
+            self._live.stop()
+        if self._stream is not None:
+            self._stream.close()
