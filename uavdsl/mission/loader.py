@@ -105,6 +105,15 @@ def load_mission_text(
     return _load(parse_yaml(text, file), registry, disabled)
 
 
+def load_mission_data(
+    data: dict[str, Any], file: str = "<data>", registry: Registry | None = None
+) -> LoadedMission:
+    """Like :func:`load_mission` for already-parsed data, e.g. the normalised mission embedded in
+    ``solution.json`` (its ``resolved_uavs`` key is ignored: the fleet is resolved again)."""
+    clean = {k: v for k, v in data.items() if k != "resolved_uavs"}
+    return _load(YamlDocument(clean, SourceMap(), file), registry, ())
+
+
 def _load(doc: YamlDocument, registry: Registry | None, disabled: Sequence[str]) -> LoadedMission:
     if registry is None:
         from uavdsl.build.registry import discover
