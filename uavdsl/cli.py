@@ -340,7 +340,7 @@ def _summary(solution: Any, folder: Path) -> None:
     out.print(
         f"objective {fmt(solution.objective)}  bound {fmt(solution.bound)}  gap {fmt(solution.gap, '.2e')}  "
         f"build {solution.build_seconds:.2f} s  solve {solution.solve_seconds:.2f} s\n"
-        f"outputs in {folder}/",
+        f"outputs in {folder}",
         markup=False,
     )
 
@@ -361,6 +361,29 @@ def verify(
     for line in report.lines():
         out.print(line, markup=False, soft_wrap=True)
     raise typer.Exit(EXIT_OK if report.ok else EXIT_SOLVER_ERROR)
+
+
+@app.command()
+@handled
+def plot(
+    solution: Annotated[Path, typer.Argument(help="solution.json or its folder.", show_default=False)],
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="PNG file (default: plot.png next to the solution).", show_default=False)] = None,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
+) -> None:
+    """Plot ground tracks, waypoints, airspaces and the altitude / speed / fuel profiles."""
+    from uavdsl.results.files import OutputExistsError, read_solution
+
+    try:
+        from uavdsl.results.plot import plot_solution
+        import matplotlib  # noqa: F401
+    except ImportError:
+        err.print("error: plotting needs matplotlib: pip install 'uavdsl[plot]'")
+        raise typer.Exit(EXIT_INVALID) from None
+    sol = read_solution(solution)
+    target = output or (solution if solution.is_dir() else solution.parent) / "plot.png"
+    if target.exists() and not force:
+        raise OutputExistsError(f"{target} exists; pass --force to overwrite it")
+    out.print(f"wrote {plot_solution(sol, target)}", markup=False)
 
 
 @app.command()

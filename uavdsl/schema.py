@@ -17,8 +17,27 @@ from uavdsl.results.solution import Solution
 DRAFT = "https://json-schema.org/draft/2020-12/schema"
 
 
+_KEYWORDS = {"gt": "exclusiveMinimum", "ge": "minimum", "lt": "exclusiveMaximum", "le": "maximum"}
+
+
+def _standard(node: Any) -> Any:
+    """Unit-aware quantities carry pydantic's ``gt``/``ge`` bounds; put them into standard
+    JSON-Schema keywords on the number branch, so editors enforce them too."""
+    if isinstance(node, list):
+        return [_standard(n) for n in node]
+    if not isinstance(node, dict):
+        return node
+    node = {k: _standard(v) for k, v in node.items()}
+    bounds = {_KEYWORDS[k]: node.pop(k) for k in list(node) if k in _KEYWORDS}
+    if bounds and "anyOf" in node and "x-unit" in node:
+        node["anyOf"] = [{**b, **bounds} if b.get("type") == "number" else b for b in node["anyOf"]]
+    elif bounds:
+        node.update(bounds)
+    return node
+
+
 def mission_schema(registry: Registry | None = None) -> dict[str, Any]:
-    schema = mission_model(registry or discover()).model_json_schema()
+    schema = _standard(mission_model(registry or discover()).model_json_schema())
     return {"$schema": DRAFT, "title": "uavdsl mission", **{k: v for k, v in schema.items() if k != "title"}}
 
 

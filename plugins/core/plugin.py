@@ -20,6 +20,7 @@ on the last grounded fine step, so the first airborne point would have ``v = 0``
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -360,6 +361,43 @@ class CorePlugin(Plugin):
             sorted(by_w), rule=lambda _m, w: sum(m.d[k] for k in by_w[w]) <= 1, doc="(2.14) one visit"
         )
 
+    @family("(2.13) valid inequality")
+    def visit_airborne(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """Σ_{t ∈ S} d_{u,w}(t) ≤ b_u(t'): a visit needs the UAV airborne long enough (strengthening).
+
+        To be within δ of ``p_w`` at coarse step k, a UAV that starts (ends) on the ground must
+        have been airborne for at least ``gap = (‖p_w − R⁰‖ − δ − v̄Δt_f/2) / (v̄ Δt)`` coarse
+        steps before k (the half fine step is the take-off roll), and must stay airborne about as
+        long to get back. ``S`` collects every visit step of w that needs step t' airborne; at most one of
+        them is used (2.14), so the aggregated row is valid for every integer solution. It
+        tightens the LP relaxation, which otherwise spreads a visit over its window beside an
+        almost-grounded UAV.
+        """
+        g = ctx.grid
+        needs: dict[tuple[str, str, int], list[int]] = {}
+        wps = {wp.id: (i, wp) for i, wp in enumerate(ctx.mission.spec.waypoints)}
+        for u, w, k in core_index(ctx).visits:
+            p = ctx.uavs[u]
+            i, wp = wps[w]
+            speed = ctx.envelopes[u].max_ground_speed
+            slack = sensor_radius(ctx.mission, i, p) + speed * g.dt_fine / 2
+            needed: set[int] = set()
+            # Out: airborne since k0 ≤ k − ⌈gap⌉, so b on k0..k. Back: b on k..k+⌈gap⌉−1 suffices,
+            # because the last airborne step k+s−1 still flies until the landing point at k+s.
+            for home, first, count in ((p.start, -1, 1), (p.end, 1, 0)):
+                if home[2] > 0:  # starts / ends airborne: nothing to infer
+                    continue
+                gap = (math.dist(home[:2], wp.position[:2]) - slack) / (speed * g.dt)
+                if gap > 0:
+                    needed.update(k + first * s for s in range(math.ceil(gap) + count))
+            for kk in needed & set(g.K):
+                needs.setdefault((u, w, kk), []).append(k)
+        m.visit_airborne = pyo.Constraint(
+            sorted(needs),
+            rule=lambda _m, u, w, kk: sum(m.d[u, w, k] for k in needs[(u, w, kk)]) <= m.b[u, kk],
+            doc="(2.13) valid inequality: a visit needs the UAV airborne long enough",
+        )
+
     @family("(2.19)")
     def fuel_start(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
         """Take off with a full tank: g_u(0) = F_u."""
@@ -430,7 +468,7 @@ class CorePlugin(Plugin):
         m.altitude_bands_lo = pyo.Constraint(core_index(ctx).fly_t, rule=lo, doc="(2.23) band floor")
         m.altitude_bands_hi = pyo.Constraint(core_index(ctx).fly_t, rule=hi, doc="(2.23) band ceiling")
 
-    @family("(2.8), (2.29)", name="extra_caps")
+    @family("slot", name="extra_caps")
     def extra_caps(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
         """Speed / acceleration caps other plugins put into the core's slots (e.g. (2.28), (2.29))."""
         poly = ctx.polygon

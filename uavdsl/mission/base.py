@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Generic, TypeVar
+from typing import Generic, TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -19,9 +19,9 @@ FuelPerClimb = Quantity("kg/km")
 Force = Quantity("kgf")
 
 #: A point ``[x, y, z]`` in km.
-Vec3 = Annotated[tuple[Km, Km, Km], Field(description="[x, y, z] in km")]
-#: A horizontal vector ``[x, y]``.
-Vec2 = Annotated[tuple[Km, Km], Field(description="[x, y] in km")]
+Vec3 = tuple[Km, Km, Km]
+#: A horizontal point ``[x, y]`` in km.
+Vec2 = tuple[Km, Km]
 
 
 class Section(BaseModel):

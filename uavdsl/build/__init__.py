@@ -1,0 +1,1 @@
+"""Plugin contract, registry and the build phases that turn a mission into a Pyomo model."""

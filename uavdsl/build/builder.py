@@ -1,0 +1,155 @@
+"""Build one Pyomo ``ConcreteModel`` from a mission by running the plugin phases in order."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import pyomo.environ as pyo
+
+from uavdsl.build.context import BuildContext
+from uavdsl.build.plugin import Member, Plugin
+from uavdsl.build.registry import PluginError, Registry, discover
+from uavdsl.mission.loader import LoadedMission
+
+
+@dataclass
+class FamilyRecord:
+    """One constraint family or objective term as it went into (or stayed out of) the model."""
+
+    plugin: str
+    member: Member
+    seconds: float = 0.0
+    components: list[str] = field(default_factory=list)
+    replaced_by: str | None = None
+    """``None`` when built; otherwise ``"plugin: what it builds instead"`` or ``"plugin: removed"``."""
+
+    @property
+    def full_name(self) -> str:
+        return self.member.full_name(self.plugin)
+
+
+@dataclass
+class BuiltModel:
+    """A built model with everything needed to solve, export, report and explain it."""
+
+    model: Any
+    ctx: BuildContext
+    plugins: list[Plugin]
+    records: list[FamilyRecord]
+    seconds: float
+    phase_seconds: dict[str, float]
+    objective_terms: dict[str, Any]
+    """Full term name → Pyomo ``Expression`` (so solutions can report each term's value)."""
+
+    @property
+    def mission(self) -> LoadedMission:
+        return self.ctx.mission
+
+
+def replacements(plugins: list[Plugin], registry: Registry) -> dict[str, str]:
+    """Target full name → ``"plugin: replacement"`` for every replaced or removed member.
+
+    Two plugins touching the same member is an error unless one requires the other; then the
+    dependent plugin's replacement wins.
+    """
+    by_target: dict[str, tuple[str, str]] = {}
+    for p in plugins:
+        claims = [*((t, what) for t, what in p.replaces.items()), *((t, "removed") for t in p.removes)]
+        for target, what in claims:
+            if target in by_target:
+                other = by_target[target][0]
+                if registry.depends_on(p.name, other):
+                    pass  # p builds on `other`: p's choice wins
+                elif registry.depends_on(other, p.name):
+                    continue
+                else:
+                    raise PluginError(
+                        f"plugins {other!r} and {p.name!r} both replace {target!r}; "
+                        "one of them must require the other"
+                    )
+            by_target[target] = (p.name, what)
+    return {t: f"{name}: {what}" for t, (name, what) in by_target.items()}
+
+
+def build_model(mission: LoadedMission, registry: Registry | None = None) -> BuiltModel:
+    """Run derive → declare → contribute → families → objective over the active plugins."""
+    registry = registry or discover()
+    start = time.perf_counter()
+    plugins = registry.ordered(mission.active)
+    replaced = replacements(plugins, registry)
+    known = {m.full_name(p.name) for p in plugins for m in p.members}
+    for target in replaced:
+        plugin = target.split(".", 1)[0]
+        if plugin in mission.active and target not in known:
+            raise PluginError(f"{replaced[target].split(':')[0]} replaces unknown member {target!r}")
+
+    model = pyo.ConcreteModel(name=mission.name)
+    ctx = BuildContext(mission, registry, model)
+    for p in plugins:
+        model.add_component(p.name, pyo.Block(doc=p.summary or p.name))
+
+    phases: dict[str, float] = {}
+
+    def phase(name: str, fn: Any) -> None:
+        t0 = time.perf_counter()
+        for p in plugins:
+            fn(p)
+        phases[name] = time.perf_counter() - t0
+
+    cfg = mission.configs
+    phase("derive", lambda p: p.derive(ctx, cfg[p.name]))
+    phase("declare", lambda p: p.declare(ctx, ctx.block(p.name), cfg[p.name]))
+    phase("contribute", lambda p: p.contribute(ctx, ctx.block(p.name), cfg[p.name]))
+
+    records: list[FamilyRecord] = []
+    t_fam = time.perf_counter()
+    for p in plugins:
+        block = ctx.block(p.name)
+        for member in p.families:
+            rec = FamilyRecord(p.name, member, replaced_by=replaced.get(member.full_name(p.name)))
+            records.append(rec)
+            if rec.replaced_by:
+                continue
+            before = _all_names(ctx, plugins)
+            t0 = time.perf_counter()
+            getattr(p, member.method)(ctx, block, cfg[p.name])
+            rec.seconds = time.perf_counter() - t0
+            # own block: plain names; a slot may build into another plugin's block: "plugin.name"
+            rec.components = [
+                n if owner == p.name else f"{owner}.{n}"
+                for owner, n in _all_names(ctx, plugins)
+                if (owner, n) not in before
+            ]
+    phases["constrain"] = time.perf_counter() - t_fam
+
+    t_obj = time.perf_counter()
+    terms: dict[str, Any] = {}
+    for p in plugins:
+        block = ctx.block(p.name)
+        for member in p.objective_terms:
+            rec = FamilyRecord(p.name, member, replaced_by=replaced.get(member.full_name(p.name)))
+            records.append(rec)
+            if rec.replaced_by:
+                continue
+            expr = getattr(p, member.method)(ctx, block, cfg[p.name])
+            if expr is None:
+                continue
+            comp = f"objective_{member.name}"
+            block.add_component(comp, pyo.Expression(expr=expr, doc=f"{member.equations} {member.doc}"))
+            rec.components = [comp]
+            terms[member.full_name(p.name)] = getattr(block, comp)
+    model.objective = pyo.Objective(
+        expr=sum(terms.values()) if terms else 0.0, sense=pyo.maximize, doc="(3) / (3')"
+    )
+    phases["objective"] = time.perf_counter() - t_obj
+    return BuiltModel(model, ctx, plugins, records, time.perf_counter() - start, phases, terms)
+
+
+def _all_names(ctx: BuildContext, plugins: list[Plugin]) -> list[tuple[str, str]]:
+    return [
+        (p.name, c.local_name)
+        for p in plugins
+        for c in ctx.block(p.name).component_objects(descend_into=False)
+    ]

@@ -1,0 +1,114 @@
+"""Plugin discovery through the ``uavdsl.plugins`` entry-point group.
+
+Built-in plugins are listed in uavdsl's own ``pyproject.toml`` exactly as a third-party package
+lists its plugins, so there is one way in.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
+from importlib.metadata import entry_points
+
+from uavdsl.build.plugin import Plugin
+
+GROUP = "uavdsl.plugins"
+
+
+class PluginError(Exception):
+    """A plugin cannot be loaded, collides with another, or its dependencies are unmet."""
+
+
+@dataclass(eq=False)  # hashed by identity: caches key on the registry
+class Registry:
+    """Registered plugins by name, in a stable order (``core`` first, then by dependency/name)."""
+
+    plugins: dict[str, Plugin] = field(default_factory=dict)
+    origins: dict[str, str] = field(default_factory=dict)
+
+    def __iter__(self) -> Iterator[Plugin]:
+        return iter(self.plugins.values())
+
+    def __contains__(self, name: object) -> bool:
+        return name in self.plugins
+
+    def __getitem__(self, name: str) -> Plugin:
+        return self.plugins[name]
+
+    def names(self) -> list[str]:
+        return list(self.plugins)
+
+    def add(self, plugin_cls: type[Plugin], origin: str) -> None:
+        name = getattr(plugin_cls, "name", None)
+        if not isinstance(name, str) or not name.isidentifier():
+            raise PluginError(f"plugin {origin} has no valid `name` (a Python identifier)")
+        if name in self.plugins:
+            raise PluginError(
+                f"plugin name {name!r} is registered twice: by {self.origins[name]} and by {origin}"
+            )
+        self.plugins[name] = plugin_cls()
+        self.origins[name] = origin
+
+    def ordered(self, names: Iterable[str]) -> list[Plugin]:
+        """``names`` in dependency order (a plugin after everything it requires)."""
+        wanted = set(names)
+        out: list[str] = []
+        visiting: set[str] = set()
+
+        def visit(n: str, trail: tuple[str, ...]) -> None:
+            if n in out:
+                return
+            if n in visiting:
+                raise PluginError(f"plugins require each other in a cycle: {' -> '.join((*trail, n))}")
+            visiting.add(n)
+            for dep in self.plugins[n].requires:
+                if dep not in self.plugins:
+                    raise PluginError(f"plugin {n!r} requires {dep!r}, which is not installed")
+                visit(dep, (*trail, n))
+            visiting.discard(n)
+            out.append(n)
+
+        for n in ["core", *sorted(wanted - {"core"})]:
+            if n in wanted:
+                visit(n, ())
+        return [self.plugins[n] for n in out]
+
+    def depends_on(self, a: str, b: str) -> bool:
+        """True when plugin ``a`` requires ``b``, directly or indirectly."""
+        seen: set[str] = set()
+        stack = list(self.plugins[a].requires)
+        while stack:
+            n = stack.pop()
+            if n == b:
+                return True
+            if n not in seen and n in self.plugins:
+                seen.add(n)
+                stack.extend(self.plugins[n].requires)
+        return False
+
+
+def discover(extra: Iterable[type[Plugin]] = ()) -> Registry:
+    """Load every plugin of the entry-point group (plus ``extra`` classes, for tests)."""
+    reg = Registry()
+    eps = sorted(entry_points(group=GROUP), key=lambda e: (e.name != "core", e.name))
+    seen_values: set[str] = set()
+    for ep in eps:
+        if ep.value in seen_values:  # the same distribution found twice on sys.path
+            continue
+        seen_values.add(ep.value)
+        try:
+            obj = ep.load()
+        except Exception as exc:  # a broken third-party plugin must not crash with a traceback
+            raise PluginError(f"cannot load plugin {ep.name!r} ({ep.value}): {exc}") from exc
+        if not (isinstance(obj, type) and issubclass(obj, Plugin)):
+            raise PluginError(f"entry point {ep.name!r} ({ep.value}) is not a uavdsl Plugin class")
+        if obj.name != ep.name:
+            raise PluginError(
+                f"entry point {ep.name!r} loads plugin named {obj.name!r}; the names must match"
+            )
+        reg.add(obj, f"entry point {ep.value}")
+    for cls in extra:
+        reg.add(cls, f"class {cls.__module__}.{cls.__qualname__}")
+    if "core" not in reg:
+        raise PluginError("the core plugin is not registered (is uavdsl installed?)")
+    return reg
