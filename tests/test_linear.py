@@ -69,7 +69,10 @@ def test_ge_big_m_makes_the_row_vacuous() -> None:
     m = p.ge_big_m(r_max=232.0, x_max=232.0)
     for e in range(p.size):
         # worst case: speed bound 232 and x pointing opposite to d_e
-        assert p.dot(e, -232 * p.directions[e][0], -232 * p.directions[e][1]) >= p.factor * 232 - m - 1e-9
+        assert (
+            p.dot(e, -232 * p.directions[e][0], -232 * p.directions[e][1])
+            >= p.factor * 232 - m - 1e-9
+        )
 
 
 def test_box_dot_bounds() -> None:

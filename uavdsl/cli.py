@@ -1,4 +1,4 @@
-"""Command line: ``uavdsl validate | schema | build | export | solve | derive | docs | plugins | verify``.
+"""Command line: validate, schema, build, export, solve, verify, plot, derive, docs, plugins.
 
 Exit codes (also in ``uavdsl --help`` and docs/cli.md):
 
@@ -20,7 +20,7 @@ import json
 import os
 import sys
 from collections.abc import Callable
-from enum import Enum
+from enum import StrEnum
 from pathlib import Path
 from typing import Annotated, Any, TypeVar
 
@@ -52,6 +52,8 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
     add_completion=False,
 )
+
+
 def _console(stderr: bool) -> Console:
     """Wide tables when piped (rich would default to 80 columns)."""
     probe = Console(stderr=stderr)
@@ -65,7 +67,8 @@ F = TypeVar("F", bound=Callable[..., Any])
 
 MissionArg = Annotated[Path, typer.Argument(help="Mission YAML file.", show_default=False)]
 DisableOpt = Annotated[
-    list[str] | None, typer.Option("--disable", help="Turn off a plugin (repeatable).", show_default=False)
+    list[str] | None,
+    typer.Option("--disable", help="Turn off a plugin (repeatable).", show_default=False),
 ]
 
 
@@ -99,7 +102,8 @@ def handled(fn: F) -> F:
             if os.environ.get("UAVDSL_DEBUG"):
                 raise
             err.print(
-                f"internal error: {type(exc).__name__}: {exc}\n(set UAVDSL_DEBUG=1 for the traceback)",
+                f"internal error: {type(exc).__name__}: {exc}\n"
+                "(set UAVDSL_DEBUG=1 for the traceback)",
                 markup=False,
                 soft_wrap=True,
             )
@@ -135,7 +139,9 @@ def validate(mission: MissionArg, disable: DisableOpt = None) -> None:
 @app.command()
 @handled
 def schema(
-    output: Annotated[Path, typer.Option("-o", "--output", help="Folder for the schema files.")] = Path("schemas"),
+    output: Annotated[
+        Path, typer.Option("-o", "--output", help="Folder for the schema files.")
+    ] = Path("schemas"),
 ) -> None:
     """Write mission.schema.json and solution.schema.json (core plus every registered plugin)."""
     from uavdsl.schema import write_schemas
@@ -158,7 +164,9 @@ def plugins() -> None:
         section = "(always)" if p.name == "core" else (p.name if p.Config else "-")
         if p.default_active and p.name != "core":
             section += " (default on)"
-        changes = [f"{t} → {what}" for t, what in p.replaces.items()] + [f"{t} removed" for t in p.removes]
+        changes = [f"{t} → {what}" for t, what in p.replaces.items()] + [
+            f"{t} removed" for t in p.removes
+        ]
         table.add_row(
             p.name,
             section,
@@ -177,7 +185,9 @@ def plugins() -> None:
 @handled
 def build(
     mission: MissionArg,
-    stats: Annotated[bool, typer.Option("--stats", help="Rows/columns/binaries/nonzeros per family.")] = False,
+    stats: Annotated[
+        bool, typer.Option("--stats", help="Rows/columns/binaries/nonzeros per family.")
+    ] = False,
     disable: DisableOpt = None,
 ) -> None:
     """Build the model and report its size and build time."""
@@ -188,7 +198,8 @@ def build(
     built = build_model(loaded)
     size = model_size(built)
     out.print(
-        f"{loaded.name}: {size['rows']} rows, {size['columns']} columns, {size['binaries']} binaries; "
+        f"{loaded.name}: {size['rows']} rows, {size['columns']} columns, "
+        f"{size['binaries']} binaries; "
         f"built in {built.seconds:.2f} s "
         f"({', '.join(f'{k} {v:.2f}' for k, v in built.phase_seconds.items())})",
         markup=False,
@@ -215,8 +226,15 @@ def _print_stats(built: Any) -> None:
         )
     for rec in built.records:
         if rec.member.kind == "objective":
-            t.add_row(rec.plugin, f"objective.{rec.member.name}", rec.member.equations, "", "", "",
-                      f"replaced ({rec.replaced_by})" if rec.replaced_by else "built")
+            t.add_row(
+                rec.plugin,
+                f"objective.{rec.member.name}",
+                rec.member.equations,
+                "",
+                "",
+                "",
+                f"replaced ({rec.replaced_by})" if rec.replaced_by else "built",
+            )
     out.print(t)
     v = Table(title="variables")
     for col in ("plugin", "variable", "columns", "binaries", "fixed"):
@@ -226,7 +244,7 @@ def _print_stats(built: Any) -> None:
     out.print(v)
 
 
-class ExportFormat(str, Enum):
+class ExportFormat(StrEnum):
     lp = "lp"
     mps = "mps"
 
@@ -235,7 +253,9 @@ class ExportFormat(str, Enum):
 @handled
 def export(
     mission: MissionArg,
-    output: Annotated[Path, typer.Option("-o", "--output", help="File to write.", show_default=False)],
+    output: Annotated[
+        Path, typer.Option("-o", "--output", help="File to write.", show_default=False)
+    ],
     fmt: Annotated[ExportFormat, typer.Option("--format", help="lp or mps.")] = ExportFormat.lp,
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
     disable: DisableOpt = None,
@@ -287,10 +307,20 @@ def derive(
 def solve(
     mission: MissionArg,
     output: Annotated[
-        Path | None, typer.Option("-o", "--output", help="Output folder (default: a new folder named after the mission).", show_default=False)
+        Path | None,
+        typer.Option(
+            "-o",
+            "--output",
+            help="Output folder (default: a new folder named after the mission).",
+            show_default=False,
+        ),
     ] = None,
-    time_limit: Annotated[float | None, typer.Option("--time-limit", help="Seconds.", show_default=False)] = None,
-    gap: Annotated[float | None, typer.Option("--gap", help="Relative MIP gap.", show_default=False)] = None,
+    time_limit: Annotated[
+        float | None, typer.Option("--time-limit", help="Seconds.", show_default=False)
+    ] = None,
+    gap: Annotated[
+        float | None, typer.Option("--gap", help="Relative MIP gap.", show_default=False)
+    ] = None,
     threads: Annotated[int | None, typer.Option("--threads", show_default=False)] = None,
     seed: Annotated[int | None, typer.Option("--seed", show_default=False)] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing outputs.")] = False,
@@ -338,7 +368,8 @@ def _summary(solution: Any, folder: Path) -> None:
         return "-" if x is None else format(x, spec)
 
     out.print(
-        f"objective {fmt(solution.objective)}  bound {fmt(solution.bound)}  gap {fmt(solution.gap, '.2e')}  "
+        f"objective {fmt(solution.objective)}  bound {fmt(solution.bound)}  "
+        f"gap {fmt(solution.gap, '.2e')}  "
         f"build {solution.build_seconds:.2f} s  solve {solution.solve_seconds:.2f} s\n"
         f"outputs in {folder}",
         markup=False,
@@ -348,8 +379,17 @@ def _summary(solution: Any, folder: Path) -> None:
 @app.command()
 @handled
 def verify(
-    solution: Annotated[Path, typer.Argument(help="solution.json or its folder.", show_default=False)],
-    mission: Annotated[Path | None, typer.Option("--mission", help="Check against this mission file instead of the embedded one.", show_default=False)] = None,
+    solution: Annotated[
+        Path, typer.Argument(help="solution.json or its folder.", show_default=False)
+    ],
+    mission: Annotated[
+        Path | None,
+        typer.Option(
+            "--mission",
+            help="Check against this mission file instead of the embedded one.",
+            show_default=False,
+        ),
+    ] = None,
 ) -> None:
     """Replay a solution with true Euclidean norms and physics; list every violation."""
     from uavdsl.results.files import read_solution
@@ -366,16 +406,27 @@ def verify(
 @app.command()
 @handled
 def plot(
-    solution: Annotated[Path, typer.Argument(help="solution.json or its folder.", show_default=False)],
-    output: Annotated[Path | None, typer.Option("-o", "--output", help="PNG file (default: plot.png next to the solution).", show_default=False)] = None,
+    solution: Annotated[
+        Path, typer.Argument(help="solution.json or its folder.", show_default=False)
+    ],
+    output: Annotated[
+        Path | None,
+        typer.Option(
+            "-o",
+            "--output",
+            help="PNG file (default: plot.png next to the solution).",
+            show_default=False,
+        ),
+    ] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Plot ground tracks, waypoints, airspaces and the altitude / speed / fuel profiles."""
     from uavdsl.results.files import OutputExistsError, read_solution
 
     try:
-        from uavdsl.results.plot import plot_solution
         import matplotlib  # noqa: F401
+
+        from uavdsl.results.plot import plot_solution
     except ImportError:
         err.print("error: plotting needs matplotlib: pip install 'uavdsl[plot]'")
         raise typer.Exit(EXIT_INVALID) from None
@@ -390,7 +441,9 @@ def plot(
 @handled
 def docs(
     output: Annotated[Path, typer.Option("-o", "--output", help="Docs folder.")] = Path("docs"),
-    check: Annotated[bool, typer.Option("--check", help="Fail if the pages are stale instead of writing.")] = False,
+    check: Annotated[
+        bool, typer.Option("--check", help="Fail if the pages are stale instead of writing.")
+    ] = False,
 ) -> None:
     """Regenerate the equation table and the mission-language reference from the plugins."""
     from uavdsl.docsgen import render_pages

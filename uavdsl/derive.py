@@ -10,7 +10,9 @@ from uavdsl.build.registry import Registry
 from uavdsl.mission.loader import LoadedMission
 
 
-def derived_parameters(mission: LoadedMission, registry: Registry | None = None) -> dict[str, dict[str, dict[str, Any]]]:
+def derived_parameters(
+    mission: LoadedMission, registry: Registry | None = None
+) -> dict[str, dict[str, dict[str, Any]]]:
     """``{uav: {plugin: {name: value}}}`` from the resolved fleet and a build of the model."""
     built = build_model(mission, registry)
     grid = mission.grid
@@ -25,9 +27,13 @@ def derived_parameters(mission: LoadedMission, registry: Registry | None = None)
                 "service_ceiling_km (h_bar)": u.max_altitude,
                 "min_speed_kmh": u.min_speed,
                 "speed_tolerance (1 - cos(pi/K))": 1 - poly.inner_factor,
-                "takeoff_speed_in_one_fine_step_kmh (a_bar*dt_f)": u.max_acceleration * grid.dt_fine,
-                "can_take_off (v_min <= a_bar*dt_f)": u.min_speed <= u.max_acceleration * grid.dt_fine,
-                "takeoff_steps t_bar (ceil(v_min/(a_bar*dt)))": math.ceil(u.min_speed / (u.max_acceleration * grid.dt)),
+                "takeoff_speed_in_one_fine_step_kmh (a_bar*dt_f)": u.max_acceleration
+                * grid.dt_fine,
+                "can_take_off (v_min <= a_bar*dt_f)": u.min_speed
+                <= u.max_acceleration * grid.dt_fine,
+                "takeoff_steps t_bar (ceil(v_min/(a_bar*dt)))": math.ceil(
+                    u.min_speed / (u.max_acceleration * grid.dt)
+                ),
                 "reach_box_at_mid_horizon": [list(c) for c in reach[len(reach) // 2]],
             }
         }

@@ -64,7 +64,9 @@ def solve_file(
     return solve_loaded(load_mission(path, registry, disabled), settings, registry)
 
 
-def solve_text(text: str, settings: SolveSettings | None = None, registry: Registry | None = None) -> Solved:
+def solve_text(
+    text: str, settings: SolveSettings | None = None, registry: Registry | None = None
+) -> Solved:
     """Load, build and solve mission YAML text (tests)."""
     registry = registry or discover()
     return solve_loaded(load_mission_text(text, registry=registry), settings, registry)

@@ -38,19 +38,33 @@ def _standard(node: Any) -> Any:
 
 def mission_schema(registry: Registry | None = None) -> dict[str, Any]:
     schema = _standard(mission_model(registry or discover()).model_json_schema())
-    return {"$schema": DRAFT, "title": "uavdsl mission", **{k: v for k, v in schema.items() if k != "title"}}
+    return {
+        "$schema": DRAFT,
+        "title": "uavdsl mission",
+        **{k: v for k, v in schema.items() if k != "title"},
+    }
 
 
 def solution_schema() -> dict[str, Any]:
     schema = Solution.model_json_schema()
-    return {"$schema": DRAFT, "title": "uavdsl solution", **{k: v for k, v in schema.items() if k != "title"}}
+    return {
+        "$schema": DRAFT,
+        "title": "uavdsl solution",
+        **{k: v for k, v in schema.items() if k != "title"},
+    }
 
 
 def schema_texts(registry: Registry | None = None) -> dict[str, str]:
     """File name → text, deterministic (sorted keys), for writing and for staleness tests."""
     return {
-        "mission.schema.json": json.dumps(mission_schema(registry), indent=2, sort_keys=True, ensure_ascii=False) + "\n",
-        "solution.schema.json": json.dumps(solution_schema(), indent=2, sort_keys=True, ensure_ascii=False) + "\n",
+        "mission.schema.json": json.dumps(
+            mission_schema(registry), indent=2, sort_keys=True, ensure_ascii=False
+        )
+        + "\n",
+        "solution.schema.json": json.dumps(
+            solution_schema(), indent=2, sort_keys=True, ensure_ascii=False
+        )
+        + "\n",
     }
 
 

@@ -31,8 +31,8 @@ from uavdsl.build.context import BuildContext
 from uavdsl.build.plugin import BuildError, Plugin, family
 from uavdsl.linear import box_max_dot, box_min_dot
 from uavdsl.mission.base import Km, Section
-from uavdsl.mission.model import Identifier
 from uavdsl.mission.loader import LoadedMission
+from uavdsl.mission.model import Identifier
 from uavdsl.mission.problems import Problem, error, warning
 from uavdsl.mission.shapes import HalfSpace3, ShapeSpec, interior_volume, signed_depth
 
@@ -48,9 +48,10 @@ class AirspacesConfig(Section):
     """Restricted airspaces that no UAV may enter."""
 
     inter_sample: bool = True
-    """Hold the first fine point of the next coarse step to the current sides (no corner cutting)."""
+    """Hold the next coarse step's first fine point to the current sides (no corner cutting)."""
     margin: Km | Literal["auto"] = 0.0
-    """Enlarge every airspace by this distance (km); ``auto`` = ``ā_u Δt_f²/8`` per UAV, the most the
+    """Enlarge every airspace by this distance (km); ``auto`` = ``ā_u Δt_f²/8`` per UAV, the most
+    the
     flown arc can leave the straight line between samples."""
     zones: list[Airspace] = Field(default_factory=list)
     """The airspaces."""
@@ -95,7 +96,8 @@ class AirspacesPlugin(Plugin):
                     out.append(
                         warning(
                             ("waypoints", wi, "position"),
-                            f"waypoint {w.id} lies inside airspace {q.id}; it can only be seen from outside",
+                            f"waypoint {w.id} lies inside airspace {q.id}; "
+                            "it can only be seen from outside",
                         )
                     )
         return out
@@ -104,12 +106,18 @@ class AirspacesPlugin(Plugin):
         dt = ctx.grid.dt_fine
         shapes: dict[str, list[HalfSpace3]] = {}
         for q in cfg.zones:
-            if interior_volume(q.halfspaces_list(), ctx.mission.spec.area.min, ctx.mission.spec.area.max):
+            if interior_volume(
+                q.halfspaces_list(), ctx.mission.spec.area.min, ctx.mission.spec.area.max
+            ):
                 shapes[q.id] = q.halfspaces_list()
         ctx.state[self.name] = shapes
         for uid, u in ctx.uavs.items():
-            ctx.record(self.name, uid, margin=margin_for(cfg, u.max_acceleration, dt),
-                       arc_deviation_bound=u.max_acceleration * dt * dt / 8)
+            ctx.record(
+                self.name,
+                uid,
+                margin=margin_for(cfg, u.max_acceleration, dt),
+                arc_deviation_bound=u.max_acceleration * dt * dt / 8,
+            )
 
     def _points(self, ctx: BuildContext, k: int, cfg: AirspacesConfig) -> list[int]:
         """Fine points held to coarse step k's sides."""
@@ -133,12 +141,15 @@ class AirspacesPlugin(Plugin):
                     if any(all(box_min_dot(n, *b) >= o + pad for b in boxes) for n, o in hs):
                         continue
                     usable = [
-                        i for i, (n, o) in enumerate(hs) if all(box_max_dot(n, *b) >= o + pad for b in boxes)
+                        i
+                        for i, (n, o) in enumerate(hs)
+                        if all(box_max_dot(n, *b) >= o + pad for b in boxes)
                     ]
                     if not usable:
                         raise BuildError(
                             f"UAV {uid} cannot keep out of airspace {qid} at t = "
-                            f"{ctx.grid.coarse_time(k):g} h: every position it can reach then lies inside"
+                            f"{ctx.grid.coarse_time(k):g} h: every position it can reach then "
+                            "lies inside"
                         )
                     groups.append((uid, qid, k))
                     for i in usable:
@@ -148,19 +159,25 @@ class AirspacesPlugin(Plugin):
                             big_m = o + pad - box_min_dot(n, *ctx.reach[uid][t])
                             if big_m > 1e-9:
                                 rows[(uid, qid, i, k, t)] = big_m
-        block.side = pyo.Var(sides, domain=pyo.Binary, doc="outside airspace q via half-space i on step k")
+        block.side = pyo.Var(
+            sides, domain=pyo.Binary, doc="outside airspace q via half-space i on step k"
+        )
         ctx.state[self.name] = (shapes, groups, rows)
 
     @family("(2.15')")
     def sides(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
-        """c_{q,i} · r_u(t) ≥ c^{rhs}_{q,i} − M(1 − side) for the fine points of step k (+ inter-sample)."""
+        """c_{q,i} · r_u(t) ≥ c^{rhs}_{q,i} − M(1 − side) on the fine points of step k (+ next)."""
         shapes, _, rows = ctx.state[self.name]
         core = ctx.block("core")
 
         def rule(_m: Any, u: str, q: str, i: int, k: int, t: int) -> Any:
             n, o = shapes[q][i]
             pad = margin_for(cfg, ctx.uavs[u].max_acceleration, ctx.grid.dt_fine)
-            lhs = sum(c * v for c, v in zip(n, (core.x[u, t], core.y[u, t], core.z[u, t]), strict=True) if abs(c) > 1e-12)
+            lhs = sum(
+                c * v
+                for c, v in zip(n, (core.x[u, t], core.y[u, t], core.z[u, t]), strict=True)
+                if abs(c) > 1e-12
+            )
             return lhs >= o + pad - rows[(u, q, i, k, t)] * (1 - m.side[u, q, i, k])
 
         m.sides = pyo.Constraint(list(rows), rule=rule, doc="(2.15') outside the chosen half-space")

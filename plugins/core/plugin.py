@@ -25,6 +25,8 @@ from dataclasses import dataclass
 from typing import Any
 
 import pyomo.environ as pyo
+from uavdsl_plugins.core.checks import check_core
+from uavdsl_plugins.core.reach import box_distance, reach_boxes
 
 from uavdsl.build.context import BuildContext, Envelope
 from uavdsl.build.plugin import BuildError, Plugin, family, objective_term
@@ -32,8 +34,6 @@ from uavdsl.linear import box_max_dot
 from uavdsl.mission.fleet import UavParams
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem
-from uavdsl_plugins.core.checks import check_core
-from uavdsl_plugins.core.reach import box_distance, reach_boxes
 
 
 @dataclass(frozen=True)
@@ -59,7 +59,8 @@ def sensor_radius(mission: LoadedMission, w_index: int, u: UavParams) -> float:
     if r is None:
         return u.sensor_radius
     if isinstance(r, dict):
-        return r.get(u.id, r.get(u.type_name, u.sensor_radius))
+        value = r.get(u.id, r.get(u.type_name))
+        return u.sensor_radius if value is None else float(value)
     return float(r)
 
 
@@ -118,12 +119,18 @@ class CorePlugin(Plugin):
         m.ax = pyo.Var(ut_minus, bounds=lambda _m, u, t: (-amax[u], amax[u]), doc="acceleration x")
         m.ay = pyo.Var(ut_minus, bounds=lambda _m, u, t: (-amax[u], amax[u]), doc="acceleration y")
         m.climb = pyo.Var(
-            ut_minus, bounds=lambda _m, u, t: (0, ctx.uavs[u].max_climb_rate), doc="climb rate v^{z,+}"
+            ut_minus,
+            bounds=lambda _m, u, t: (0, ctx.uavs[u].max_climb_rate),
+            doc="climb rate v^{z,+}",
         )
         m.descent = pyo.Var(
-            ut_minus, bounds=lambda _m, u, t: (0, ctx.uavs[u].max_descent_rate), doc="descent rate v^{z,-}"
+            ut_minus,
+            bounds=lambda _m, u, t: (0, ctx.uavs[u].max_descent_rate),
+            doc="descent rate v^{z,-}",
         )
-        m.fuel = pyo.Var(ut, bounds=lambda _m, u, t: (0, ctx.uavs[u].fuel_capacity), doc="fuel g (kg)")
+        m.fuel = pyo.Var(
+            ut, bounds=lambda _m, u, t: (0, ctx.uavs[u].fuel_capacity), doc="fuel g (kg)"
+        )
         m.b = pyo.Var(uk, domain=pyo.Binary, doc="airborne b_u(t)")
         m.b_plus = pyo.Var(uk, bounds=(0, 1), doc="task started b^+ (integral given b)")
         m.b_minus = pyo.Var(uk, bounds=(0, 1), doc="still on its way b^- (integral given b)")
@@ -165,7 +172,9 @@ class CorePlugin(Plugin):
         )
         m.speed = pyo.Expression(
             ut,
-            rule=lambda _m, u, t: self.band_sum(ctx, m, u, grid.coarse(t), lambda i, j: ctx.uavs[u].throttle_speeds[j]),
+            rule=lambda _m, u, t: self.band_sum(
+                ctx, m, u, grid.coarse(t), lambda i, j: ctx.uavs[u].throttle_speeds[j]
+            ),
             doc="(2.22) speed sum_j theta_{u,j} s_{u,i,j}(⟦t⟧) (km/h)",
         )
         m.d = pyo.Var(visits, domain=pyo.Binary, doc="visit d_{u,w}(t)")
@@ -194,7 +203,9 @@ class CorePlugin(Plugin):
         rows = [(u, axis) for u in ctx.uavs for axis in range(3)]
         var = (m.x, m.y, m.z)
         m.start = pyo.Constraint(
-            rows, rule=lambda _m, u, a: var[a][u, 0] == ctx.uavs[u].start[a], doc="(2.1) start location"
+            rows,
+            rule=lambda _m, u, a: var[a][u, 0] == ctx.uavs[u].start[a],
+            doc="(2.1) start location",
         )
 
     @family("(2.2)")
@@ -258,7 +269,9 @@ class CorePlugin(Plugin):
         rows = [(u, t) for u in ctx.uavs for t in ctx.grid.T_f_minus]
         m.motion_vertical = pyo.Constraint(
             rows,
-            rule=lambda _m, u, t: m.z[u, t + 1] == m.z[u, t] + dt * (m.climb[u, t] - m.descent[u, t]),
+            rule=lambda _m, u, t: (
+                m.z[u, t + 1] == m.z[u, t] + dt * (m.climb[u, t] - m.descent[u, t])
+            ),
             doc="(2.7) vertical motion",
         )
 
@@ -268,8 +281,10 @@ class CorePlugin(Plugin):
         poly, g = ctx.polygon, ctx.grid
         m.speed_limits = pyo.Constraint(
             [(u, t, e) for u, t in core_index(ctx).fly_t for e in range(poly.size)],
-            rule=lambda _m, u, t, e: poly.dot(e, m.vx[u, t], m.vy[u, t])
-            <= poly.factor * ctx.uavs[u].max_speed * m.b[u, g.coarse(t)],
+            rule=lambda _m, u, t, e: (
+                poly.dot(e, m.vx[u, t], m.vy[u, t])
+                <= poly.factor * ctx.uavs[u].max_speed * m.b[u, g.coarse(t)]
+            ),
             doc="(2.8) maximum speed while airborne",
         )
 
@@ -290,8 +305,10 @@ class CorePlugin(Plugin):
                 rows += [(u, t, e) for e in range(poly.size)]
         m.acceleration_limits = pyo.Constraint(
             rows,
-            rule=lambda _m, u, t, e: poly.dot(e, m.ax[u, t], m.ay[u, t])
-            <= poly.factor * ctx.uavs[u].max_acceleration * self.accel_gate(ctx, m, u, t),
+            rule=lambda _m, u, t, e: (
+                poly.dot(e, m.ax[u, t], m.ay[u, t])
+                <= poly.factor * ctx.uavs[u].max_acceleration * self.accel_gate(ctx, m, u, t)
+            ),
             doc="(2.9) maximum acceleration (airborne or take-off roll)",
         )
 
@@ -345,11 +362,17 @@ class CorePlugin(Plugin):
         def rule(_m: Any, u: str, w: str, k: int, e: int) -> Any:
             i, wp = wps[w]
             t = g.fine_of(k)
-            rel = (m.x[u, t] - wp.position[0], m.y[u, t] - wp.position[1], m.z[u, t] - wp.position[2])
+            rel = (
+                m.x[u, t] - wp.position[0],
+                m.y[u, t] - wp.position[1],
+                m.z[u, t] - wp.position[2],
+            )
             reach = sph.factor * sensor_radius(ctx.mission, i, ctx.uavs[u])
             return sph.dot(e, *rel) <= reach + big_m[(u, w, k, e)] * (1 - m.d[u, w, k])
 
-        m.visit_distance = pyo.Constraint(rows, rule=rule, doc="(2.13) within sensor range when visiting")
+        m.visit_distance = pyo.Constraint(
+            rows, rule=rule, doc="(2.13) within sensor range when visiting"
+        )
 
     @family("(2.14)")
     def visit_once(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
@@ -358,18 +381,20 @@ class CorePlugin(Plugin):
         for key in core_index(ctx).visits:
             by_w.setdefault(key[1], []).append(key)
         m.visit_once = pyo.Constraint(
-            sorted(by_w), rule=lambda _m, w: sum(m.d[k] for k in by_w[w]) <= 1, doc="(2.14) one visit"
+            sorted(by_w),
+            rule=lambda _m, w: sum(m.d[k] for k in by_w[w]) <= 1,
+            doc="(2.14) one visit",
         )
 
     @family("(2.13) valid inequality")
     def visit_airborne(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
-        """Σ_{t ∈ S} d_{u,w}(t) ≤ b_u(t'): a visit needs the UAV airborne long enough (strengthening).
+        """Σ_{t ∈ S} d_{u,w}(t) ≤ b_u(t'): a visit needs the UAV airborne long enough (a cut).
 
         To be within δ of ``p_w`` at coarse step k, a UAV that starts (ends) on the ground must
         have been airborne for at least ``gap = (‖p_w − R⁰‖ − δ − v̄Δt_f/2) / (v̄ Δt)`` coarse
         steps before k (the half fine step is the take-off roll), and must stay airborne about as
-        long to get back. ``S`` collects every visit step of w that needs step t' airborne; at most one of
-        them is used (2.14), so the aggregated row is valid for every integer solution. It
+        long to get back. ``S`` collects every visit step of w that needs step t' airborne; at most
+        one of them is used (2.14), so the aggregated row is valid for every integer solution. It
         tightens the LP relaxation, which otherwise spreads a visit over its window beside an
         almost-grounded UAV.
         """
@@ -402,7 +427,9 @@ class CorePlugin(Plugin):
     def fuel_start(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
         """Take off with a full tank: g_u(0) = F_u."""
         m.fuel_start = pyo.Constraint(
-            list(ctx.uavs), rule=lambda _m, u: m.fuel[u, 0] == ctx.uavs[u].fuel_capacity, doc="(2.19) full tank"
+            list(ctx.uavs),
+            rule=lambda _m, u: m.fuel[u, 0] == ctx.uavs[u].fuel_capacity,
+            doc="(2.19) full tank",
         )
 
     @family("(2.20)")
@@ -436,19 +463,28 @@ class CorePlugin(Plugin):
         rows = [(u, t, e) for u, t in core_index(ctx).fly_t for e in range(poly.size)]
         m.speed_definition_le = pyo.Constraint(
             rows,
-            rule=lambda _m, u, t, e: poly.dot(e, m.vx[u, t], m.vy[u, t]) <= poly.factor * m.speed[u, t],
+            rule=lambda _m, u, t, e: (
+                poly.dot(e, m.vx[u, t], m.vy[u, t]) <= poly.factor * m.speed[u, t]
+            ),
             doc="(2.22) speed at most theta (inscribed polygon)",
         )
-        big_m = {u: poly.ge_big_m(max(p.throttle_speeds), max(p.throttle_speeds)) for u, p in ctx.uavs.items()}
+        big_m = {
+            u: poly.ge_big_m(max(p.throttle_speeds), max(p.throttle_speeds))
+            for u, p in ctx.uavs.items()
+        }
         m.speed_definition_ge = pyo.Constraint(
             rows,
-            rule=lambda _m, u, t, e: poly.dot(e, m.vx[u, t], m.vy[u, t])
-            >= poly.factor * m.speed[u, t] - big_m[u] * (1 - m.heading[u, t, e]),
+            rule=lambda _m, u, t, e: (
+                poly.dot(e, m.vx[u, t], m.vy[u, t])
+                >= poly.factor * m.speed[u, t] - big_m[u] * (1 - m.heading[u, t, e])
+            ),
             doc="(2.22) speed at least theta*cos(pi/K) on the chosen edge",
         )
         m.speed_definition_edge = pyo.Constraint(
             core_index(ctx).fly_t,
-            rule=lambda _m, u, t: sum(m.heading[u, t, e] for e in range(poly.size)) == m.b[u, g.coarse(t)],
+            rule=lambda _m, u, t: (
+                sum(m.heading[u, t, e] for e in range(poly.size)) == m.b[u, g.coarse(t)]
+            ),
             doc="(2.22) one polygon edge while airborne",
         )
 
@@ -463,14 +499,20 @@ class CorePlugin(Plugin):
 
         def hi(_m: Any, u: str, t: int) -> Any:
             p = ctx.uavs[u]
-            return m.z[u, t] <= self.band_sum(ctx, m, u, g.coarse(t), lambda i, j: p.band_ceilings[i])
+            return m.z[u, t] <= self.band_sum(
+                ctx, m, u, g.coarse(t), lambda i, j: p.band_ceilings[i]
+            )
 
-        m.altitude_bands_lo = pyo.Constraint(core_index(ctx).fly_t, rule=lo, doc="(2.23) band floor")
-        m.altitude_bands_hi = pyo.Constraint(core_index(ctx).fly_t, rule=hi, doc="(2.23) band ceiling")
+        m.altitude_bands_lo = pyo.Constraint(
+            core_index(ctx).fly_t, rule=lo, doc="(2.23) band floor"
+        )
+        m.altitude_bands_hi = pyo.Constraint(
+            core_index(ctx).fly_t, rule=hi, doc="(2.23) band ceiling"
+        )
 
     @family("slot", name="extra_caps")
     def extra_caps(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
-        """Speed / acceleration caps other plugins put into the core's slots (e.g. (2.28), (2.29))."""
+        """Speed / acceleration caps other plugins put into the core's slots (e.g. (2.28))."""
         poly = ctx.polygon
         for cap, (xv, yv) in [
             *((c, (m.vx, m.vy)) for c in ctx.slots.speed_caps),
@@ -482,8 +524,9 @@ class CorePlugin(Plugin):
                 cap.name,
                 pyo.Constraint(
                     keys,
-                    rule=lambda _m, u, t, e, cap=cap, xv=xv, yv=yv: poly.dot(e, xv[u, t], yv[u, t])
-                    <= poly.factor * cap.bounds[(u, t)],
+                    rule=lambda _m, u, t, e, cap=cap, xv=xv, yv=yv: (
+                        poly.dot(e, xv[u, t], yv[u, t]) <= poly.factor * cap.bounds[(u, t)]
+                    ),
                     doc=f"{cap.equations} {cap.name}",
                 ),
             )
@@ -507,7 +550,9 @@ class CorePlugin(Plugin):
         g, w = ctx.grid, ctx.mission.spec.objective
         n = len(g.T_f)
         return sum(
-            m.fuel[u, t] / (n * w.M_fuel * ctx.uavs[u].fuel_capacity) for u in ctx.uavs for t in g.T_f
+            m.fuel[u, t] / (n * w.M_fuel * ctx.uavs[u].fuel_capacity)
+            for u in ctx.uavs
+            for t in g.T_f
         )
 
     @objective_term("(3)")
@@ -533,6 +578,8 @@ def visit_index(ctx: BuildContext) -> list[tuple[str, str, int]]:
         opens, closes = w.window or (0.0, g.horizon)
         for k in g.coarse_in_window(opens, closes):
             for uid, u in ctx.uavs.items():
-                if box_distance(w.position, ctx.reach[uid][g.fine_of(k)]) <= sensor_radius(ctx.mission, i, u):
+                if box_distance(w.position, ctx.reach[uid][g.fine_of(k)]) <= sensor_radius(
+                    ctx.mission, i, u
+                ):
                     out.append((uid, w.id, k))
     return out

@@ -27,18 +27,34 @@ def reach_boxes(u: UavParams, env: Envelope, grid: TimeGrid) -> list[Box] | str:
         lo = [0.0, 0.0, 0.0]
         hi = [0.0, 0.0, 0.0]
         for i in range(2):
-            lo[i] = max(env.lo[i], u.start[i] - env.max_ground_speed * fwd, u.end[i] - env.max_ground_speed * back)
-            hi[i] = min(env.hi[i], u.start[i] + env.max_ground_speed * fwd, u.end[i] + env.max_ground_speed * back)
+            lo[i] = max(
+                env.lo[i],
+                u.start[i] - env.max_ground_speed * fwd,
+                u.end[i] - env.max_ground_speed * back,
+            )
+            hi[i] = min(
+                env.hi[i],
+                u.start[i] + env.max_ground_speed * fwd,
+                u.end[i] + env.max_ground_speed * back,
+            )
         lo[2] = max(
-            env.lo[2], 0.0, u.start[2] - env.max_descent_rate * fwd, u.end[2] - env.max_climb_rate * back
+            env.lo[2],
+            0.0,
+            u.start[2] - env.max_descent_rate * fwd,
+            u.end[2] - env.max_climb_rate * back,
         )
-        hi[2] = min(env.hi[2], u.start[2] + env.max_climb_rate * fwd, u.end[2] + env.max_descent_rate * back)
+        hi[2] = min(
+            env.hi[2], u.start[2] + env.max_climb_rate * fwd, u.end[2] + env.max_descent_rate * back
+        )
         if any(lo[i] > hi[i] + 1e-9 for i in range(3)):
             return (
                 f"UAV {u.id} cannot get from its start to its end within the horizon "
-                f"(checked at t = {grid.time(t):.3f} h with ground speed {env.max_ground_speed:g} km/h)"
+                f"(checked at t = {grid.time(t):.3f} h with ground speed "
+                f"{env.max_ground_speed:g} km/h)"
             )
-        out.append(((lo[0], lo[1], lo[2]), (max(hi[0], lo[0]), max(hi[1], lo[1]), max(hi[2], lo[2]))))
+        out.append(
+            ((lo[0], lo[1], lo[2]), (max(hi[0], lo[0]), max(hi[1], lo[1]), max(hi[2], lo[2])))
+        )
     return out
 
 

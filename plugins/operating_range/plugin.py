@@ -53,10 +53,18 @@ class OperatingRangePlugin(Plugin):
 
         out: list[Problem] = []
         if isinstance(cfg.range, PerUav):
-            known = {"types": {u.type_name for u in mission.uavs.values()}, "uavs": set(mission.uavs)}
+            known = {
+                "types": {u.type_name for u in mission.uavs.values()},
+                "uavs": set(mission.uavs),
+            }
             for kind, name in cfg.range.references():
                 if name not in known[kind]:
-                    out.append(error(("operating_range", "range", kind, name), f"no {kind[:-1]} {name!r} in this mission"))
+                    out.append(
+                        error(
+                            ("operating_range", "range", kind, name),
+                            f"no {kind[:-1]} {name!r} in this mission",
+                        )
+                    )
         factor = math.cos(math.pi / mission.spec.linearization.directions)
         for idx, spec in enumerate(mission.spec.uavs):
             u = mission.uavs[spec.id]
@@ -67,7 +75,8 @@ class OperatingRangePlugin(Plugin):
                     out.append(
                         error(
                             ("uavs", idx, key),
-                            f"{key} lies {dist:.1f} km from the ground station; the range polygon admits "
+                            f"{key} lies {dist:.1f} km from the ground station; "
+                            "the range polygon admits "
                             f"{rho * factor:.1f} km in every direction (range {rho:g} km)",
                         )
                     )
@@ -77,14 +86,20 @@ class OperatingRangePlugin(Plugin):
                 > range_of(cfg, u.id, u.type_name)
                 for u in mission.uavs.values()
             ):
-                out.append(warning(("waypoints", idx), f"waypoint {w.id} lies beyond the range of every UAV"))
+                out.append(
+                    warning(
+                        ("waypoints", idx), f"waypoint {w.id} lies beyond the range of every UAV"
+                    )
+                )
         return out
 
     def derive(self, ctx: BuildContext, cfg: OperatingRangeConfig) -> None:
         for uid, u in ctx.uavs.items():
             rho = range_of(cfg, uid, u.type_name)
             g = u.ground_station
-            ctx.envelopes[uid].confine((g[0] - rho, g[1] - rho, -math.inf), (g[0] + rho, g[1] + rho, math.inf))
+            ctx.envelopes[uid].confine(
+                (g[0] - rho, g[1] - rho, -math.inf), (g[0] + rho, g[1] + rho, math.inf)
+            )
             ctx.record(self.name, uid, range=rho, range_guaranteed=rho * ctx.polygon.factor)
 
     @family("(2.3)")
@@ -98,7 +113,9 @@ class OperatingRangePlugin(Plugin):
             for t, (lo, hi) in enumerate(ctx.reach[uid]):
                 rel_lo, rel_hi = (lo[0] - g[0], lo[1] - g[1]), (hi[0] - g[0], hi[1] - g[1])
                 rows += [
-                    (uid, t, e) for e in range(poly.size) if box_max_dot(poly.directions[e], rel_lo, rel_hi) > rho
+                    (uid, t, e)
+                    for e in range(poly.size)
+                    if box_max_dot(poly.directions[e], rel_lo, rel_hi) > rho
                 ]
 
         def rule(_m: Any, u: str, t: int, e: int) -> Any:
@@ -107,4 +124,6 @@ class OperatingRangePlugin(Plugin):
             rho = range_of(cfg, u, p.type_name)
             return poly.dot(e, core.x[u, t] - g[0], core.y[u, t] - g[1]) <= poly.factor * rho
 
-        m.range_limit = pyo.Constraint(rows, rule=rule, doc="(2.3) within radio range of the ground station")
+        m.range_limit = pyo.Constraint(
+            rows, rule=rule, doc="(2.3) within radio range of the ground station"
+        )

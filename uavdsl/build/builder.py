@@ -23,7 +23,7 @@ class FamilyRecord:
     seconds: float = 0.0
     components: list[str] = field(default_factory=list)
     replaced_by: str | None = None
-    """``None`` when built; otherwise ``"plugin: what it builds instead"`` or ``"plugin: removed"``."""
+    """``None`` when built; else ``"plugin: what it builds instead"`` or ``"plugin: removed"``."""
 
     @property
     def full_name(self) -> str:
@@ -56,7 +56,10 @@ def replacements(plugins: list[Plugin], registry: Registry) -> dict[str, str]:
     """
     by_target: dict[str, tuple[str, str]] = {}
     for p in plugins:
-        claims = [*((t, what) for t, what in p.replaces.items()), *((t, "removed") for t in p.removes)]
+        claims = [
+            *((t, what) for t, what in p.replaces.items()),
+            *((t, "removed") for t in p.removes),
+        ]
         for target, what in claims:
             if target in by_target:
                 other = by_target[target][0]
@@ -83,7 +86,9 @@ def build_model(mission: LoadedMission, registry: Registry | None = None) -> Bui
     for target in replaced:
         plugin = target.split(".", 1)[0]
         if plugin in mission.active and target not in known:
-            raise PluginError(f"{replaced[target].split(':')[0]} replaces unknown member {target!r}")
+            raise PluginError(
+                f"{replaced[target].split(':')[0]} replaces unknown member {target!r}"
+            )
 
     model = pyo.ConcreteModel(name=mission.name)
     ctx = BuildContext(mission, registry, model)
@@ -137,7 +142,9 @@ def build_model(mission: LoadedMission, registry: Registry | None = None) -> Bui
             if expr is None:
                 continue
             comp = f"objective_{member.name}"
-            block.add_component(comp, pyo.Expression(expr=expr, doc=f"{member.equations} {member.doc}"))
+            block.add_component(
+                comp, pyo.Expression(expr=expr, doc=f"{member.equations} {member.doc}")
+            )
             rec.components = [comp]
             terms[member.full_name(p.name)] = getattr(block, comp)
     model.objective = pyo.Objective(

@@ -60,7 +60,9 @@ class Cap:
 class Slots:
     """Terms that plugins add to the core's families."""
 
-    drift: dict[tuple[str, int], list[tuple[Any, Any]]] = field(default_factory=lambda: defaultdict(list))
+    drift: dict[tuple[str, int], list[tuple[Any, Any]]] = field(
+        default_factory=lambda: defaultdict(list)
+    )
     """Horizontal drift ``w̃_u(t)`` (km/h) per (u, t ∈ T_f^-), summed into (2.5')."""
     speed_caps: list[Cap] = field(default_factory=list)
     """Extra caps on ``‖v_u(t)‖`` (e.g. (2.28)); built with the core's polygon."""
@@ -70,10 +72,14 @@ class Slots:
     def add_drift(self, u: str, t: int, wx: Any, wy: Any) -> None:
         self.drift[(u, t)].append((wx, wy))
 
-    def add_speed_cap(self, owner: str, name: str, equations: str, bounds: dict[tuple[str, int], Any]) -> None:
+    def add_speed_cap(
+        self, owner: str, name: str, equations: str, bounds: dict[tuple[str, int], Any]
+    ) -> None:
         self.speed_caps.append(Cap(owner, name, equations, bounds))
 
-    def add_accel_cap(self, owner: str, name: str, equations: str, bounds: dict[tuple[str, int], Any]) -> None:
+    def add_accel_cap(
+        self, owner: str, name: str, equations: str, bounds: dict[tuple[str, int], Any]
+    ) -> None:
         self.accel_caps.append(Cap(owner, name, equations, bounds))
 
 
@@ -91,7 +97,7 @@ class BuildContext:
     state: dict[str, Any] = field(default_factory=dict)
     """Per-plugin build state (index lists, derived constants), keyed by plugin name."""
     derived: dict[str, dict[str, dict[str, Any]]] = field(default_factory=dict)
-    """``{plugin: {uav: {name: value}}}``: parameters derived during the build (``uavdsl derive``)."""
+    """``{plugin: {uav: {name: value}}}``: parameters derived in the build (``uavdsl derive``)."""
 
     @property
     def grid(self) -> TimeGrid:

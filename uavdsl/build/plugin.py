@@ -40,7 +40,11 @@ class Member:
     kind: str  # "family" | "objective"
 
     def full_name(self, plugin: str) -> str:
-        return f"{plugin}.objective.{self.name}" if self.kind == "objective" else f"{plugin}.{self.name}"
+        return (
+            f"{plugin}.objective.{self.name}"
+            if self.kind == "objective"
+            else f"{plugin}.{self.name}"
+        )
 
 
 def family(eq: str, name: str | None = None) -> Callable[[F], F]:

@@ -59,7 +59,9 @@ class Registry:
             if n in out:
                 return
             if n in visiting:
-                raise PluginError(f"plugins require each other in a cycle: {' -> '.join((*trail, n))}")
+                raise PluginError(
+                    f"plugins require each other in a cycle: {' -> '.join((*trail, n))}"
+                )
             visiting.add(n)
             for dep in self.plugins[n].requires:
                 if dep not in self.plugins:
@@ -85,6 +87,19 @@ class Registry:
                 seen.add(n)
                 stack.extend(self.plugins[n].requires)
         return False
+
+
+BUILTIN_PREFIX = "uavdsl_plugins."
+
+
+def builtin_registry() -> Registry:
+    """Only the plugins shipped with uavdsl (for the checked-in schema and docs)."""
+    full = discover()
+    reg = Registry()
+    for name, plugin in full.plugins.items():
+        if full.origins[name].removeprefix("entry point ").startswith(BUILTIN_PREFIX):
+            reg.add(type(plugin), full.origins[name])
+    return reg
 
 
 def discover(extra: Iterable[type[Plugin]] = ()) -> Registry:

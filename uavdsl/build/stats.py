@@ -47,8 +47,16 @@ def family_stats(built: BuiltModel) -> list[FamilyStats]:
                     rows += 1
                     nnz += sum(1 for v in identify_variables(con.body, include_fixed=False))
         out.append(
-            FamilyStats(rec.plugin, rec.member.name, rec.member.equations, ", ".join(names), rows, nnz,
-                        rec.seconds, rec.replaced_by)
+            FamilyStats(
+                rec.plugin,
+                rec.member.name,
+                rec.member.equations,
+                ", ".join(names),
+                rows,
+                nnz,
+                rec.seconds,
+                rec.replaced_by,
+            )
         )
     return out
 

@@ -2,21 +2,32 @@
 
 from __future__ import annotations
 
-from typing import Generic, TypeVar
+from typing import TYPE_CHECKING, Generic, TypeAlias, TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field
 
 from uavdsl.mission.units import Quantity
 
-Km = Quantity("km")
-Hours = Quantity("h")
-Seconds = Quantity("s")
-Speed = Quantity("km/h")
-Acceleration = Quantity("km/h^2")
-Mass = Quantity("kg")
-FuelFlow = Quantity("kg/h")
-FuelPerClimb = Quantity("kg/km")
-Force = Quantity("kgf")
+if TYPE_CHECKING:  # to the type checker these are floats; at run time they convert units
+    Km: TypeAlias = float
+    Hours: TypeAlias = float
+    Seconds: TypeAlias = float
+    Speed: TypeAlias = float
+    Acceleration: TypeAlias = float
+    Mass: TypeAlias = float
+    FuelFlow: TypeAlias = float
+    FuelPerClimb: TypeAlias = float
+    Force: TypeAlias = float
+else:
+    Km = Quantity("km")
+    Hours = Quantity("h")
+    Seconds = Quantity("s")
+    Speed = Quantity("km/h")
+    Acceleration = Quantity("km/h^2")
+    Mass = Quantity("kg")
+    FuelFlow = Quantity("kg/h")
+    FuelPerClimb = Quantity("kg/km")
+    Force = Quantity("kgf")
 
 #: A point ``[x, y, z]`` in km.
 Vec3 = tuple[Km, Km, Km]
@@ -54,7 +65,6 @@ class PerUav(Section, Generic[T]):
     def references(self) -> list[tuple[str, str]]:
         """``(kind, name)`` pairs this parameter names, for reference checks."""
         return [("types", t) for t in self.types] + [("uavs", u) for u in self.uavs]
-
 
 
 def per_uav(value: T | PerUav[T] | None, uav_id: str, type_name: str, fallback: T) -> T:

@@ -91,7 +91,9 @@ class UavParams:
     @property
     def bands(self) -> list[tuple[int, int]]:
         """All (altitude band, throttle band) index pairs ``(i, j)``."""
-        return [(i, j) for i in range(len(self.band_ceilings)) for j in range(len(self.throttle_speeds))]
+        return [
+            (i, j) for i in range(len(self.band_ceilings)) for j in range(len(self.throttle_speeds))
+        ]
 
 
 _REQUIRED = (
@@ -121,7 +123,10 @@ def resolve_type_specs(
             return done[name]
         if name in trail:
             problems.append(
-                error(("uav_types", name, "base"), f"types inherit in a cycle: {' -> '.join((*trail, name))}")
+                error(
+                    ("uav_types", name, "base"),
+                    f"types inherit in a cycle: {' -> '.join((*trail, name))}",
+                )
             )
             return None
         spec = user_types[name]
@@ -175,7 +180,9 @@ def resolve_uav(
     try:
         t = UavTypeSpec.model_validate(fields)
     except ValidationError as exc:
-        return None, [error(where, f"{e['msg']} ({'.'.join(map(str, e['loc']))})") for e in exc.errors()]
+        return None, [
+            error(where, f"{e['msg']} ({'.'.join(map(str, e['loc']))})") for e in exc.errors()
+        ]
     missing = [f for f in _REQUIRED if getattr(t, f) is None]
     if t.max_acceleration is None and t.static_thrust is None:
         missing.append("max_acceleration (or static_thrust)")
@@ -193,16 +200,21 @@ def resolve_uav(
     theta = tuple(b.speed for b in t.throttle_bands)
     bands = t.altitude_bands
     descent = tuple(
-        tuple(b.descent_rate) if b.descent_rate else (t.max_descent_rate or 0.0,) * n_thr for b in bands
+        tuple(b.descent_rate) if b.descent_rate else (t.max_descent_rate or 0.0,) * n_thr
+        for b in bands
     )
     max_descent = t.max_descent_rate or max(max(r) for r in descent)
-    climb = tuple(tuple(b.climb_rate) if b.climb_rate else (t.initial_climb_rate,) * n_thr for b in bands)
+    climb = tuple(
+        tuple(b.climb_rate) if b.climb_rate else (t.initial_climb_rate,) * n_thr for b in bands
+    )
     band_speeds = tuple(tuple(b.speed) if b.speed else theta for b in bands)
     if t.max_acceleration is not None:
         acc = t.max_acceleration
     else:
         assert t.static_thrust is not None
-        mass = t.empty_mass + (t.fuel_capacity if (t.acceleration_mass or "gross") == "gross" else 0.0)
+        mass = t.empty_mass + (
+            t.fuel_capacity if (t.acceleration_mass or "gross") == "gross" else 0.0
+        )
         acc = acceleration_from_thrust(t.static_thrust, mass)
     ceilings = tuple(b.ceiling for b in bands)
     return (
@@ -233,7 +245,9 @@ def resolve_uav(
             descent_rates=descent,
             climb_rates=climb,
             band_speeds=band_speeds,
-            band_max_speeds=tuple(b.max_speed or max(s) for b, s in zip(bands, band_speeds, strict=True)),
+            band_max_speeds=tuple(
+                b.max_speed or max(s) for b, s in zip(bands, band_speeds, strict=True)
+            ),
         ),
         [],
     )
@@ -244,7 +258,9 @@ def _check_type(t: UavTypeSpec, where: YamlPath) -> list[Problem]:
     assert t.min_speed is not None and t.max_speed is not None and t.min_altitude is not None
     out: list[Problem] = []
     if t.min_speed > t.max_speed:
-        out.append(error(where, f"min_speed {t.min_speed:g} exceeds max_speed {t.max_speed:g} km/h"))
+        out.append(
+            error(where, f"min_speed {t.min_speed:g} exceeds max_speed {t.max_speed:g} km/h")
+        )
     n_thr = len(t.throttle_bands)
     names = [b.name for b in t.throttle_bands]
     if len(set(names)) != len(names):
@@ -262,14 +278,21 @@ def _check_type(t: UavTypeSpec, where: YamlPath) -> list[Problem]:
     for i, band in enumerate(t.altitude_bands):
         bp = (*where, "altitude_bands", i)
         if band.ceiling <= floor:
-            out.append(error((*bp, "ceiling"), f"ceiling {band.ceiling:g} km must lie above {floor:g} km"))
+            out.append(
+                error((*bp, "ceiling"), f"ceiling {band.ceiling:g} km must lie above {floor:g} km")
+            )
         floor = band.ceiling
         for name in ("fuel_flow", "descent_rate", "climb_rate", "speed"):
             values = getattr(band, name)
             if values is not None and len(values) != n_thr:
                 out.append(
-                    error((*bp, name), f"needs one value per throttle band ({n_thr}), got {len(values)}")
+                    error(
+                        (*bp, name),
+                        f"needs one value per throttle band ({n_thr}), got {len(values)}",
+                    )
                 )
         if band.descent_rate is None and t.max_descent_rate is None:
-            out.append(error((*bp, "descent_rate"), "give descent rates per band or max_descent_rate"))
+            out.append(
+                error((*bp, "descent_rate"), "give descent rates per band or max_descent_rate")
+            )
     return out

@@ -19,8 +19,8 @@ from uavdsl.mission.base import (
     Hours,
     Km,
     Mass,
-    Section,
     Seconds,
+    Section,
     Speed,
     Vec3,
 )
@@ -64,7 +64,7 @@ class ThrottleBand(Section):
 
 
 class AltitudeBand(Section):
-    """An altitude band ``i ∈ L_u`` from the previous ceiling (or ``min_altitude``) up to ``ceiling``.
+    """An altitude band ``i ∈ L_u`` from the previous ceiling (or ``min_altitude``) to ``ceiling``.
 
     Lists run over the type's throttle bands, in their order.
     """
@@ -78,9 +78,9 @@ class AltitudeBand(Section):
     descent_rate: list[Speed] | None = None
     """Maximum descent rate ``v̄^{z,-}_{u,i,j}`` per throttle band (Tables 7–8)."""
     climb_rate: list[Speed] | None = None
-    """Maximum climb rate ``v̄^{z,+}_{u,i,j}`` per throttle band (default: ``initial_climb_rate``)."""
+    """Maximum climb rate ``v̄^{z,+}_{u,i,j}`` per throttle band (default: initial_climb_rate)."""
     speed: list[Speed] | None = None
-    """Velocity ``θ_{u,i,j}`` per throttle band when it differs from the throttle band's ``speed``."""
+    """Velocity ``θ_{u,i,j}`` per throttle band where it differs from the band's ``speed``."""
     max_speed: Speed | None = None
     """Maximum velocity ``v̄_{u,i}`` in this band (default: the fastest ``θ_{u,i,j}``)."""
 
@@ -96,7 +96,7 @@ class UavTypeSpec(Section):
     """A UAV type: technical data of Tables 6–8. With ``base``, only the fields that differ."""
 
     base: str | None = None
-    """Built-in or earlier-defined type to start from (e.g. ``heron-tp``); fields below override it."""
+    """Built-in or user type to start from (e.g. ``heron-tp``); the fields below override it."""
     description: str | None = None
     """Free text."""
     min_speed: Speed | None = Field(default=None, gt=0)
@@ -108,7 +108,7 @@ class UavTypeSpec(Section):
     static_thrust: Force | None = Field(default=None, gt=0)
     """Military static thrust at sea level ``F^N_u`` (kp = kgf), used by eq. (28)."""
     acceleration_mass: Literal["gross", "empty"] | None = None
-    """Mass in eq. (28): ``gross`` = ``m_u + F_u`` (reproduces the paper's ā values) or ``empty``."""
+    """Mass in eq. (28): ``gross`` = ``m_u + F_u`` (the paper's ā values) or ``empty`` = ``m_u``."""
     initial_climb_rate: Speed | None = Field(default=None, gt=0)
     """Maximum climb rate at take-off ``v̄^{z,+,0}_u``."""
     max_climb_rate: Speed | None = Field(default=None, gt=0)
@@ -166,7 +166,7 @@ class Waypoint(Section):
     score: float = Field(default=1.0, gt=0)
     """Score ``S_w`` gained when some UAV visits it."""
     window: tuple[Hours, Hours] | None = None
-    """``[open, close]`` in hours; visits happen on coarse steps inside it (default: whole horizon)."""
+    """``[open, close]`` in hours; visits happen on coarse steps inside it (default: horizon)."""
     radius: Km | dict[str, Km] | None = None
     """Operational distance ``δ_{u,w}`` (3-D): one value, or per UAV id / type name. Default: the
     type's ``sensor_radius``."""

@@ -86,7 +86,8 @@ class ShapeSpec(Section):
         given = [k for k in ("halfspaces", "box", "prism") if getattr(self, k) is not None]
         if len(given) != 1:
             raise ValueError(
-                "give exactly one of halfspaces, box, prism" + (f" (got {', '.join(given)})" if given else "")
+                "give exactly one of halfspaces, box, prism"
+                + (f" (got {', '.join(given)})" if given else "")
             )
         return self
 
@@ -112,9 +113,9 @@ def _cross(o: Sequence[float], a: Sequence[float], b: Sequence[float]) -> float:
 def _is_convex(poly: Sequence[Sequence[float]]) -> bool:
     n = len(poly)
     signs = {
-        math.copysign(1.0, c)
+        math.copysign(1.0, turn)
         for i in range(n)
-        if abs(c := _cross(poly[i], poly[(i + 1) % n], poly[(i + 2) % n])) > 1e-12
+        if abs(turn := _cross(poly[i], poly[(i + 1) % n], poly[(i + 2) % n])) > 1e-12
     }
     if len(signs) != 1:
         return False
@@ -128,8 +129,10 @@ def _is_convex(poly: Sequence[Sequence[float]]) -> bool:
     return abs(abs(total) - 2 * math.pi) < 1e-6
 
 
-def prism_halfspaces(footprint: Sequence[Sequence[float]], floor: float, ceiling: float) -> list[HalfSpace3]:
-    """Edges of a convex polygon (either orientation) with outward unit normals, plus floor/ceiling."""
+def prism_halfspaces(
+    footprint: Sequence[Sequence[float]], floor: float, ceiling: float
+) -> list[HalfSpace3]:
+    """Edges of a convex polygon (either orientation) with outward unit normals; floor, ceiling."""
     n = len(footprint)
     area2 = sum(_cross((0.0, 0.0), footprint[i], footprint[(i + 1) % n]) for i in range(n))
     sign = 1.0 if area2 > 0 else -1.0  # counter-clockwise: outward normal is (dy, −dx)
@@ -147,11 +150,13 @@ def prism_halfspaces(footprint: Sequence[Sequence[float]], floor: float, ceiling
 
 
 def signed_depth(halfspaces: Sequence[HalfSpace3], p: Sequence[float]) -> float:
-    """``max_i (n_i · p − o_i)``: negative strictly inside, the (upper bound of the) distance outside."""
+    """``max_i (n_i · p − o_i)``: negative strictly inside; outside, at most the distance."""
     return max(sum(n[a] * p[a] for a in range(3)) - o for n, o in halfspaces)
 
 
-def clip_to_box(halfspaces: Sequence[HalfSpace3], lo: Sequence[float], hi: Sequence[float]) -> list[np.ndarray]:
+def clip_to_box(
+    halfspaces: Sequence[HalfSpace3], lo: Sequence[float], hi: Sequence[float]
+) -> list[np.ndarray]:
     """Vertices of the shape intersected with the box ``[lo, hi]`` (empty: they do not meet)."""
     planes = [*halfspaces, *box_halfspaces(lo, hi)]
     a = np.array([n for n, _ in planes], dtype=float)
@@ -179,7 +184,9 @@ def box_halfspaces(lo: Sequence[float], hi: Sequence[float]) -> list[HalfSpace3]
     ]
 
 
-def interior_volume(halfspaces: Sequence[HalfSpace3], lo: Sequence[float], hi: Sequence[float]) -> bool:
+def interior_volume(
+    halfspaces: Sequence[HalfSpace3], lo: Sequence[float], hi: Sequence[float]
+) -> bool:
     """True when the shape has interior points inside the box (not just a face or an edge)."""
     verts = clip_to_box(halfspaces, lo, hi)
     if len(verts) < 4:

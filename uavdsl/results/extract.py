@@ -44,10 +44,12 @@ def extract_solution(built: BuiltModel, outcome: SolveOutcome, settings: SolveSe
     uavs: list[UavTrajectory] = []
     plugin_series: dict[str, dict[str, list[Any]]] = {}
     if outcome.has_solution:
-        for p in built.plugins:
-            for uid, series in p.series(built.ctx, built.ctx.block(p.name), mission.config(p.name)).items():
-                for name, values in series.items():
-                    plugin_series.setdefault(uid, {})[f"{p.name}.{name}"] = values
+        for plugin in built.plugins:
+            block = built.ctx.block(plugin.name)
+            extra = plugin.series(built.ctx, block, mission.config(plugin.name))
+            for uid, named in extra.items():
+                for name, values in named.items():
+                    plugin_series.setdefault(uid, {})[f"{plugin.name}.{name}"] = values
     waypoints = {w.id: w for w in mission.spec.waypoints}
     for uid, u in mission.uavs.items():
         if not outcome.has_solution:
@@ -73,13 +75,12 @@ def extract_solution(built: BuiltModel, outcome: SolveOutcome, settings: SolveSe
                 continue
             _, w, k = key
             t = grid.fine_of(k)
-            p = waypoints[w].position
             visits.append(
                 Visit(
                     waypoint=w,
                     step=k,
                     time=grid.coarse_time(k),
-                    distance=math.dist((x[t], y[t], z[t]), p),
+                    distance=math.dist((x[t], y[t], z[t]), waypoints[w].position),
                     score=waypoints[w].score,
                 )
             )
@@ -106,7 +107,11 @@ def extract_solution(built: BuiltModel, outcome: SolveOutcome, settings: SolveSe
                 series=plugin_series.get(uid, {}),
             )
         )
-    terms = {n: _clean(_val(e)) for n, e in built.objective_terms.items()} if outcome.has_solution else {}
+    terms = (
+        {n: _clean(_val(e)) for n, e in built.objective_terms.items()}
+        if outcome.has_solution
+        else {}
+    )
     return Solution(
         mission_name=mission.name,
         status=outcome.status,

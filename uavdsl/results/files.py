@@ -1,4 +1,4 @@
-"""Output folders: ``solution.json``, ``trajectory.csv``, ``solver.log``; never overwritten silently."""
+"""Output folders: solution.json, trajectory.csv, solver.log; never silently replaced."""
 
 from __future__ import annotations
 
@@ -36,7 +36,8 @@ def prepare_output_dir(path: Path, force: bool) -> None:
     taken = [f for f in OUTPUT_FILES if (path / f).exists()]
     if taken and not force:
         raise OutputExistsError(
-            f"{path} already holds {', '.join(taken)}; choose another folder with -o or pass --force"
+            f"{path} already holds {', '.join(taken)}; "
+            "choose another folder with -o or pass --force"
         )
     path.mkdir(parents=True, exist_ok=True)
 
@@ -61,9 +62,25 @@ def trajectory_csv(solution: Solution) -> str:
     """One row per UAV and fine step, with the coarse step's airborne flag and bands."""
     buf = io.StringIO()
     extra = sorted({name for u in solution.uavs for name in u.series})
-    fields = ["uav", "t_h", "x_km", "y_km", "z_km", "vx_kmh", "vy_kmh", "speed_kmh", "climb_kmh",
-              "descent_kmh", "ax_kmh2", "ay_kmh2", "fuel_kg", "airborne", "altitude_band",
-              "throttle_band", *extra]
+    fields = [
+        "uav",
+        "t_h",
+        "x_km",
+        "y_km",
+        "z_km",
+        "vx_kmh",
+        "vy_kmh",
+        "speed_kmh",
+        "climb_kmh",
+        "descent_kmh",
+        "ax_kmh2",
+        "ay_kmh2",
+        "fuel_kg",
+        "airborne",
+        "altitude_band",
+        "throttle_band",
+        *extra,
+    ]
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(fields)
     per = solution.time_grid.fine_steps + 1
@@ -71,9 +88,24 @@ def trajectory_csv(solution: Solution) -> str:
         for t in range(len(u.t)):
             k = t // per
             band = u.band[k]
-            row = [u.id, u.t[t], u.x[t], u.y[t], u.z[t], u.vx[t], u.vy[t], u.speed[t], u.climb[t],
-                   u.descent[t], u.ax[t], u.ay[t], u.fuel[t], u.airborne[k],
-                   band.altitude if band else "", band.throttle if band else ""]
+            row = [
+                u.id,
+                u.t[t],
+                u.x[t],
+                u.y[t],
+                u.z[t],
+                u.vx[t],
+                u.vy[t],
+                u.speed[t],
+                u.climb[t],
+                u.descent[t],
+                u.ax[t],
+                u.ay[t],
+                u.fuel[t],
+                u.airborne[k],
+                band.altitude if band else "",
+                band.throttle if band else "",
+            ]
             for name in extra:
                 values = u.series.get(name, [])
                 row.append(values[t] if t < len(values) and len(values) == len(u.t) else "")
@@ -85,7 +117,10 @@ def write_outputs(path: Path, solution: Solution, log: str | None) -> list[Path]
     """Write the output files into ``path`` (already prepared); ``log=None``: solver.log was
     written live during the solve."""
     out = []
-    files = [("solution.json", solution_json(solution)), ("trajectory.csv", trajectory_csv(solution))]
+    files = [
+        ("solution.json", solution_json(solution)),
+        ("trajectory.csv", trajectory_csv(solution)),
+    ]
     if log is not None:
         files.append(("solver.log", log))
     for name, text in files:

@@ -47,7 +47,11 @@ def plot_solution(sol: Solution, path: Path) -> Path:
     ax_map.set_xlabel("x (km)")
     ax_map.set_ylabel("y (km)")
     ax_map.legend(loc="best", fontsize=8)
-    title = f"{sol.mission_name}: {sol.status}, objective {sol.objective:.5g}" if sol.objective else sol.mission_name
+    title = (
+        f"{sol.mission_name}: {sol.status}, objective {sol.objective:.5g}"
+        if sol.objective
+        else sol.mission_name
+    )
     ax_map.set_title(title)
     ax_alt.set_ylabel("altitude (km)")
     ax_spd.set_ylabel("|v| (km/h)\n(dotted: band θ)")
@@ -71,7 +75,9 @@ def _airspaces(ax: Any, mission: dict[str, Any]) -> None:
     section = mission.get("airspaces") or {}
     area = mission["area"]
     for zone in section.get("zones", []):
-        shape = ShapeSpec.model_validate({k: v for k, v in zone.items() if k in ("halfspaces", "box", "prism")})
+        shape = ShapeSpec.model_validate(
+            {k: v for k, v in zone.items() if k in ("halfspaces", "box", "prism")}
+        )
         verts = clip_to_box(shape.halfspaces_list(), area["min"], area["max"])
         if len(verts) < 3:
             continue

@@ -176,8 +176,8 @@ def solve_model(
         stream.flush()
     term = res.termination_condition
     has = res.solution_status in (SolutionStatus.optimal, SolutionStatus.feasible)
-    obj = res.incumbent_objective if has else None
-    bound = res.objective_bound
+    obj = _finite(res.incumbent_objective) if has else None
+    bound = _finite(res.objective_bound)
     gap = relative_gap(obj, bound)
     status: Status
     if has:
@@ -185,7 +185,10 @@ def solve_model(
         converged = term == TerminationCondition.convergenceCriteriaSatisfied
         within = gap is not None and gap <= settings.gap * (1 + 1e-6) + 1e-12
         status = "optimal" if converged and (within or bound is None) else "feasible"
-    elif term in (TerminationCondition.provenInfeasible, TerminationCondition.infeasibleOrUnbounded):
+    elif term in (
+        TerminationCondition.provenInfeasible,
+        TerminationCondition.infeasibleOrUnbounded,
+    ):
         status = "infeasible"
     elif term == TerminationCondition.error:
         status = "error"
@@ -194,6 +197,13 @@ def solve_model(
     log = stream.getvalue()
     stream.close()
     return SolveOutcome(status, str(term.name), obj, bound, gap, seconds, log, version)
+
+
+def _finite(x: float | None) -> float | None:
+    """Infinite bounds (e.g. of an infeasible model) are reported as ``None`` (JSON has no inf)."""
+    import math
+
+    return x if x is not None and math.isfinite(x) else None
 
 
 def relative_gap(objective: float | None, bound: float | None) -> float | None:

@@ -37,14 +37,18 @@ class ProgressDisplay:
         self._stream = os.fdopen(os.dup(sys.stderr.fileno()), "w", buffering=1, encoding="utf-8")
         console = Console(file=self._stream, highlight=False)
         if console.is_terminal:
-            self._live = Live(self._render(None), console=console, refresh_per_second=4, transient=True)
+            self._live = Live(
+                self._render(None), console=console, refresh_per_second=4, transient=True
+            )
             self._live.start()
         return self
 
     def _render(self, p: Progress | None) -> Text:
         if p is None:
             return Text(f"solving {self.name} …")
-        inc = "-" if p.incumbent is None or abs(p.incumbent) == float("inf") else f"{p.incumbent:.6g}"
+        inc = (
+            "-" if p.incumbent is None or abs(p.incumbent) == float("inf") else f"{p.incumbent:.6g}"
+        )
         bnd = "-" if p.bound is None or abs(p.bound) == float("inf") else f"{p.bound:.6g}"
         nodes = "" if p.nodes is None else f"  nodes {p.nodes}"
         return Text(
@@ -67,7 +71,10 @@ class ProgressDisplay:
                 print(self._render(p).plain, file=self._stream)
 
     def __exit__(
-        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
     ) -> None:
         if self._live is not None:
             self._live.stop()

@@ -1,0 +1,50 @@
+# uavdsl — developer and user entry points. Needs only python3 (>= 3.11), pip and make.
+PYTHON ?= python3
+VENV   ?= .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed-dev
+
+.PHONY: demo test test-fast lint format docs schema install clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e ".[dev]"
+	touch $(STAMP)
+
+install: $(STAMP)
+
+## demo: install, solve the quickstart mission into out/quickstart[-N], verify and plot it
+demo: $(STAMP)
+	mkdir -p out
+	cd out && ../$(BIN)/uavdsl solve ../missions/quickstart.yaml
+	@latest="$$(ls -td out/quickstart* | head -1)"; \
+	  $(BIN)/uavdsl verify "$$latest" && $(BIN)/uavdsl plot "$$latest"
+
+## test: install and run the whole test suite (solver tests included), 2 workers
+test: $(STAMP)
+	$(BIN)/python -m pytest -n 2 -q
+
+## test-fast: skip the tests marked slow
+test-fast: $(STAMP)
+	$(BIN)/python -m pytest -n 2 -q -m "not slow"
+
+## lint: ruff (lint + format check) and mypy (strict)
+lint: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+	mkdir -p build/mypy && ln -sfn ../../plugins build/mypy/uavdsl_plugins
+	MYPYPATH=build/mypy $(BIN)/mypy -p uavdsl -p uavdsl_plugins
+
+format: $(STAMP)
+	$(BIN)/ruff format .
+	$(BIN)/ruff check --fix .
+
+## docs / schema: regenerate the generated pages and schemas
+docs: $(STAMP)
+	$(BIN)/uavdsl docs
+schema: $(STAMP)
+	$(BIN)/uavdsl schema
+
+clean:
+	rm -rf $(VENV) build out .pytest_cache .mypy_cache .ruff_cache

@@ -1,0 +1,208 @@
+"""Behaviour of the core model (2) and the airspaces plugin on small missions, checked on values.
+
+Every check recomputes from the solution's own numbers with true Euclidean norms; none trusts
+the model's linearisation.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from pathlib import Path
+
+import pytest
+
+from uavdsl.mission.loader import load_mission, load_mission_text
+from uavdsl.mission.shapes import box_halfspaces
+from uavdsl.pipeline import Solved, solve_loaded, solve_text
+from uavdsl.results.solution import UavTrajectory
+from uavdsl.verify import segment_interior, verify_solution
+
+MISSIONS = Path(__file__).resolve().parents[1] / "missions"
+
+SURVEY = """
+name: survey
+time: {steps: 10, dt: 0.1, fine_steps: 2}
+area: {min: [0, 0, 0], max: [200, 200, 14]}
+uavs:
+  - {id: UAV-1, type: heron-tp, start: [20, 20, 0]OVERRIDES}
+waypoints:
+  - {id: A, position: [60, 30, 0], window: [0.2, 0.5]}
+  - {id: B, position: [80, 70, 0], window: [0.3, 0.8]}
+  - {id: C, position: [35, 75, 0], window: [0.5, 0.9]}
+"""
+
+
+def survey(overrides: str = "") -> str:
+    return SURVEY.replace("OVERRIDES", f", overrides: {{{overrides}}}" if overrides else "")
+
+
+@pytest.fixture(scope="module")
+def flown() -> Solved:
+    solved = solve_text(survey())
+    assert solved.solution.status == "optimal"
+    return solved
+
+
+def _traj(solved: Solved) -> UavTrajectory:
+    return solved.solution.uavs[0]
+
+
+def test_the_survey_visits_all_three_sites(flown: Solved) -> None:
+    sol = flown.solution
+    assert [v.waypoint for v in _traj(flown).visits] == ["A", "B", "C"]
+    assert sol.objective_terms["core.objective.score"] == pytest.approx(3.0)
+    assert sol.gap is not None and sol.gap <= 1e-4
+    assert sol.objective == pytest.approx(sum(sol.objective_terms.values()), abs=1e-6)
+    for v in _traj(flown).visits:
+        assert v.distance <= 10.0 + 1e-6  # heron-tp sensor radius, true 3-D distance
+
+
+def test_trajectory_satisfies_equations_of_motion(flown: Solved) -> None:
+    """(2.5)–(2.7) recomputed from the solution's own v, a and climb/descent rates."""
+    tr, dt = _traj(flown), flown.mission.grid.dt_fine
+    worst = 0.0
+    for t in range(len(tr.t) - 1):
+        x = tr.x[t] + dt * tr.vx[t] + dt * dt / 2 * tr.ax[t]
+        y = tr.y[t] + dt * tr.vy[t] + dt * dt / 2 * tr.ay[t]
+        vx, vy = tr.vx[t] + dt * tr.ax[t], tr.vy[t] + dt * tr.ay[t]
+        z = tr.z[t] + dt * (tr.climb[t] - tr.descent[t])
+        worst = max(worst, abs(x - tr.x[t + 1]), abs(y - tr.y[t + 1]), abs(z - tr.z[t + 1]))
+        worst = max(worst, abs(vx - tr.vx[t + 1]) * dt, abs(vy - tr.vy[t + 1]) * dt)
+    assert worst < 1e-5  # km
+
+
+def test_speeds_and_accelerations_respect_limits_with_true_norms(flown: Solved) -> None:
+    tr, u = _traj(flown), flown.mission.uavs["UAV-1"]
+    k_dirs = flown.mission.spec.linearization.directions
+    per = flown.mission.grid.per_coarse
+    speeds = [math.hypot(a, b) for a, b in zip(tr.vx, tr.vy, strict=True)]
+    accels = [math.hypot(a, b) for a, b in zip(tr.ax, tr.ay, strict=True)]
+    assert max(speeds) <= u.max_speed + 1e-6
+    assert max(accels) <= u.max_acceleration * (1 + 1e-9)
+    airborne = [t for t in range(len(tr.t)) if tr.airborne[t // per]]
+    assert airborne
+    for t in airborne:  # (2.22): the true speed lies in [θ cos(π/K), θ] of the chosen band
+        assert tr.speed[t] * math.cos(math.pi / k_dirs) - 1e-6 <= speeds[t] <= tr.speed[t] + 1e-6
+        assert tr.speed[t] >= u.min_speed - 1e-9
+    assert all(speeds[t] == 0 for t in range(len(tr.t)) if not tr.airborne[t // per])
+
+
+def test_airborne_block_is_contiguous_and_the_uav_takes_off_and_lands(flown: Solved) -> None:
+    tr = _traj(flown)
+    flags = "".join(map(str, tr.airborne))
+    assert flags.strip("0") == "1" * flags.count("1")  # one block of 1s
+    assert flags[0] == "0" and flags[-1] == "0"  # on the ground at start and end
+    assert tr.z[0] == 0 and tr.z[-1] == 0
+    assert (tr.x[-1], tr.y[-1]) == pytest.approx((20, 20), abs=1e-6)
+
+
+def test_fuel_burns_exactly_climb_surplus_plus_band_consumption(flown: Solved) -> None:
+    """(2.20): g(t+1) = g(t) − Δt_f (ξ v^{z,+}(t) + η of the band of ⟦t⟧)."""
+    tr, u, grid = _traj(flown), flown.mission.uavs["UAV-1"], flown.mission.grid
+    assert tr.fuel[0] == pytest.approx(u.fuel_capacity)  # (2.19)
+    assert u.climb_fuel == pytest.approx(0.2 / 60 * 1000 / 1)  # 0.2 kg/min per m/s → kg/km
+    burned_in_air = 0.0
+    for t in range(len(tr.t) - 1):
+        band = tr.band[t // grid.per_coarse]
+        eta = 0.0
+        if band is not None:
+            i, j = u.band_names.index(band.altitude), u.throttle_names.index(band.throttle)
+            eta = u.fuel_flow[i][j]
+            burned_in_air += tr.fuel[t] - tr.fuel[t + 1]
+        expected = tr.fuel[t] - grid.dt_fine * (u.climb_fuel * tr.climb[t] + eta)
+        assert tr.fuel[t + 1] == pytest.approx(expected, abs=1e-6)
+    assert burned_in_air > 50  # the flight did burn fuel (≈ 2 kg/min at the least)
+
+
+def test_an_almost_empty_tank_forces_fewer_visits(flown: Solved) -> None:
+    small = solve_text(survey("fuel_capacity: 60 kg"))
+    assert small.solution.status == "optimal"
+    tr = small.solution.uavs[0]
+    assert len(tr.visits) < len(_traj(flown).visits)
+    assert min(tr.fuel) >= -1e-6
+    assert tr.fuel[0] == pytest.approx(60.0)
+
+
+def test_waypoint_outside_any_reachable_window_is_visited_once_its_window_moves() -> None:
+    path = MISSIONS / "unreachable-window.yaml"
+    before = load_mission(path)
+    assert any("ridge" in w.message for w in before.warnings)
+    first = solve_loaded(before).solution
+    assert first.status == "optimal"
+    assert "ridge" not in first.visited()
+    assert set(first.visited()) == {"depot", "ford"}
+    text = path.read_text().replace("window: [0.1, 0.5]", "window: [0.6, 0.9]")
+    moved = solve_loaded(load_mission_text(text)).solution
+    assert moved.status == "optimal"
+    assert "ridge" in moved.visited()
+
+
+HUNTER = """
+name: takeoff
+time: {steps: 6, dt: 0.1, fine_steps: 5}
+area: {min: [0, 0, 0], max: [200, 200, 5]}
+uavs:
+  - {id: H, type: rq-5a-hunter, start: [20, 20, 0]ACC}
+waypoints:
+  - {id: W, position: [40, 30, 0]}
+"""
+
+
+def test_takes_off_and_lands_when_min_speed_is_within_one_fine_step_of_acceleration() -> None:
+    """v̲ ≤ ā Δt_f: 167 ≤ 11788.87 km/h² · 1/60 h = 196.5 km/h — the take-off roll makes it."""
+    solved = solve_text(HUNTER.replace("ACC", ""))
+    u = solved.mission.uavs["H"]
+    assert u.min_speed <= u.max_acceleration * solved.mission.grid.dt_fine
+    tr = solved.solution.uavs[0]
+    assert sum(tr.airborne) > 0 and [v.waypoint for v in tr.visits] == ["W"]
+    assert tr.airborne[0] == 0 and tr.airborne[-1] == 0
+    assert verify_solution(solved.solution).ok
+
+
+def test_stays_on_the_ground_when_it_cannot_reach_min_speed_in_one_fine_step() -> None:
+    text = HUNTER.replace("ACC", ", overrides: {max_acceleration: 9000}")  # āΔt_f = 150 km/h
+    mission = load_mission_text(text)
+    assert any("never take off" in w.message for w in mission.warnings)
+    tr = solve_loaded(mission).solution.uavs[0]
+    assert sum(tr.airborne) == 0 and tr.visits == []
+
+
+WALL = """
+name: wall
+time: {steps: 8, dt: 0.1, fine_steps: 0}
+area: {min: [0, 0, 0], max: [200, 200, 14]}
+uavs:
+  - {id: UAV-1, type: heron-tp, start: [20, 50, 0], end: [100, 50, 0]}
+airspaces:
+  inter_sample: INTER
+  zones:
+    - {id: wall, box: {min: [55, 0, 0], max: [60, 100, 14]}}
+"""
+WALL_BOX = box_halfspaces((55, 0, 0), (60, 100, 14))
+
+
+def _segments_inside(tr: UavTrajectory) -> int:
+    points = list(zip(tr.x, tr.y, tr.z, strict=True))
+    return sum(
+        segment_interior(WALL_BOX, a, b, 1e-6) is not None for a, b in itertools.pairwise(points)
+    )
+
+
+def _points_inside(tr: UavTrajectory) -> int:
+    return sum(55 < x < 60 and 0 < y < 100 for x, y in zip(tr.x, tr.y, strict=True))
+
+
+def test_inter_sample_keeps_every_segment_out_of_the_airspace() -> None:
+    tr = solve_text(WALL.replace("INTER", "true")).solution.uavs[0]
+    assert _points_inside(tr) == 0
+    assert _segments_inside(tr) == 0
+    assert max(tr.y) >= 100 - 1e-6  # it flies around the end of the wall
+
+
+def test_paper_formulation_cuts_through_between_samples() -> None:
+    """``inter_sample: false`` is (2.15')–(2.16') exactly: samples outside, a segment inside."""
+    tr = solve_text(WALL.replace("INTER", "false")).solution.uavs[0]
+    assert _points_inside(tr) == 0
+    assert _segments_inside(tr) >= 1
+    assert max(tr.y) < 100  # straight through: the wall is never rounded
