@@ -256,7 +256,10 @@ def export(
     output: Annotated[
         Path, typer.Option("-o", "--output", help="File to write.", show_default=False)
     ],
-    fmt: Annotated[ExportFormat, typer.Option("--format", help="lp or mps.")] = ExportFormat.lp,
+    fmt: Annotated[
+        ExportFormat | None,
+        typer.Option("--format", help="lp or mps (default: from the file suffix, else lp)."),
+    ] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
     disable: DisableOpt = None,
 ) -> None:
@@ -269,8 +272,9 @@ def export(
         raise OutputExistsError(f"{output} exists; pass --force to overwrite it")
     loaded = _load(mission, disable)
     built = build_model(loaded)
-    write_model(built, output, fmt.value)
-    out.print(f"wrote {output} ({fmt.value}, maximise)", markup=False)
+    kind = fmt.value if fmt else ("mps" if output.suffix.lower() == ".mps" else "lp")
+    write_model(built, output, kind)
+    out.print(f"wrote {output} ({kind}, maximise)", markup=False)
 
 
 @app.command()
@@ -331,19 +335,30 @@ def solve(
     from uavdsl.build.builder import build_model
     from uavdsl.pipeline import settings_for
     from uavdsl.results.extract import extract_solution
-    from uavdsl.results.files import default_output_dir, prepare_output_dir, write_outputs
+    from uavdsl.results.files import (
+        check_output_dir,
+        default_output_dir,
+        prepare_output_dir,
+        write_outputs,
+    )
     from uavdsl.solve.highs import solve_model
     from uavdsl.solve.progress import ProgressDisplay
 
-    loaded = _load(mission, disable)
-    for name, value in (("--time-limit", time_limit), ("--gap", gap)):
-        if value is not None and value < 0:
-            err.print(f"error: {name} must be >= 0")
+    for name, value, ok, rule in (
+        ("--time-limit", time_limit, time_limit is None or time_limit > 0, "> 0"),
+        ("--gap", gap, gap is None or gap >= 0, ">= 0"),
+        ("--threads", threads, threads is None or threads >= 1, ">= 1"),
+        ("--seed", seed, seed is None or seed >= 0, ">= 0"),
+    ):
+        if not ok:
+            err.print(f"error: {name} must be {rule}, got {value}")
             raise typer.Exit(EXIT_INVALID)
+    loaded = _load(mission, disable)
     folder = output if output is not None else default_output_dir(loaded.name)
-    prepare_output_dir(folder, force)  # before solving: never lose a solve to a refused write
+    check_output_dir(folder, force)  # before solving: never lose a solve to a refused write
     settings = settings_for(loaded, time_limit, gap, threads, seed)
     built = build_model(loaded)
+    prepare_output_dir(folder, force)  # only now: a build error leaves no empty folder
     with ProgressDisplay(enabled=not quiet, name=loaded.name) as display:
         outcome = solve_model(built.model, settings, folder / "solver.log", display.update)
     solution = extract_solution(built, outcome, settings)

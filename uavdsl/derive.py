@@ -40,4 +40,8 @@ def derived_parameters(
         for plugin, per_uav in built.ctx.derived.items():
             if uid in per_uav:
                 out[uid][plugin] = dict(per_uav[uid])
+    for p in built.plugins:  # the plugins' own report hook, on top of what they recorded
+        for uid, values in p.derived(built.ctx, mission.config(p.name)).items():
+            if uid in out:
+                out[uid].setdefault(p.name, {}).update(values)
     return out

@@ -22,6 +22,7 @@ Components: ``airspaces.side[u,q,i,k]``, ``airspaces.sides[u,q,i,k,t]`` (2.15'),
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import pyomo.environ as pyo
@@ -62,6 +63,32 @@ def margin_for(cfg: AirspacesConfig, max_acceleration: float, dt_fine: float) ->
     return max_acceleration * dt_fine**2 / 8 if cfg.margin == "auto" else float(cfg.margin)
 
 
+def effective_zones(cfg: AirspacesConfig, mission: LoadedMission) -> dict[str, list[HalfSpace3]]:
+    """The airspaces that reach into the mission area once enlarged by the largest margin."""
+    pad = max(
+        (margin_for(cfg, u.max_acceleration, mission.grid.dt_fine) for u in mission.uavs.values()),
+        default=0.0,
+    )
+    area = mission.spec.area
+    out = {}
+    for q in cfg.zones:
+        hs = q.halfspaces_list()
+        if interior_volume([(n, o + pad) for n, o in hs], area.min, area.max):
+            out[q.id] = hs
+    return out
+
+
+@dataclass
+class _Index:
+    """What ``declare`` prepared for the families."""
+
+    shapes: dict[str, list[HalfSpace3]]
+    groups: list[tuple[str, str, int]] = field(default_factory=list)
+    """(u, q, k) that need a decision (2.16')."""
+    rows: dict[tuple[str, str, int, int, int], float] = field(default_factory=dict)
+    """(u, q, i, k, t) → big-M of the row (2.15')."""
+
+
 class AirspacesPlugin(Plugin):
     """Restricted airspaces (2.15')–(2.16')."""
 
@@ -72,14 +99,14 @@ class AirspacesPlugin(Plugin):
     def check(self, mission: LoadedMission, cfg: AirspacesConfig) -> list[Problem]:
         out: list[Problem] = []
         seen: set[str] = set()
-        area = mission.spec.area
+        inside_area = effective_zones(cfg, mission)
         for qi, q in enumerate(cfg.zones):
             path = ("airspaces", "zones", qi)
             if q.id in seen:
                 out.append(error((*path, "id"), f"airspace id {q.id!r} is used twice"))
             seen.add(q.id)
             hs = q.halfspaces_list()
-            if not interior_volume(hs, area.min, area.max):
+            if q.id not in inside_area:
                 out.append(warning(path, f"airspace {q.id} has no volume inside the mission area"))
                 continue
             for ui, u in enumerate(mission.spec.uavs):
@@ -104,13 +131,7 @@ class AirspacesPlugin(Plugin):
 
     def derive(self, ctx: BuildContext, cfg: AirspacesConfig) -> None:
         dt = ctx.grid.dt_fine
-        shapes: dict[str, list[HalfSpace3]] = {}
-        for q in cfg.zones:
-            if interior_volume(
-                q.halfspaces_list(), ctx.mission.spec.area.min, ctx.mission.spec.area.max
-            ):
-                shapes[q.id] = q.halfspaces_list()
-        ctx.state[self.name] = shapes
+        ctx.state[self.name] = _Index(effective_zones(cfg, ctx.mission))
         for uid, u in ctx.uavs.items():
             ctx.record(
                 self.name,
@@ -127,10 +148,9 @@ class AirspacesPlugin(Plugin):
         return pts
 
     def declare(self, ctx: BuildContext, block: Any, cfg: AirspacesConfig) -> None:
-        shapes: dict[str, list[HalfSpace3]] = ctx.state[self.name]
+        index: _Index = ctx.state[self.name]
+        shapes, groups, rows = index.shapes, index.groups, index.rows
         sides: list[tuple[str, str, int, int]] = []
-        groups: list[tuple[str, str, int]] = []
-        rows: dict[tuple[str, str, int, int, int], float] = {}
         for uid, u in ctx.uavs.items():
             pad = margin_for(cfg, u.max_acceleration, ctx.grid.dt_fine)
             for qid, hs in shapes.items():
@@ -162,12 +182,12 @@ class AirspacesPlugin(Plugin):
         block.side = pyo.Var(
             sides, domain=pyo.Binary, doc="outside airspace q via half-space i on step k"
         )
-        ctx.state[self.name] = (shapes, groups, rows)
 
     @family("(2.15')")
     def sides(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
         """c_{q,i} · r_u(t) ≥ c^{rhs}_{q,i} − M(1 − side) on the fine points of step k (+ next)."""
-        shapes, _, rows = ctx.state[self.name]
+        index: _Index = ctx.state[self.name]
+        shapes, rows = index.shapes, index.rows
         core = ctx.block("core")
 
         def rule(_m: Any, u: str, q: str, i: int, k: int, t: int) -> Any:
@@ -185,7 +205,7 @@ class AirspacesPlugin(Plugin):
     @family("(2.16')")
     def outside(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
         """Σ_i side_{u,q,i}(k) ≥ 1: outside at least one half-space of every airspace."""
-        _, groups, _ = ctx.state[self.name]
+        groups = ctx.state[self.name].groups
         by_group: dict[tuple[str, str, int], list[int]] = {}
         for u, q, i, k in m.side:
             by_group.setdefault((u, q, k), []).append(i)

@@ -27,12 +27,16 @@ from uavdsl.mission.problems import Problem, error, warning
 DEFAULT_RANGE_KM = 185.0
 
 
+class RangeTable(PerUav[Km]):
+    """Range per UAV: ``default``, overridden per type name, overridden per UAV id (km)."""
+
+
 class OperatingRangeConfig(Section):
     """Radio range to the ground station (active by default with the paper's 185 km)."""
 
     mode: Literal["constant"] = "constant"
     """``constant``: (2.3) with a fixed range per UAV."""
-    range: Km | PerUav[Km] = Field(default=DEFAULT_RANGE_KM)
+    range: Km | RangeTable = Field(default=DEFAULT_RANGE_KM)
     """Range ``ϱ_u`` (km): one value, or ``{default, types, uavs}``."""
 
 

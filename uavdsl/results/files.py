@@ -29,8 +29,8 @@ def default_output_dir(mission_name: str, base: Path | None = None) -> Path:
     return candidate
 
 
-def prepare_output_dir(path: Path, force: bool) -> None:
-    """Create ``path``; refuse when it already holds any of our outputs, unless ``force``."""
+def check_output_dir(path: Path, force: bool) -> None:
+    """Refuse a ``path`` that is a file or already holds any of our outputs, unless ``force``."""
     if path.exists() and not path.is_dir():
         raise OutputExistsError(f"{path} exists and is not a folder")
     taken = [f for f in OUTPUT_FILES if (path / f).exists()]
@@ -39,6 +39,11 @@ def prepare_output_dir(path: Path, force: bool) -> None:
             f"{path} already holds {', '.join(taken)}; "
             "choose another folder with -o or pass --force"
         )
+
+
+def prepare_output_dir(path: Path, force: bool) -> None:
+    """:func:`check_output_dir`, then create the folder."""
+    check_output_dir(path, force)
     path.mkdir(parents=True, exist_ok=True)
 
 
@@ -48,10 +53,17 @@ def write_text_atomic(path: Path, text: str) -> None:
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
             fh.write(text)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; results are ordinary files
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def solution_json(solution: Solution) -> str:

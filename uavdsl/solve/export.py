@@ -13,7 +13,10 @@ from uavdsl.build.builder import BuiltModel
 
 def write_model(built: BuiltModel, path: Path, fmt: str) -> None:
     """Write ``built`` to ``path`` in format ``lp`` or ``mps`` (objective: maximise)."""
-    if fmt not in ("lp", "mps"):
+    from pyomo.opt import ProblemFormat
+
+    formats = {"lp": ProblemFormat.cpxlp, "mps": ProblemFormat.mps}
+    if fmt not in formats:
         raise ValueError(f"unknown format {fmt!r}")
     path.parent.mkdir(parents=True, exist_ok=True)
-    built.model.write(str(path), format=fmt, io_options={"symbolic_solver_labels": True})
+    built.model.write(str(path), format=formats[fmt], io_options={"symbolic_solver_labels": True})

@@ -4,7 +4,8 @@ The adapter maps the outcome itself rather than trusting one flag: Pyomo reports
 solution limit as ``unknown`` and may report a run stopped by a limit as converged. We therefore
 decide from (solution present?, termination, gap) as follows:
 
-* a solution and a gap within the tolerance → ``optimal``
+* a solution, the solver reports convergence and the gap is within the tolerance (relative, or
+  HiGHS's absolute 1e-6) → ``optimal``
 * a solution otherwise → ``feasible`` (best incumbent kept with its bound and gap)
 * no solution and proven infeasible → ``infeasible``
 * no solution otherwise (limits) → ``no_solution``; solver failures → ``error``
@@ -20,6 +21,9 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from uavdsl.results.solution import Status
+
+#: HiGHS's default ``mip_abs_gap``: it also stops when the absolute gap falls below this.
+HIGHS_ABS_GAP = 1e-6
 
 
 @dataclass(frozen=True)
@@ -157,8 +161,13 @@ def solve_model(
     if not opt.available():
         raise RuntimeError("HiGHS (highspy) is not available")
     version = ".".join(map(str, opt.version()))
+    import highspy
+
+    # HiGHS keeps the thread pool of the first solve in a process; a later solve with another
+    # thread count would be refused, so start from a fresh scheduler every time.
+    highspy.Highs.resetGlobalScheduler(True)
     stream = LogStream(log_path, on_progress)
-    options: dict[str, Any] = {"random_seed": settings.seed, **settings.options}
+    options: dict[str, Any] = {**settings.options, "random_seed": settings.seed}
     t0 = time.perf_counter()
     try:
         res = opt.solve(
@@ -171,9 +180,11 @@ def solve_model(
             load_solutions=False,
             raise_exception_on_nonoptimal_result=False,
         )
+    except BaseException:
+        stream.close()
+        raise
     finally:
         seconds = time.perf_counter() - t0
-        stream.flush()
     term = res.termination_condition
     has = res.solution_status in (SolutionStatus.optimal, SolutionStatus.feasible)
     obj = _finite(res.incumbent_objective) if has else None
@@ -183,7 +194,10 @@ def solve_model(
     if has:
         res.solution_loader.load_vars()
         converged = term == TerminationCondition.convergenceCriteriaSatisfied
-        within = gap is not None and gap <= settings.gap * (1 + 1e-6) + 1e-12
+        within = gap is not None and (
+            gap <= settings.gap * (1 + 1e-6) + 1e-12
+            or abs((bound or 0.0) - (obj or 0.0)) <= HIGHS_ABS_GAP  # HiGHS's own second criterion
+        )
         status = "optimal" if converged and (within or bound is None) else "feasible"
     elif term in (
         TerminationCondition.provenInfeasible,

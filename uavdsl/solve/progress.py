@@ -34,7 +34,12 @@ class ProgressDisplay:
     def __enter__(self) -> ProgressDisplay:
         if not self.enabled:
             return self
-        self._stream = os.fdopen(os.dup(sys.stderr.fileno()), "w", buffering=1, encoding="utf-8")
+        try:
+            fd = os.dup(sys.stderr.fileno())
+            self._stream = os.fdopen(fd, "w", buffering=1, encoding="utf-8")
+        except (AttributeError, OSError, ValueError):  # no real stderr (notebook, test runner)
+            self._stream = None
+            return self
         console = Console(file=self._stream, highlight=False)
         if console.is_terminal:
             self._live = Live(
