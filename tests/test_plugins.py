@@ -123,7 +123,7 @@ def test_replaced_family_is_not_built_and_stats_say_who_replaced_it() -> None:
 def test_two_plugins_replacing_one_family_is_an_error_unless_one_requires_the_other() -> None:
     reg = registry(NoFuel, AlsoFuel, BuildsOnNoFuel)
     both = load_mission_text(MISSION + "nofuel: {}\nalsofuel: {}\n", registry=reg)
-    with pytest.raises(PluginError, match="both replace 'core.fuel_balance'"):
+    with pytest.raises(PluginError, match=r"both replace 'core\.fuel_balance'"):
         build_model(both, reg)
     chained = load_mission_text(MISSION + "onnofuel: {}\n", registry=reg)
     assert chained.active == ("core", "nofuel", "onnofuel", "operating_range")  # required: on

@@ -183,7 +183,7 @@ def test_check_unknown_type_and_negative_cap(registry: Registry) -> None:
     ]
     with pytest.raises(MissionError) as exc:
         load(registry, "airtime_cap: {max_hours: -1}\n")
-    assert any("greater than or equal to 0" in p.message for p in exc.value.problems)
+    assert any(">= 0" in p.message for p in exc.value.problems)
 
 
 def test_a_cap_shorter_than_one_step_warns(registry: Registry) -> None:

@@ -57,7 +57,9 @@ app = typer.Typer(
 def _console(stderr: bool) -> Console:
     """Wide tables when piped (rich would default to 80 columns)."""
     probe = Console(stderr=stderr)
-    return Console(stderr=stderr, highlight=False, width=None if probe.is_terminal else 160)
+    return Console(
+        stderr=stderr, highlight=False, emoji=False, width=None if probe.is_terminal else 160
+    )
 
 
 out = _console(stderr=False)

@@ -32,6 +32,7 @@ from uavdsl.build.context import BuildContext
 from uavdsl.build.plugin import BuildError, Plugin, family
 from uavdsl.linear import box_max_dot, box_min_dot
 from uavdsl.mission.base import Km, Section
+from uavdsl.mission.fleet import given_endpoints
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.model import Identifier
 from uavdsl.mission.problems import Problem, error, warning
@@ -112,11 +113,17 @@ class AirspacesPlugin(Plugin):
             for ui, u in enumerate(mission.spec.uavs):
                 params = mission.uavs[u.id]
                 pad = margin_for(cfg, params.max_acceleration, mission.grid.dt_fine)
-                for key in ("start", "end"):
-                    p = getattr(params, key)
-                    if signed_depth(hs, p) < pad - 1e-9:
+                for key, p in given_endpoints(u):
+                    # on the ground, the first airborne point is right above: test it too
+                    lifted = (p[0], p[1], max(p[2], params.min_altitude))
+                    if min(signed_depth(hs, p), signed_depth(hs, lifted)) < pad - 1e-9:
+                        where = "inside" if signed_depth(hs, p) < pad - 1e-9 else "right under"
                         out.append(
-                            error(("uavs", ui, key), f"{key} {list(p)} lies inside airspace {q.id}")
+                            error(
+                                ("uavs", ui, key),
+                                f"{key} [{', '.join(f'{c:g}' for c in p)}] lies {where} "
+                                f"airspace {q.id}",
+                            )
                         )
             for wi, w in enumerate(mission.spec.waypoints):
                 if signed_depth(hs, w.position) < 0:

@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from uavdsl_plugins.core.reach import horizontal_distance
+
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem, YamlPath, error, warning
-from uavdsl_plugins.core.reach import horizontal_distance
 
 
 def check_core(mission: LoadedMission) -> list[Problem]:
@@ -17,9 +18,11 @@ def check_core(mission: LoadedMission) -> list[Problem]:
     out += _unique([w.id for w in spec.waypoints], "waypoints", "waypoint")
     lo, hi = spec.area.min, spec.area.max
 
-    def inside(p: Sequence[float], path: YamlPath, what: str) -> None:
-        if any(not lo[i] - 1e-9 <= p[i] <= hi[i] + 1e-9 for i in range(3)):
-            out.append(error(path, f"{what} {list(p)} lies outside the area {list(lo)}–{list(hi)}"))
+    def inside(p: Sequence[float], path: YamlPath, what: str) -> bool:
+        if all(lo[i] - 1e-9 <= p[i] <= hi[i] + 1e-9 for i in range(3)):
+            return True
+        out.append(error(path, f"{what} {_vec(p)} lies outside the area {_vec(lo)}–{_vec(hi)}"))
+        return False
 
     for idx, u in enumerate(spec.uavs):
         params = mission.uavs.get(u.id)
@@ -29,7 +32,7 @@ def check_core(mission: LoadedMission) -> list[Problem]:
                 inside(p, ("uavs", idx, key), key.replace("_", " "))
         if params is None:
             continue
-        for key in ("start", "end"):
+        for key in ("start", "end") if u.end is not None else ("start",):
             z = getattr(params, key)[2]
             if 0 < z < params.min_altitude or z > params.max_altitude:
                 out.append(
@@ -40,13 +43,14 @@ def check_core(mission: LoadedMission) -> list[Problem]:
                     )
                 )
         reach = params.max_acceleration * grid.dt_fine
-        if u.start[2] == 0 and reach < min(params.throttle_speeds) * 0.999:
+        slowest = min(params.throttle_speeds)
+        if u.start[2] == 0 and reach < slowest * 0.999:
             out.append(
                 warning(
                     ("uavs", idx),
-                    f"UAV {u.id} cannot reach its slowest band speed {min(params.throttle_speeds):g} km/h "
-                    f"in one fine step (ā·Δt_f = {reach:.1f} km/h) and will never take off; use fewer "
-                    "fine steps, a larger dt, or the flight_dynamics plugin",
+                    f"UAV {u.id} cannot reach its slowest band speed {slowest:g} km/h in one fine "
+                    f"step (ā·Δt_f = {reach:.1f} km/h) and will never take off; use fewer fine "
+                    "steps, a larger dt, or the flight_dynamics plugin",
                 )
             )
         trip = horizontal_distance(params.start, params.end)
@@ -61,34 +65,31 @@ def check_core(mission: LoadedMission) -> list[Problem]:
 
     uav_ids = {u.id for u in spec.uavs}
     type_names = {u.type for u in spec.uavs}
+    fleet_known = uav_ids <= set(mission.uavs)  # reachability needs every UAV's parameters
     for idx, w in enumerate(spec.waypoints):
-        inside(w.position, ("waypoints", idx, "position"), "position")
+        in_area = inside(w.position, ("waypoints", idx, "position"), "position")
         if isinstance(w.radius, dict):
             for key in w.radius:
                 if key not in uav_ids and key not in type_names:
-                    out.append(
-                        error(("waypoints", idx, "radius", key), f"{key!r} is neither a UAV id nor a type in use")
-                    )
+                    message = f"{key!r} is neither a UAV id nor a type in use"
+                    out.append(error(("waypoints", idx, "radius", key), message))
         if w.window is not None:
             opens, closes = w.window
+            where = ("waypoints", idx, "window")
             if opens < -1e-9 or closes > grid.horizon + 1e-9:
-                out.append(
-                    error(
-                        ("waypoints", idx, "window"),
-                        f"window [{opens:g}, {closes:g}] h leaves the horizon [0, {grid.horizon:g}] h",
-                    )
+                message = (
+                    f"window [{opens:g}, {closes:g}] h leaves the horizon [0, {grid.horizon:g}] h"
                 )
+                out.append(error(where, message))
                 continue
             if not grid.coarse_in_window(opens, closes):
-                out.append(
-                    warning(
-                        ("waypoints", idx, "window"),
-                        f"window [{opens:g}, {closes:g}] h holds no coarse step (every {grid.dt:g} h): "
-                        "the waypoint can never be visited",
-                    )
+                message = (
+                    f"window [{opens:g}, {closes:g}] h holds no coarse step (one every "
+                    f"{grid.dt:g} h): the waypoint can never be visited"
                 )
+                out.append(warning(where, message))
                 continue
-        if not _reachable(mission, idx):
+        if in_area and fleet_known and not _reachable(mission, idx):
             out.append(
                 warning(
                     ("waypoints", idx),
@@ -104,10 +105,15 @@ def _unique(ids: list[str], section: str, what: str) -> list[Problem]:
     out = []
     for i, name in enumerate(ids):
         if name in seen:
-            out.append(error((section, i, "id"), f"{what} id {name!r} is already used by {section}[{seen[name]}]"))
+            message = f"{what} id {name!r} is already used by {section}[{seen[name]}]"
+            out.append(error((section, i, "id"), message))
         else:
             seen[name] = i
     return out
+
+
+def _vec(p: Sequence[float]) -> str:
+    return "[" + ", ".join(f"{x:g}" for x in p) + "]"
 
 
 def _reachable(mission: LoadedMission, w_index: int) -> bool:
@@ -125,8 +131,10 @@ def _reachable(mission: LoadedMission, w_index: int) -> bool:
         flat = math.sqrt(max(delta**2 - dz**2, 0.0))
         go = max(0.0, horizontal_distance(u.start, w.position) - flat)
         back = max(0.0, horizontal_distance(w.position, u.end) - flat)
-        for k in grid.coarse_in_window(opens, closes):
-            tk = grid.coarse_time(k)
-            if go <= u.max_speed * tk + 1e-9 and back <= u.max_speed * (grid.horizon - tk) + 1e-9:
-                return True
+        earliest, latest = (
+            go / u.max_speed,
+            grid.horizon - back / u.max_speed,
+        )  # there by, back from
+        if grid.coarse_in_window(max(opens, earliest), min(closes, latest)):
+            return True
     return False

@@ -20,6 +20,7 @@ from uavdsl.build.context import BuildContext
 from uavdsl.build.plugin import Plugin, family
 from uavdsl.linear import box_max_dot
 from uavdsl.mission.base import Km, PerUav, Section, per_uav
+from uavdsl.mission.fleet import given_endpoints
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem, error, warning
 
@@ -73,8 +74,8 @@ class OperatingRangePlugin(Plugin):
         for idx, spec in enumerate(mission.spec.uavs):
             u = mission.uavs[spec.id]
             rho = range_of(cfg, u.id, u.type_name)
-            for key in ("start", "end"):
-                dist = math.dist(getattr(u, key)[:2], u.ground_station[:2])
+            for key, point in given_endpoints(spec):
+                dist = math.dist(point[:2], u.ground_station[:2])
                 if dist > rho * factor + 1e-9:
                     out.append(
                         error(
@@ -84,8 +85,10 @@ class OperatingRangePlugin(Plugin):
                             f"{rho * factor:.1f} km in every direction (range {rho:g} km)",
                         )
                     )
+        lo, hi = mission.spec.area.min, mission.spec.area.max
         for idx, w in enumerate(mission.spec.waypoints):
-            if all(
+            outside = any(not lo[a] <= w.position[a] <= hi[a] for a in range(3))
+            if not outside and all(
                 math.dist(w.position[:2], u.ground_station[:2]) - sensor_radius(mission, idx, u)
                 > range_of(cfg, u.id, u.type_name)
                 for u in mission.uavs.values()

@@ -96,6 +96,15 @@ class UavParams:
         ]
 
 
+def given_endpoints(spec: UavSpec) -> list[tuple[str, tuple[float, float, float]]]:
+    """``("start", p)`` and, when the mission gives one, ``("end", p)`` (it defaults to start),
+    so checks report a problem once, at the key the user wrote."""
+    out = [("start", spec.start)]
+    if spec.end is not None:
+        out.append(("end", spec.end))
+    return out
+
+
 _REQUIRED = (
     "min_speed",
     "max_speed",

@@ -8,6 +8,9 @@ and of every active plugin. Problems carry their YAML path and line/column.
 from __future__ import annotations
 
 import difflib
+import json
+import math
+import re
 import types
 import typing
 from collections.abc import Iterable, Sequence
@@ -21,7 +24,7 @@ from pydantic import BaseModel, ValidationError, create_model
 from uavdsl.mission.fleet import UavParams, resolve_type_specs, resolve_uav
 from uavdsl.mission.model import CoreMission
 from uavdsl.mission.problems import MissionError, Problem, YamlPath, error, warning
-from uavdsl.mission.source import SourceMap, YamlDocument, parse_yaml, read_yaml
+from uavdsl.mission.source import SourceMap, YamlDocument, parse_document, read_document
 from uavdsl.timegrid import TimeGrid
 
 if TYPE_CHECKING:
@@ -54,6 +57,7 @@ class LoadedMission:
         """The mission as solved: every value in model units (km, h, kg), defaults filled in."""
         data = self.spec.model_dump(mode="json", exclude_none=True)
         data["resolved_uavs"] = {u: _params_json(p) for u, p in self.uavs.items()}
+        data["active_plugins"] = list(self.active)
         return data
 
 
@@ -95,23 +99,35 @@ def load_mission(
     path: str | Path, registry: Registry | None = None, disabled: Sequence[str] = ()
 ) -> LoadedMission:
     """Read, validate and resolve a mission file; raises :class:`MissionError` with all problems."""
-    return _load(read_yaml(path), registry, disabled)
+    return _load(read_document(path), registry, disabled)
 
 
 def load_mission_text(
-    text: str, file: str = "<string>", registry: Registry | None = None, disabled: Sequence[str] = ()
+    text: str,
+    file: str = "<string>",
+    registry: Registry | None = None,
+    disabled: Sequence[str] = (),
 ) -> LoadedMission:
     """Like :func:`load_mission` for YAML text (tests, notebooks)."""
-    return _load(parse_yaml(text, file), registry, disabled)
+    return _load(parse_document(text, file), registry, disabled)
 
 
 def load_mission_data(
     data: dict[str, Any], file: str = "<data>", registry: Registry | None = None
 ) -> LoadedMission:
     """Like :func:`load_mission` for already-parsed data, e.g. the normalised mission embedded in
-    ``solution.json`` (its ``resolved_uavs`` key is ignored: the fleet is resolved again)."""
-    clean = {k: v for k, v in data.items() if k != "resolved_uavs"}
-    return _load(YamlDocument(clean, SourceMap(), file), registry, ())
+    ``solution.json``: its ``resolved_uavs`` are resolved again, and plugins missing from its
+    ``active_plugins`` (turned off with ``--disable`` for that solve) stay off."""
+    clean = {k: v for k, v in data.items() if k not in ("resolved_uavs", "active_plugins")}
+    disabled: list[str] = []
+    if "active_plugins" in data:
+        if registry is None:
+            from uavdsl.build.registry import discover
+
+            registry = discover()
+        was_on = set(data["active_plugins"])
+        disabled = [p.name for p in registry if p.name != "core" and p.name not in was_on]
+    return _load(YamlDocument(clean, SourceMap(), file), registry, disabled)
 
 
 def _load(doc: YamlDocument, registry: Registry | None, disabled: Sequence[str]) -> LoadedMission:
@@ -121,12 +137,19 @@ def _load(doc: YamlDocument, registry: Registry | None, disabled: Sequence[str])
         registry = discover()
     model = mission_model(registry)
     file = doc.file
+    problems = [*doc.problems, *_non_finite(doc.data, ())]
     try:
-        spec = model.model_validate(doc.data)
+        spec = _validate(model, doc.data)
     except ValidationError as exc:
-        raise MissionError(file, _place(doc.source, pydantic_problems(exc, doc.data, model))) from None
+        bad = [p.path for p in problems]
+        problems += [
+            p
+            for p in pydantic_problems(exc, doc.data, model)
+            if not any(p.path[: len(b)] == b for b in bad)
+        ]
+    if problems:
+        raise MissionError(file, _place(doc.source, problems))
 
-    problems: list[Problem] = []
     unknown = [n for n in disabled if n not in registry]
     problems += [error((), f"--disable {n}: no plugin of that name") for n in unknown]
     active, more = _active_plugins(spec, registry, set(disabled) - set(unknown))
@@ -141,19 +164,53 @@ def _load(doc: YamlDocument, registry: Registry | None, disabled: Sequence[str])
         if params is not None and u.id not in uavs:
             uavs[u.id] = params
     grid = TimeGrid(spec.time.steps, spec.time.dt, spec.time.fine_steps)
-    configs = {
-        p.name: (getattr(spec, p.name, None) or p.default_config()) for p in registry.ordered(active)
-    }
+    configs: dict[str, Any] = {}
+    for p in registry.ordered(active):
+        section = getattr(spec, p.name, None)
+        try:
+            configs[p.name] = section if section is not None else p.default_config()
+        except ValidationError:
+            problems.append(error((p.name,), f"plugin {p.name!r} is needed here: add its section"))
+            configs[p.name] = None
     loaded = LoadedMission(file, spec, doc.source, uavs, grid, tuple(configs), configs)
-    if not any(p.is_error for p in problems):
-        for plugin in registry.ordered(active):
+    # The core's checks cope with UAVs whose type did not resolve; a plugin may assume a fleet.
+    complete = not any(p.is_error for p in problems)
+    for plugin in registry.ordered(active):
+        if complete or plugin.name == "core":
             problems += plugin.check(loaded, configs[plugin.name])
     placed = _place(doc.source, problems)
     if any(p.is_error for p in placed):
         raise MissionError(file, placed)
-    return LoadedMission(
-        file, spec, doc.source, uavs, grid, tuple(configs), configs, [p for p in placed if not p.is_error]
-    )
+    warnings = [p for p in placed if not p.is_error]
+    return LoadedMission(file, spec, doc.source, uavs, grid, tuple(configs), configs, warnings)
+
+
+def _validate(model: type[CoreMission], data: Any) -> CoreMission:
+    """Strict validation (no ``yes`` for 1, no ``"3"`` for 3) of JSON-like data.
+
+    Strict pydantic refuses lists for tuples in Python mode, so the data goes through JSON, where
+    arrays are fine; data that is not JSON-like (a Python caller's) is validated leniently.
+    """
+    try:
+        text = json.dumps(data)
+    except (TypeError, ValueError, RecursionError):
+        return model.model_validate(data)
+    return model.model_validate_json(text, strict=True)
+
+
+def _non_finite(data: Any, path: YamlPath) -> list[Problem]:
+    """``.nan`` and ``.inf`` anywhere: no value of a mission may be infinite or undefined."""
+    if isinstance(data, float) and not math.isfinite(data):
+        return [error(path, f"must be a finite number, got {data}")]
+    if isinstance(data, dict):
+        return [p for k, v in data.items() for p in _non_finite(v, (*path, k))]
+    if isinstance(data, list):
+        return [p for i, v in enumerate(data) for p in _non_finite(v, (*path, i))]
+    return []
+
+
+def _position(p: Problem) -> tuple[int, int]:
+    return (p.line or 0, p.column or 0)
 
 
 def _active_plugins(
@@ -176,7 +233,9 @@ def _active_plugins(
         name = stack.pop()
         for dep in registry[name].requires if name in registry else ():
             if dep in disabled:
-                problems.append(error((name,), f"plugin {name!r} requires {dep!r}, which is disabled"))
+                problems.append(
+                    error((name,), f"plugin {name!r} requires {dep!r}, which is disabled")
+                )
             elif dep not in wanted:
                 wanted.add(dep)
                 stack.append(dep)
@@ -184,58 +243,215 @@ def _active_plugins(
 
 
 def _place(source: SourceMap, problems: Iterable[Problem]) -> list[Problem]:
-    return [source.place(p) for p in problems]
+    """Problems with line/column, in file order."""
+    return sorted((source.place(p) for p in problems), key=_position)
 
 
 # --- pydantic errors → problems --------------------------------------------------------------
 
+#: Errors that say the value has the wrong kind (rather than a wrong value of the right kind).
+_KIND_ERRORS = {
+    "model_type": "a mapping",
+    "model_attributes_type": "a mapping",
+    "dict_type": "a mapping",
+    "list_type": "a list",
+    "tuple_type": "a list",
+    "int_type": "a whole number",
+    "int_parsing": "a whole number",
+    "int_from_float": "a whole number",
+    "float_type": "a number",
+    "float_parsing": "a number",
+    "bool_type": "true or false",
+    "bool_parsing": "true or false",
+    "string_type": "a string",
+}
+_LIMITS = {
+    "greater_than": ">",
+    "greater_than_equal": ">=",
+    "less_than": "<",
+    "less_than_equal": "<=",
+}
+_IDENTIFIER = r"^[A-Za-z0-9_.\-]+$"
+
+
+@dataclass
+class _Error:
+    path: YamlPath
+    union: tuple[YamlPath, str] | None  # (where, member) when pydantic tried several types
+    err: Any
+
 
 def pydantic_problems(exc: ValidationError, data: Any, model: type[BaseModel]) -> list[Problem]:
-    """Translate pydantic errors to problems at real YAML paths, with did-you-mean for keys."""
-    out: list[Problem] = []
-    seen: set[YamlPath] = set()
-    for err in exc.errors(include_url=False):
-        path = _real_path(err["loc"], data)
-        if path in seen:  # one message per place: unions report once per member
+    """Translate pydantic errors to problems at real YAML paths, with did-you-mean for keys.
+
+    Where a value may have one of several types (a union), only the member that fits the value's
+    kind speaks; when none fits, one message lists what would.
+    """
+    errors = [_Error(*_real_path(e, data), e) for e in exc.errors(include_url=False)]
+    unions: dict[YamlPath, dict[str, list[_Error]]] = {}
+    for e in errors:
+        if e.union is not None:
+            unions.setdefault(e.union[0], {}).setdefault(e.union[1], []).append(e)
+    out: dict[YamlPath, str] = {}
+    for e in errors:
+        if e.path in out:
+            continue  # one message per place
+        if e.union is None:
+            out[e.path] = _message(e, errors, data, model)
             continue
-        seen.add(path)
-        out.append(error(path, _message(err, path, model)))
-    return out
+        where, members = e.union[0], unions[e.union[0]]
+        if where in out:
+            continue
+        fitting = [m for m in members.values() if not all(_is_kind_error(x, where) for x in m)]
+        if fitting:
+            best = max(fitting, key=lambda m: max((_suggest(x.err) != "", len(x.path)) for x in m))
+            for x in best:
+                out.setdefault(x.path, _message(x, best, data, model))
+        else:
+            wanted = [_expected(m[0], data, model) for m in members.values()]
+            out[where] = f"expected {', or '.join(dict.fromkeys(wanted))}; got {_show(e.err)}"
+    for path, message in list(out.items()):  # a misspelt required key is one problem, not two
+        typo = re.search(r"; did you mean '(.+)'\?$", message)
+        fixed = (*path[:-1], typo[1]) if typo and message.startswith("unknown key") else None
+        if fixed is not None and out.get(fixed, "").startswith("required key"):
+            del out[fixed]
+    return [error(path, message) for path, message in out.items()]
 
 
-def _real_path(loc: Sequence[str | int], data: Any) -> YamlPath:
-    """Drop pydantic's union-member tags from ``loc``, keeping keys that exist in the data."""
+def _real_path(err: Any, data: Any) -> tuple[YamlPath, tuple[YamlPath, str] | None]:
+    """The YAML path of an error, and the first union member tag that pydantic put into ``loc``."""
     path: list[str | int] = []
+    union: tuple[YamlPath, str] | None = None
     cur = data
+    loc = err["loc"]
     for i, part in enumerate(loc):
-        last = i == len(loc) - 1
-        if isinstance(cur, dict) and part in cur:
-            path.append(part)
+        in_dict = isinstance(cur, dict) and part in cur
+        if in_dict or (isinstance(cur, list) and isinstance(part, int) and 0 <= part < len(cur)):
             cur = cur[part]
-        elif isinstance(cur, list) and isinstance(part, int) and 0 <= part < len(cur):
-            path.append(part)
-            cur = cur[part]
-        elif last and isinstance(cur, dict) and isinstance(part, str) and "[" not in part:
-            path.append(part)  # a missing or unknown key
-    return tuple(path)
+        elif i == len(loc) - 1 and err["type"] == "missing":
+            if isinstance(part, str):
+                path.append(part)  # a missing key; a missing list item stays at the list
+            break
+        else:
+            if union is None and part != "[key]":
+                union = (tuple(path), str(part))
+            continue
+        path.append(part)
+    return tuple(path), union
 
 
-def _message(err: Any, path: YamlPath, model: type[BaseModel]) -> str:
+def _is_kind_error(e: _Error, where: YamlPath) -> bool:
+    """True when the value is not of the kind this union member wants (a close literal is)."""
+    msg = str(e.err["msg"]).removeprefix("Value error, ")
+    literal = e.err["type"] == "literal_error" and not _suggest(e.err)
+    return e.path == where and (
+        e.err["type"] in _KIND_ERRORS or literal or msg.startswith("expected ")
+    )
+
+
+def _suggest(err: Any) -> str:
+    """``; did you mean 'gross'?`` for a string close to one of a literal's options."""
+    if err["type"] != "literal_error" or not isinstance(err.get("input"), str):
+        return ""
+    options = re.findall(r"'([^']*)'", str((err.get("ctx") or {}).get("expected", "")))
+    close = difflib.get_close_matches(err["input"], options, n=1, cutoff=0.6)
+    return f"; did you mean {close[0]!r}?" if close else ""
+
+
+def _expected(e: _Error, data: Any, model: type[BaseModel]) -> str:
+    """What one union member wanted, e.g. ``a list`` or ``'auto'``."""
+    kind = e.err["type"]
+    if kind == "literal_error":
+        return str(e.err.get("ctx", {}).get("expected", "another value"))
+    if kind in {"model_type", "model_attributes_type"}:
+        return _mapping_of(e.path, model)
+    if kind in _KIND_ERRORS:
+        return _KIND_ERRORS[kind]
+    msg = str(e.err["msg"]).removeprefix("Value error, ").removeprefix("expected ")
+    return msg.split(", got ")[0].split(", not ")[0]
+
+
+def _mapping_of(path: YamlPath, model: type[BaseModel]) -> str:
+    keys = _fields_at(model, path)
+    return f"a mapping ({', '.join(keys)})" if 0 < len(keys) <= 6 else "a mapping"
+
+
+def _show(err: Any) -> str:
+    """The offending input, short: ``'ten'``, ``3.5``, ``a list``, ``null``."""
+    value = err.get("input")
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return f"a boolean ({str(value).lower()})"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list | tuple):
+        return "a list"
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _message(e: _Error, group: Sequence[_Error], data: Any, model: type[BaseModel]) -> str:
+    err, path = e.err, e.path
     kind = err["type"]
+    ctx = err.get("ctx") or {}
+    inp = err.get("input")
     msg = str(err["msg"]).removeprefix("Value error, ").removeprefix("Assertion failed, ")
+    if "[key]" in err["loc"]:  # a mapping key (a name) that the model refuses
+        plain = _message(_Error(path, None, {**err, "loc": ()}), [], data, model)
+        return f"invalid name {path[-1]!r}: {plain.split('; got ')[0]}"
     if kind == "extra_forbidden" and path:
         allowed = _fields_at(model, path[:-1])
         hint = difflib.get_close_matches(str(path[-1]), allowed, n=1, cutoff=0.6)
-        known = f"; did you mean {hint[0]!r}?" if hint else (
-            f"; allowed: {', '.join(allowed)}" if allowed else ""
-        )
-        return f"unknown key {path[-1]!r}{known}"
+        if hint:
+            return f"unknown key {path[-1]!r}; did you mean {hint[0]!r}?"
+        return f"unknown key {path[-1]!r}" + (f"; allowed: {', '.join(allowed)}" if allowed else "")
     if kind == "missing":
-        return "required key is missing"
-    inp = err.get("input")
-    if kind in {"float_parsing", "int_parsing", "float_type", "int_type", "bool_type", "string_type"}:
-        return f"{msg} (got {inp!r})"
+        if isinstance(err["loc"][-1], int):  # a tuple such as [x, y, z] that is too short
+            n = 1 + max(x.err["loc"][-1] for x in group if x.path == path and x.err["type"] == kind)
+            return f"expected {n} values, got {len(_at(data, path))}"
+        return f"required key {path[-1]!r} is missing" if path else "required key is missing"
+    if kind in {"model_type", "model_attributes_type"}:
+        return f"expected {_mapping_of(path, model)}; got {_show(err)}"
+    with_unit = isinstance(inp, str) and re.match(r"\s*[-+]?[0-9.]+\s*[^\d\s]", inp)
+    if kind in {"int_parsing", "int_type", "int_from_float"} and with_unit:
+        return f"expected a plain whole number without a unit; got {_show(err)}"
+    if kind in _KIND_ERRORS:
+        quote = " (quote it to make it text)" if kind == "string_type" and _scalar(inp) else ""
+        return f"expected {_KIND_ERRORS[kind]}; got {_show(err)}{quote}"
+    if kind in _LIMITS:
+        limit = next(iter(ctx.values()), "?")
+        limit = f"{limit:g}" if isinstance(limit, int | float) else limit
+        return f"must be {_LIMITS[kind]} {limit}; got {_show(err)}"
+    if kind == "literal_error":
+        expected = ctx.get("expected", "another value")
+        return f"expected {expected}; got {_show(err)}{_suggest(err)}"
+    if kind in {"too_short", "too_long"}:
+        n = ctx.get("min_length" if kind == "too_short" else "max_length")
+        got = ctx.get("actual_length")
+        if str(ctx.get("field_type")) == "Tuple":
+            return f"expected {n} values, got {got}"
+        bound = "at least" if kind == "too_short" else "at most"
+        return f"needs {bound} {n} entr{'y' if n == 1 else 'ies'}, got {got}"
+    if kind == "string_too_short":
+        return "must not be empty"
+    if kind == "string_too_long":
+        return f"must be at most {ctx.get('max_length')} characters long; got {len(str(inp))}"
+    if kind == "string_pattern_mismatch":
+        if ctx.get("pattern") == _IDENTIFIER:
+            return f"use only letters, digits, '_', '.' and '-'; got {_show(err)}"
+        return f"must match the pattern {ctx.get('pattern')}; got {_show(err)}"
     return msg
+
+
+def _scalar(value: Any) -> bool:
+    return isinstance(value, int | float | bool)
+
+
+def _at(data: Any, path: YamlPath) -> Any:
+    for part in path:
+        data = data[part]
+    return data
 
 
 def _fields_at(model: type[BaseModel], path: Sequence[str | int]) -> list[str]:

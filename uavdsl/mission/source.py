@@ -2,12 +2,14 @@
 
 PyYAML's composer gives every node its position; we convert the node graph ourselves so that
 we can (a) remember where each value came from, (b) reject duplicate keys, which PyYAML silently
-collapses, and (c) bound the expansion of aliases (a "billion laughs" document composes in linear
-size but would expand exponentially).
+collapses, (c) bound the expansion of aliases (a "billion laughs" document composes in linear
+size but would expand exponentially) and reject recursive ones, and (d) keep the data JSON-like:
+keys are their source text, values are ``None``, bools, ints, floats, strings, lists and dicts.
 """
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -18,10 +20,42 @@ from uavdsl.mission.problems import MissionError, Problem, YamlPath, error
 
 #: Upper bound on the number of values produced from one document, aliases expanded.
 MAX_NODES = 200_000
-#: Upper bound on the mission file size in bytes.
-MAX_BYTES = 20_000_000
+#: Upper bound on the mission file size in bytes (PyYAML composes about 150 kB/s).
+MAX_BYTES = 1_000_000
+#: Upper bound on the nesting depth of mappings and lists (a mission needs less than ten).
+MAX_DEPTH = 50
 
 _MERGE_TAG = "tag:yaml.org,2002:merge"
+_CORE = "tag:yaml.org,2002:"
+_PLAIN_TAGS = {f"{_CORE}{t}" for t in ("null", "bool", "int", "float", "str")}
+_COLLECTION_TAGS = {f"{_CORE}map", f"{_CORE}seq"}
+
+
+class _TooDeep(yaml.composer.ComposerError):
+    """Valid YAML, but deeper than any mission."""
+
+
+class _Loader(yaml.SafeLoader):
+    """SafeLoader that reads ``1e5`` as a number (YAML 1.1 wants ``1.0e+5``) and bounds nesting."""
+
+    depth = 0
+
+    def compose_node(self, parent: yaml.Node | None, index: int) -> yaml.Node | None:
+        self.depth += 1
+        try:
+            if self.depth > MAX_DEPTH:
+                mark = self.peek_event().start_mark  # type: ignore[no-untyped-call]
+                raise _TooDeep(None, None, f"nested more than {MAX_DEPTH} levels deep", mark)
+            return super().compose_node(parent, index)
+        finally:
+            self.depth -= 1
+
+
+_Loader.add_implicit_resolver(
+    f"{_CORE}float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."),
+)
 
 
 @dataclass
@@ -55,6 +89,12 @@ class YamlDocument:
     data: Any
     source: SourceMap
     file: str
+    problems: list[Problem] = field(default_factory=list)
+    """Problems that leave the data usable (duplicate keys, bad tags): reported with the rest."""
+
+
+def _pos(mark: Any) -> tuple[int, int]:
+    return mark.line + 1, mark.column + 1
 
 
 class _Converter:
@@ -63,150 +103,229 @@ class _Converter:
         self.marks: dict[YamlPath, tuple[int, int]] = {}
         self.count = 0
         self.problems: list[Problem] = []
+        self._active: set[int] = set()  # ids of the collections being converted (alias cycles)
         self._scalar_loader = yaml.SafeLoader("")
 
     def convert(self, node: yaml.Node, path: YamlPath) -> Any:
         self.count += 1
         if self.count > MAX_NODES:
-            raise _TooLarge(path, node)
-        self.marks.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
-        if isinstance(node, yaml.MappingNode):
-            return self._mapping(node, path)
-        if isinstance(node, yaml.SequenceNode):
+            raise _TooLarge(path)
+        self.marks.setdefault(path, _pos(node.start_mark))
+        if isinstance(node, yaml.ScalarNode):
+            return self._scalar(node, path)
+        if id(node) in self._active:  # placed at the key holding the alias, where there is one
+            line, column = self.marks[path]
+            message = "recursive alias: this value contains itself"
+            self.problems.append(Problem(path, message, line=line, column=column))
+            return None
+        if node.tag not in _COLLECTION_TAGS:
+            self._unsupported(node, path)
+        if len(path) > MAX_DEPTH:
+            self.problems.append(self._at(node, path, f"nested more than {MAX_DEPTH} levels deep"))
+            return None
+        self._active.add(id(node))
+        try:
+            if isinstance(node, yaml.MappingNode):
+                return self._mapping(node, path)
             return [self.convert(item, (*path, i)) for i, item in enumerate(node.value)]
-        return self._scalar_loader.construct_object(node, deep=True)
+        finally:
+            self._active.discard(id(node))
 
-    def _mapping(self, node: yaml.MappingNode, path: YamlPath) -> dict[Any, Any]:
-        out: dict[Any, Any] = {}
-        merged: dict[Any, Any] = {}
-        seen: dict[Any, int] = {}
+    def _scalar(self, node: yaml.ScalarNode, path: YamlPath) -> Any:
+        if node.tag == f"{_CORE}timestamp":
+            return node.value  # dates are text to the mission language
+        if node.tag not in _PLAIN_TAGS:
+            self._unsupported(node, path)
+            return None
+        try:
+            return self._scalar_loader.construct_object(node, deep=True)
+        except Exception:  # e.g. `!!int x`, `!!bool maybe`: ValueError, KeyError, ...
+            tag = node.tag.replace(_CORE, "!!")
+            self.problems.append(self._at(node, path, f"{node.value!r} is not a valid {tag}"))
+            return None
+
+    def _unsupported(self, node: yaml.Node, path: YamlPath) -> None:
+        tag = node.tag.replace(_CORE, "!!")
+        self.problems.append(self._at(node, path, f"unsupported YAML tag {tag!r}"))
+
+    def _mapping(self, node: yaml.MappingNode, path: YamlPath) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        merged: dict[str, Any] = {}
+        seen: dict[str, tuple[int, int]] = {}
         for key_node, value_node in node.value:
             if key_node.tag == _MERGE_TAG:
                 merged.update(self._merge_sources(value_node, path))
                 continue
             if not isinstance(key_node, yaml.ScalarNode):
                 self.problems.append(
-                    self._at(key_node, path, "mapping keys must be plain scalars")
+                    self._at(key_node, path, "a key must be a plain name, not a list or mapping")
                 )
                 continue
-            key = self._scalar_loader.construct_object(key_node, deep=True)
-            if not isinstance(key, str | int | float | bool) and key is not None:
-                key = str(key)
+            key = str(key_node.value)  # the source text: keys are names, never numbers or dates
+            line, column = _pos(key_node.start_mark)
             if key in seen:
-                self.problems.append(
-                    self._at(
-                        key_node,
-                        (*path, key),
-                        f"duplicate key {key!r} (first given on line {seen[key]})",
-                    )
-                )
+                first_line, first_column = seen[key]
+                first = f"line {first_line}"
+                if first_line == line:
+                    first += f", column {first_column}"
+                message = f"duplicate key {key!r} (first given on {first})"
+                self.problems.append(Problem((*path, key), message, line=line, column=column))
                 continue
-            seen[key] = key_node.start_mark.line + 1
-            self.marks[(*path, key)] = (key_node.start_mark.line + 1, key_node.start_mark.column + 1)
+            seen[key] = (line, column)
+            self.marks[(*path, key)] = (line, column)
             out[key] = self.convert(value_node, (*path, key))
         return {**merged, **out}
 
-    def _merge_sources(self, node: yaml.Node, path: YamlPath) -> dict[Any, Any]:
+    def _merge_sources(self, node: yaml.Node, path: YamlPath) -> dict[str, Any]:
         sources = node.value if isinstance(node, yaml.SequenceNode) else [node]
-        result: dict[Any, Any] = {}
+        result: dict[str, Any] = {}
         for src in reversed(sources):
+            known = len(self.problems)
             value = self.convert(src, path)
-            if not isinstance(value, dict):
+            if isinstance(value, dict):
+                result.update(value)
+            elif len(self.problems) == known:  # not already reported (a recursive alias)
                 self.problems.append(self._at(src, path, "'<<' merges only mappings"))
-                continue
-            result.update(value)
         return result
 
     def _at(self, node: yaml.Node, path: YamlPath, message: str) -> Problem:
-        return Problem(
-            tuple(path), message, line=node.start_mark.line + 1, column=node.start_mark.column + 1
-        )
+        line, column = _pos(node.start_mark)
+        return Problem(tuple(path), message, line=line, column=column)
 
 
 class _TooLarge(Exception):
-    def __init__(self, path: YamlPath, node: yaml.Node) -> None:
+    def __init__(self, path: YamlPath) -> None:
         self.path = path
-        self.node = node
+
+
+_KINDS = {dict: "mapping", list: "list", str: "string", bool: "boolean", int: "number"}
+
+
+def _kind(value: Any) -> str:
+    """``a list``, ``a string``, ``null``: what a YAML value is, in YAML's words."""
+    if value is None:
+        return "null"
+    name = _KINDS.get(type(value), "number")
+    return f"{'an' if name[0] in 'aeiou' else 'a'} {name}"
+
+
+def _syntax_problem(exc: yaml.YAMLError, text: str) -> Problem:
+    """One problem for a PyYAML error: its position and a one-line message."""
+    if isinstance(exc, yaml.reader.ReaderError):
+        before = text[: exc.position]
+        line, column = before.count("\n") + 1, exc.position - (before.rfind("\n") + 1) + 1
+        char = exc.character if isinstance(exc.character, str) else chr(exc.character)
+        what = "a NUL byte (binary file?)" if char == "\0" else f"control character {char!r}"
+        return Problem((), f"not valid YAML: {what} is not allowed", line=line, column=column)
+    if not isinstance(exc, yaml.MarkedYAMLError):
+        return error((), f"not valid YAML: {exc}")
+    mark = exc.problem_mark or exc.context_mark
+    msg = exc.problem or exc.context or "invalid YAML"
+    if exc.context and exc.problem:
+        ctx = exc.context
+        if exc.context_mark is not None and exc.context_mark is not mark:
+            ctx += f" on line {exc.context_mark.line + 1}"
+        msg += f" ({ctx})"
+    if "'\\t'" in msg:
+        msg += "; indent with spaces, not tabs"
+    if mark is None:
+        return error((), f"not valid YAML: {msg}")
+    line, column = _pos(mark)
+    prefix = "" if isinstance(exc, _TooDeep) else "not valid YAML: "
+    return Problem((), prefix + msg, line=line, column=column)
+
+
+def _separator_line(text: str, first: yaml.Node, second: yaml.Node | None) -> int | None:
+    """Line of the ``---`` that starts the second document (else of its first node)."""
+    if second is None:
+        return None
+    at = text.rfind("---", first.end_mark.index, second.start_mark.index)
+    return text.count("\n", 0, at) + 1 if at >= 0 else second.start_mark.line + 1
 
 
 def parse_yaml(text: str, file: str = "<string>") -> YamlDocument:
     """Parse one YAML document; every problem is raised as :class:`MissionError`."""
-    try:
-        nodes = list(yaml.compose_all(text, Loader=yaml.SafeLoader))
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        msg = " ".join(str(s) for s in (exc.context, exc.problem) if s) or "invalid YAML"
-        prob = Problem((), f"not valid YAML: {msg}")
-        if mark is not None:
-            prob = Problem((), prob.message, line=mark.line + 1, column=mark.column + 1)
-        raise MissionError(file, [prob]) from None
-    except yaml.YAMLError as exc:
-        raise MissionError(file, [error((), f"not valid YAML: {exc}")]) from None
-    except RecursionError:
-        raise MissionError(file, [error((), "YAML nesting is too deep")]) from None
-    if not nodes or nodes[0] is None:
-        raise MissionError(file, [Problem((), "the file is empty; a mission is a YAML mapping", line=1, column=1)])
-    if len(nodes) > 1:
-        second = nodes[1]
-        raise MissionError(
-            file,
-            [
-                Problem(
-                    (),
-                    "the file holds several YAML documents; a mission is exactly one",
-                    line=second.start_mark.line + 1 if second is not None else None,
-                    column=1,
-                )
-            ],
-        )
-    conv = _Converter(file)
-    try:
-        data = conv.convert(nodes[0], ())
-    except _TooLarge as big:
-        raise MissionError(
-            file,
-            [
-                conv._at(
-                    big.node,
-                    big.path,
-                    f"the document expands to more than {MAX_NODES} values "
-                    "(aliases nested too deeply?)",
-                )
-            ],
-        ) from None
-    except RecursionError:
-        raise MissionError(file, [error((), "YAML nesting is too deep (recursive alias?)")]) from None
-    except yaml.YAMLError as exc:
-        raise MissionError(file, [error((), f"not valid YAML: {exc}")]) from None
-    if conv.problems:
-        raise MissionError(file, conv.problems)
-    if not isinstance(data, dict):
-        raise MissionError(
-            file,
-            [Problem((), f"a mission is a YAML mapping, not a {type(data).__name__}", line=1, column=1)],
-        )
-    return YamlDocument(data, SourceMap(conv.marks), file)
+    return _strict(parse_document(text, file))
 
 
 def read_yaml(path: str | Path) -> YamlDocument:
     """Read and parse a mission file; unreadable files become a :class:`MissionError`."""
-    p = Path(path)
-    name = str(path)
+    return _strict(read_document(path))
+
+
+def _strict(doc: YamlDocument) -> YamlDocument:
+    if doc.problems:
+        raise MissionError(doc.file, doc.problems)
+    return doc
+
+
+def parse_document(text: str, file: str = "<string>") -> YamlDocument:
+    """Like :func:`parse_yaml`, but problems that leave a usable mapping (a duplicate key, an
+    unsupported tag) come back in ``problems`` so that validation can report them with the rest.
+    """
     try:
-        if p.is_dir():
-            raise MissionError(name, [error((), "is a directory, not a mission file")])
-        size = p.stat().st_size
-        if size > MAX_BYTES:
-            raise MissionError(name, [error((), f"file is too large ({size} bytes)")])
-        raw = p.read_bytes()
-    except MissionError:
-        raise
+        nodes = list(yaml.compose_all(text, Loader=_Loader))
+    except yaml.YAMLError as exc:
+        raise MissionError(file, [_syntax_problem(exc, text)]) from None
+    except RecursionError:
+        raise MissionError(file, [error((), "YAML nesting is too deep")]) from None
+    if not nodes or nodes[0] is None:
+        message = "the file is empty; a mission is a YAML mapping (name, time, area, uavs, ...)"
+        raise MissionError(file, [Problem((), message, line=1, column=1)])
+    if len(nodes) > 1:
+        line = _separator_line(text, nodes[0], nodes[1])
+        message = "the file holds several YAML documents (separated by '---'); a mission is one"
+        raise MissionError(file, [Problem((), message, line=line, column=1)])
+    conv = _Converter(file)
+    try:
+        data = conv.convert(nodes[0], ())
+    except _TooLarge as big:
+        message = (
+            f"the document expands to more than {MAX_NODES} values through its aliases; "
+            "a mission needs far fewer"
+        )
+        top = Problem(big.path[:1], message)
+        raise MissionError(file, [SourceMap(conv.marks).place(top)]) from None
+    if not isinstance(data, dict):
+        line, column = _pos(nodes[0].start_mark)
+        message = f"a mission is a YAML mapping (key: value lines), not {_kind(data)}"
+        raise MissionError(file, [*conv.problems, Problem((), message, line=line, column=column)])
+    return YamlDocument(data, SourceMap(conv.marks), file, conv.problems)
+
+
+def read_document(path: str | Path) -> YamlDocument:
+    """Like :func:`read_yaml`, with the usable-data problems of :func:`parse_document`."""
+    name = str(path)
+
+    def fail(message: str, line: int | None = None, column: int | None = None) -> MissionError:
+        return MissionError(name, [Problem((), message, line=line, column=column)])
+
+    try:
+        if Path(path).is_dir():
+            raise fail("is a directory, not a mission file")
+        with open(path, "rb") as f:  # read at most MAX_BYTES + 1: /dev/zero must not hang us
+            raw = f.read(MAX_BYTES + 1)
     except FileNotFoundError:
-        raise MissionError(name, [error((), "no such file")]) from None
-    except OSError as exc:
-        raise MissionError(name, [error((), f"cannot read the file: {exc.strerror or exc}")]) from None
+        raise fail("no such file") from None
+    except PermissionError:
+        raise fail("permission denied: cannot read the file") from None
+    except (OSError, ValueError) as exc:
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+        raise fail(f"cannot read the file: {reason}") from None
+    if len(raw) > MAX_BYTES:
+        raise fail(f"the file is larger than {MAX_BYTES} bytes; a mission needs far less")
+    if raw.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise fail("the file is UTF-16 text; save it as UTF-8", 1, 1)
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
-        raise MissionError(name, [error((), f"not UTF-8 text ({exc.reason} at byte {exc.start})")]) from None
-    return parse_yaml(text, name)
+        start = exc.start
+        line = raw.count(b"\n", 0, start) + 1
+        column = start - (raw.rfind(b"\n", 0, start) + 1) + 1
+        kind = "a binary file" if b"\0" in raw else "not UTF-8 text"
+        raise fail(
+            f"{kind}: byte 0x{raw[start]:02x} cannot be decoded; a mission is UTF-8 YAML text",
+            line,
+            column,
+        ) from None
+    return parse_document(text, name)
