@@ -206,3 +206,16 @@ def test_paper_formulation_cuts_through_between_samples() -> None:
     assert _points_inside(tr) == 0
     assert _segments_inside(tr) >= 1
     assert max(tr.y) < 100  # straight through: the wall is never rounded
+
+
+def test_log_heading_encoding_reaches_the_same_optimum(flown: Solved) -> None:
+    """⌈log₂K⌉ Gray-coded edge binaries instead of K one-hot ones: same model, fewer binaries."""
+    text = survey() + "linearization: {heading_encoding: log}\n"
+    solved = solve_text(text)
+    sol, ref = solved.solution, flown.solution
+    assert sol.status == "optimal"
+    assert sol.objective == pytest.approx(ref.objective, rel=2e-4)
+    assert solved.built.model.core.heading.dim() == 3
+    assert len(solved.built.model.core.heading) * 8 == len(flown.built.model.core.heading) * 3
+    report = verify_solution(sol, solved.mission)
+    assert report.ok, "\n".join(report.lines())

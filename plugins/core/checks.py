@@ -5,10 +5,9 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from uavdsl_plugins.core.reach import horizontal_distance
-
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem, YamlPath, error, warning
+from uavdsl_plugins.core.reach import horizontal_distance
 
 
 def check_core(mission: LoadedMission) -> list[Problem]:

@@ -25,15 +25,15 @@ from dataclasses import dataclass
 from typing import Any
 
 import pyomo.environ as pyo
-from uavdsl_plugins.core.checks import check_core
-from uavdsl_plugins.core.reach import box_distance, reach_boxes
 
 from uavdsl.build.context import BuildContext, Envelope
 from uavdsl.build.plugin import BuildError, Plugin, family, objective_term
-from uavdsl.linear import box_max_dot
+from uavdsl.linear import box_max_dot, selector
 from uavdsl.mission.fleet import UavParams
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem
+from uavdsl_plugins.core.checks import check_core
+from uavdsl_plugins.core.reach import box_distance, reach_boxes
 
 
 @dataclass(frozen=True)
@@ -84,13 +84,6 @@ class CorePlugin(Plugin):
                 max_descent_rate=u.max_descent_rate,
                 lo=list(area.min),
                 hi=[area.max[0], area.max[1], min(area.max[2], u.max_altitude)],
-            )
-            ctx.record(
-                "core",
-                uid,
-                max_acceleration=u.max_acceleration,
-                max_altitude=u.max_altitude,
-                takeoff_speed_reach=u.max_acceleration * ctx.grid.dt_fine,
             )
 
     # --- variables ---------------------------------------------------------------------------
@@ -165,11 +158,18 @@ class CorePlugin(Plugin):
         idx = CoreIndex(flyable, fly_t, visits)
         ctx.state["core"] = idx
         pk = ctx.polygon.size
-        m.heading = pyo.Var(
-            [(u, t, edge) for u, t in fly_t for edge in range(pk)],
-            domain=pyo.Binary,
-            doc="velocity on polygon edge l (speed equality (2.22))",
-        )
+        if ctx.mission.spec.linearization.heading_encoding == "log":
+            m.heading = pyo.Var(
+                [(u, t, bit) for u, t in fly_t for bit in range(selector.bits(pk))],
+                domain=pyo.Binary,
+                doc="Gray-code bit of the polygon edge the velocity lies on ((2.22))",
+            )
+        else:
+            m.heading = pyo.Var(
+                [(u, t, edge) for u, t in fly_t for edge in range(pk)],
+                domain=pyo.Binary,
+                doc="velocity on polygon edge l (speed equality (2.22))",
+            )
         m.speed = pyo.Expression(
             ut,
             rule=lambda _m, u, t: self.band_sum(
@@ -472,21 +472,42 @@ class CorePlugin(Plugin):
             u: poly.ge_big_m(max(p.throttle_speeds), max(p.throttle_speeds))
             for u, p in ctx.uavs.items()
         }
+        log = ctx.mission.spec.linearization.heading_encoding == "log"
+        width = selector.bits(poly.size)
+
+        def off(u: str, t: int, e: int) -> Any:
+            """0 when edge e is the chosen one, ≥ 1 otherwise."""
+            if log:
+                z = [m.heading[u, t, i] for i in range(width)]
+                return selector.hamming_expr(z, selector.gray_code(e, width))
+            return 1 - m.heading[u, t, e]
+
         m.speed_definition_ge = pyo.Constraint(
             rows,
             rule=lambda _m, u, t, e: (
                 poly.dot(e, m.vx[u, t], m.vy[u, t])
-                >= poly.factor * m.speed[u, t] - big_m[u] * (1 - m.heading[u, t, e])
+                >= poly.factor * m.speed[u, t] - big_m[u] * off(u, t, e)
             ),
             doc="(2.22) speed at least theta*cos(pi/K) on the chosen edge",
         )
-        m.speed_definition_edge = pyo.Constraint(
-            core_index(ctx).fly_t,
-            rule=lambda _m, u, t: (
-                sum(m.heading[u, t, e] for e in range(poly.size)) == m.b[u, g.coarse(t)]
-            ),
-            doc="(2.22) one polygon edge while airborne",
-        )
+        if log:
+            unused = selector.unused_codes(poly.size)
+            m.speed_definition_edge = pyo.Constraint(
+                [(u, t, c) for u, t in core_index(ctx).fly_t for c in range(len(unused))],
+                rule=lambda _m, u, t, c: (
+                    selector.hamming_expr([m.heading[u, t, i] for i in range(width)], unused[c])
+                    >= 1
+                ),
+                doc="(2.22) no code beyond the K edges",
+            )
+        else:
+            m.speed_definition_edge = pyo.Constraint(
+                core_index(ctx).fly_t,
+                rule=lambda _m, u, t: (
+                    sum(m.heading[u, t, e] for e in range(poly.size)) == m.b[u, g.coarse(t)]
+                ),
+                doc="(2.22) one polygon edge while airborne",
+            )
 
     @family("(2.23)")
     def altitude_bands(self, ctx: BuildContext, m: Any, cfg: Any) -> None:

@@ -213,6 +213,9 @@ class Linearization(Section):
     directions: int = Field(default=8, ge=3, le=64)
     """Directions ``K`` of the 2-D polygons (speed, acceleration, range): true speeds lie in
     ``[θ cos(π/K), θ]``."""
+    heading_encoding: Literal["one-hot", "log"] = "one-hot"
+    """Binaries that pick the polygon edge of the speed equality (2.22): ``one-hot`` (K per
+    airborne fine step) or ``log`` (⌈log₂K⌉, Gray-coded)."""
     sphere_directions: int = Field(default=8, ge=4, le=32)
     """Equatorial directions of the 3-D polyhedron of the visit distance (2.13)."""
 
