@@ -64,7 +64,8 @@ def test_every_member_is_listed() -> None:
     ]
     assert not missing, f"members missing from docs/equations.md (run `uavdsl docs`): {missing}"
     for p in reg:
-        assert f"| `{p.name}` |" in text, f"plugin {p.name} has no row"
+        if p.members:  # a plugin without families and terms has nothing to map
+            assert f"| `{p.name}` |" in text, f"plugin {p.name} has no row"
 
 
 def test_component_names_come_from_the_build(pages: dict[str, str]) -> None:

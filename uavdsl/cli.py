@@ -224,7 +224,7 @@ def _print_stats(built: Any) -> None:
             str(f.rows) if not f.replaced_by else "-",
             str(f.nonzeros) if not f.replaced_by else "-",
             f"{f.seconds:.3f}",
-            f"replaced ({f.replaced_by})" if f.replaced_by else "built",
+            f"not built ({f.replaced_by})" if f.replaced_by else "built",
         )
     for rec in built.records:
         if rec.member.kind == "objective":
@@ -235,7 +235,7 @@ def _print_stats(built: Any) -> None:
                 "",
                 "",
                 "",
-                f"replaced ({rec.replaced_by})" if rec.replaced_by else "built",
+                f"not built ({rec.replaced_by})" if rec.replaced_by else "built",
             )
     out.print(t)
     v = Table(title="variables")

@@ -23,7 +23,8 @@ class FamilyRecord:
     seconds: float = 0.0
     components: list[str] = field(default_factory=list)
     replaced_by: str | None = None
-    """``None`` when built; else ``"plugin: what it builds instead"`` or ``"plugin: removed"``."""
+    """``None`` when built; else ``"plugin: what it builds instead"``, ``"plugin: removed"`` or
+    ``"plugin: <why unused>"`` (a member its own plugin leaves out in the chosen mode)."""
 
     @property
     def full_name(self) -> str:
@@ -82,6 +83,9 @@ def build_model(mission: LoadedMission, registry: Registry | None = None) -> Bui
     start = time.perf_counter()
     plugins = registry.ordered(mission.active)
     replaced = replacements(plugins, registry)
+    for p in plugins:
+        for member, reason in p.unused_members(mission.configs[p.name]).items():
+            replaced.setdefault(f"{p.name}.{member}", f"{p.name}: {reason}")
     known = {m.full_name(p.name) for p in plugins for m in p.members}
     for target in replaced:
         plugin = target.split(".", 1)[0]

@@ -140,6 +140,11 @@ class Plugin:
     def contribute(self, ctx: BuildContext, block: Any, cfg: Any) -> None:
         """Add terms to other plugins' slots (e.g. wind drift into the core's motion equation)."""
 
+    def unused_members(self, cfg: Any) -> dict[str, str]:
+        """This plugin's own members not to build under ``cfg`` (member name → reason), e.g. the
+        constant range (2.3) when the section selects the altitude-dependent mode (2.3')."""
+        return {}
+
     def series(self, ctx: BuildContext, block: Any, cfg: Any) -> dict[str, dict[str, list[Any]]]:
         """Extra per-UAV output series of a solved model: ``{uav_id: {series: values}}``."""
         return {}
