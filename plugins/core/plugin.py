@@ -21,6 +21,7 @@ on the last grounded fine step, so the first airborne point would have ``v = 0``
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -46,6 +47,8 @@ class CoreIndex:
     """``(u, t)`` with ``⟦t⟧`` flyable: where speed, heading and band rows exist."""
     visits: list[tuple[str, str, int]]
     """``(u, w, k)`` of the visit binaries."""
+    move_t: list[tuple[str, int]]
+    """``(u, t ∈ T_f⁻)`` where the acceleration may be non-zero (airborne or take-off roll)."""
 
 
 def core_index(ctx: BuildContext) -> CoreIndex:
@@ -154,9 +157,16 @@ class CorePlugin(Plugin):
                         m.vx[uid, t].fix(0)
                         m.vy[uid, t].fix(0)
         fly_t = [(u, t) for u, t in ut if grid.coarse(t) in flyable[u]]
+        move_t = []
+        for u, t in ut_minus:
+            k = grid.coarse(t)
+            if k in flyable[u] or (grid.is_last_fine_of_coarse(t) and k + 1 in flyable[u]):
+                move_t.append((u, t))
+            else:
+                m.ax[u, t].fix(0)
+                m.ay[u, t].fix(0)
         visits = visit_index(ctx)
-        idx = CoreIndex(flyable, fly_t, visits)
-        ctx.state["core"] = idx
+        ctx.state["core"] = CoreIndex(flyable, fly_t, visits, move_t)
         pk = ctx.polygon.size
         if ctx.mission.spec.linearization.heading_encoding == "log":
             m.heading = pyo.Var(
@@ -175,7 +185,7 @@ class CorePlugin(Plugin):
             rule=lambda _m, u, t: self.band_sum(
                 ctx, m, u, grid.coarse(t), lambda i, j: ctx.uavs[u].throttle_speeds[j]
             ),
-            doc="(2.22) speed sum_j theta_{u,j} s_{u,i,j}(⟦t⟧) (km/h)",
+            doc="(2.22) speed sum_j theta_{u,j} s_{u,i,j}(⟦t⟧) (km/h); plugins may redefine it",
         )
         m.d = pyo.Var(visits, domain=pyo.Binary, doc="visit d_{u,w}(t)")
 
@@ -291,18 +301,8 @@ class CorePlugin(Plugin):
     @family("(2.9)")
     def acceleration_limits(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
         """‖a‖ ≤ ā_u · gate(t): airborne, or rolling for take-off (see module doc)."""
-        poly, g = ctx.polygon, ctx.grid
-        rows = []
-        for u in ctx.uavs:
-            fly = core_index(ctx).flyable[u]
-            for t in g.T_f_minus:
-                k = g.coarse(t)
-                movable = k in fly or (g.is_last_fine_of_coarse(t) and k + 1 in fly)
-                if not movable:
-                    m.ax[u, t].fix(0)
-                    m.ay[u, t].fix(0)
-                    continue
-                rows += [(u, t, e) for e in range(poly.size)]
+        poly = ctx.polygon
+        rows = [(u, t, e) for u, t in core_index(ctx).move_t for e in range(poly.size)]
         m.acceleration_limits = pyo.Constraint(
             rows,
             rule=lambda _m, u, t, e: (
@@ -459,55 +459,16 @@ class CorePlugin(Plugin):
     @family("(2.22)")
     def speed_definition(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
         """‖v‖ = Σ θ_{u,j} s_{u,i,j}: v on the boundary of the inscribed polygon of that radius."""
-        poly, g = ctx.polygon, ctx.grid
-        rows = [(u, t, e) for u, t in core_index(ctx).fly_t for e in range(poly.size)]
-        m.speed_definition_le = pyo.Constraint(
-            rows,
-            rule=lambda _m, u, t, e: (
-                poly.dot(e, m.vx[u, t], m.vy[u, t]) <= poly.factor * m.speed[u, t]
-            ),
-            doc="(2.22) speed at most theta (inscribed polygon)",
+        g = ctx.grid
+        speed_equality(
+            ctx,
+            m,
+            "speed_definition",
+            "(2.22)",
+            upper=lambda u, t: m.speed[u, t],
+            lower=lambda u, t: m.speed[u, t],
+            on=lambda u, t: m.b[u, g.coarse(t)],
         )
-        big_m = {
-            u: poly.ge_big_m(max(p.throttle_speeds), max(p.throttle_speeds))
-            for u, p in ctx.uavs.items()
-        }
-        log = ctx.mission.spec.linearization.heading_encoding == "log"
-        width = selector.bits(poly.size)
-
-        def off(u: str, t: int, e: int) -> Any:
-            """0 when edge e is the chosen one, ≥ 1 otherwise."""
-            if log:
-                z = [m.heading[u, t, i] for i in range(width)]
-                return selector.hamming_expr(z, selector.gray_code(e, width))
-            return 1 - m.heading[u, t, e]
-
-        m.speed_definition_ge = pyo.Constraint(
-            rows,
-            rule=lambda _m, u, t, e: (
-                poly.dot(e, m.vx[u, t], m.vy[u, t])
-                >= poly.factor * m.speed[u, t] - big_m[u] * off(u, t, e)
-            ),
-            doc="(2.22) speed at least theta*cos(pi/K) on the chosen edge",
-        )
-        if log:
-            unused = selector.unused_codes(poly.size)
-            m.speed_definition_edge = pyo.Constraint(
-                [(u, t, c) for u, t in core_index(ctx).fly_t for c in range(len(unused))],
-                rule=lambda _m, u, t, c: (
-                    selector.hamming_expr([m.heading[u, t, i] for i in range(width)], unused[c])
-                    >= 1
-                ),
-                doc="(2.22) no code beyond the K edges",
-            )
-        else:
-            m.speed_definition_edge = pyo.Constraint(
-                core_index(ctx).fly_t,
-                rule=lambda _m, u, t: (
-                    sum(m.heading[u, t, e] for e in range(poly.size)) == m.b[u, g.coarse(t)]
-                ),
-                doc="(2.22) one polygon edge while airborne",
-            )
 
     @family("(2.23)")
     def altitude_bands(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
@@ -589,6 +550,78 @@ class CorePlugin(Plugin):
         g, w = ctx.grid, ctx.mission.spec.objective
         n = len(g.T_f)
         return -sum(m.speed[u, t] / (n * w.M_vel) for u, t in core_index(ctx).fly_t)
+
+
+def speed_equality(
+    ctx: BuildContext,
+    block: Any,
+    name: str,
+    eq: str,
+    upper: Callable[[str, int], Any],
+    lower: Callable[[str, int], Any],
+    on: Callable[[str, int], Any],
+) -> None:
+    """Put v on the boundary of the inscribed polygon: ``c·lower ≤ d_e·v`` on the chosen edge
+    ``e`` and ``d_e·v ≤ c·upper`` on all, for every airborne fine step (``core.fly_t``).
+
+    Shared by (2.22) and its variants (e.g. (2.22') of ``flight_dynamics``): ``upper`` and
+    ``lower`` are the speed bounds, ``on`` the indicator that an edge must be chosen (one-hot
+    encoding: ``Σ_e heading = on``). Builds ``{name}_le``, ``{name}_ge``, ``{name}_edge`` into
+    ``block`` over the core's ``heading`` binaries.
+    """
+    core, poly = ctx.block("core"), ctx.polygon
+    fly_t = core_index(ctx).fly_t
+    rows = [(u, t, e) for u, t in fly_t for e in range(poly.size)]
+    vx, vy = core.vx, core.vy
+    block.add_component(
+        f"{name}_le",
+        pyo.Constraint(
+            rows,
+            rule=lambda _m, u, t, e: poly.dot(e, vx[u, t], vy[u, t]) <= poly.factor * upper(u, t),
+            doc=f"{eq} speed at most the band speed (inscribed polygon)",
+        ),
+    )
+    big_m = {
+        u: poly.ge_big_m(max(max(r) for r in p.band_speeds), p.max_speed)
+        for u, p in ctx.uavs.items()
+    }
+    log = ctx.mission.spec.linearization.heading_encoding == "log"
+    width = selector.bits(poly.size)
+
+    def off(u: str, t: int, e: int) -> Any:
+        """0 when edge e is the chosen one, ≥ 1 otherwise."""
+        if log:
+            z = [core.heading[u, t, i] for i in range(width)]
+            return selector.hamming_expr(z, selector.gray_code(e, width))
+        return 1 - core.heading[u, t, e]
+
+    block.add_component(
+        f"{name}_ge",
+        pyo.Constraint(
+            rows,
+            rule=lambda _m, u, t, e: (
+                poly.dot(e, vx[u, t], vy[u, t])
+                >= poly.factor * lower(u, t) - big_m[u] * off(u, t, e)
+            ),
+            doc=f"{eq} speed at least theta*cos(pi/K) on the chosen edge",
+        ),
+    )
+    if log:
+        unused = selector.unused_codes(poly.size)
+        edge = pyo.Constraint(
+            [(u, t, c) for u, t in fly_t for c in range(len(unused))],
+            rule=lambda _m, u, t, c: (
+                selector.hamming_expr([core.heading[u, t, i] for i in range(width)], unused[c]) >= 1
+            ),
+            doc=f"{eq} no code beyond the K edges",
+        )
+    else:
+        edge = pyo.Constraint(
+            fly_t,
+            rule=lambda _m, u, t: sum(core.heading[u, t, e] for e in range(poly.size)) == on(u, t),
+            doc=f"{eq} one polygon edge while the speed equality holds",
+        )
+    block.add_component(f"{name}_edge", edge)
 
 
 def visit_index(ctx: BuildContext) -> list[tuple[str, str, int]]:
