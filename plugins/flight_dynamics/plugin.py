@@ -1,12 +1,296 @@
-"""Plugin ``flight_dynamics``: flight dynamics of Sect. 2.1: minimum-velocity indicator, band limits."""
+"""Plugin ``flight_dynamics``: the flight dynamics of Sect. 2.1.
+
+A UAV that cannot reach its minimum speed within one fine step would never take off under
+model (2). This plugin adds the minimum-velocity indicator ``b̄_u(t)`` (``b_bar[u,k]``): the
+minimum speed, the bands and the fuel consumption of the bands only apply where ``b̄ = 1``,
+which (2.24) forces once the UAV has been airborne for ``t̄_u = ⌈v̲_u/(ā_u Δt)⌉`` coarse steps
+and until ``t̄_u`` steps before it lands. It replaces the core's (2.4), (2.8), (2.9), (2.21),
+(2.22) by (2.4'), (2.8''), (2.9'), (2.21'), (2.22') and adds the band-dependent descent (2.25)
+and climb (2.26) limits and the take-off climb rate ``v̄^{z,+,0}``.
+
+Relaxation during take-off and landing (documented in docs/model.md): read literally,
+(2.21')–(2.23) and (2.25) pin speed, altitude and descent to 0 while ``b = 1`` and ``b̄ = 0``
+(no band is chosen), so the speed would have to jump from 0 to ``v̲`` in one fine step —
+exactly what Sect. 2.1 sets out to avoid. Every such row gets a ``(b − b̄)`` term: in those
+phases the speed is free in ``[0, v̄_u]``, the altitude stays within the lowest band and the
+descent within its rate. Fuel burn of the bands is not counted there (the paper says so: it is
+underestimated), only the climb surplus ``ξ_u v^{z,+}``.
+
+``b̄`` is continuous in [0, 1]: ``Σ s = b̄`` (2.21') with binary ``s`` makes it integral.
+The plugin redefines the core's speed expression ``core.speed`` as ``Σ θ_{u,i,j} s_{u,i,j}``
+(2.22'), so the objective's speed term follows.
+"""
 
 from __future__ import annotations
 
-from uavdsl.build.plugin import Plugin
+import math
+from typing import Any, ClassVar
+
+import pyomo.environ as pyo
+from pydantic import Field
+
+from uavdsl.build.context import BuildContext
+from uavdsl.build.plugin import Plugin, family
+from uavdsl.mission.base import Section
+from uavdsl.mission.fleet import UavParams
+from uavdsl.mission.loader import LoadedMission
+from uavdsl.mission.problems import Problem, warning
+from uavdsl.timegrid import TimeGrid
+from uavdsl_plugins.core.plugin import CorePlugin, core_index, speed_equality
+
+#: BADA's reduction from take-off to cruise thrust, C_Tcr = 0.95 (Sect. 2.1, (2.9')).
+CRUISE_THRUST = 0.95
+
+
+class FlightDynamicsConfig(Section):
+    """Minimum-velocity indicator and band-dependent limits of Sect. 2.1."""
+
+    cruise_thrust: float = Field(default=CRUISE_THRUST, gt=0, le=1)
+    """Cruise / take-off thrust ratio of (2.9'): ``ā (b − (1 − cruise_thrust) b̄)``."""
+    min_speed_steps: int | None = Field(default=None, ge=0)
+    """``t̄_u`` for every UAV instead of ``⌈v̲_u / (ā_u Δt)⌉`` (Proposition 1)."""
+
+
+def min_speed_steps(u: UavParams, grid: TimeGrid, cfg: FlightDynamicsConfig) -> int:
+    """``t̄_u = ⌈v̲_u / (ā_u Δt)⌉``: coarse steps to accelerate from 0 to the minimum speed."""
+    if cfg.min_speed_steps is not None:
+        return cfg.min_speed_steps
+    return math.ceil(u.min_speed / (u.max_acceleration * grid.dt) - 1e-12)
 
 
 class FlightDynamicsPlugin(Plugin):
-    """Flight dynamics of Sect. 2.1: minimum-velocity indicator, band limits."""
+    """Sect. 2.1: (2.4'), (2.8''), (2.9'), (2.21'), (2.22'), (2.24)–(2.26)."""
 
     name = "flight_dynamics"
-    summary = "Flight dynamics of Sect. 2.1: minimum-velocity indicator, band limits"
+    Config = FlightDynamicsConfig
+    summary = "minimum-velocity indicator and altitude/throttle-band limits of Sect. 2.1"
+    replaces: ClassVar[dict[str, str]] = {
+        "core.altitude_limits": "(2.4') flight_dynamics.altitude_limits",
+        "core.speed_limits": "(2.8'') flight_dynamics.speed_limits",
+        "core.acceleration_limits": "(2.9') flight_dynamics.acceleration_limits",
+        "core.band_choice": "(2.21') flight_dynamics.band_choice",
+        "core.speed_definition": "(2.22') flight_dynamics.speed_definition",
+        "core.altitude_bands": "(2.23) relaxed by (b − b̄): flight_dynamics.altitude_bands",
+    }
+
+    def check(self, mission: LoadedMission, cfg: FlightDynamicsConfig) -> list[Problem]:
+        out: list[Problem] = []
+        for idx, spec in enumerate(mission.spec.uavs):
+            u = mission.uavs[spec.id]
+            steps = min_speed_steps(u, mission.grid, cfg)
+            if 2 * steps + 1 > mission.grid.steps:
+                out.append(
+                    warning(
+                        ("uavs", idx),
+                        f"UAV {u.id} needs t̄ = {steps} coarse steps to reach its minimum speed; "
+                        f"with {mission.grid.steps} steps (2.24) never forces the minimum speed",
+                    )
+                )
+        return out
+
+    def derive(self, ctx: BuildContext, cfg: FlightDynamicsConfig) -> None:
+        for uid, u in ctx.uavs.items():
+            ctx.record(self.name, uid, t_bar=min_speed_steps(u, ctx.grid, cfg))
+
+    def declare(self, ctx: BuildContext, block: Any, cfg: FlightDynamicsConfig) -> None:
+        core, grid = ctx.block("core"), ctx.grid
+        uk = [(u, k) for u in ctx.uavs for k in grid.K]
+        block.b_bar = pyo.Var(uk, bounds=(0, 1), doc="airborne at minimum speed b̄_u(t)")
+        for u, k in uk:
+            if k not in core_index(ctx).flyable[u]:
+                block.b_bar[u, k].fix(0)
+        for u, t in core.speed:  # (2.22'): the speed of the band depends on the altitude too
+            theta = ctx.uavs[u].band_speeds
+            core.speed[u, t].set_value(
+                CorePlugin.band_sum(ctx, core, u, grid.coarse(t), lambda i, j, th=theta: th[i][j])
+            )
+
+    # --- (2.24) --------------------------------------------------------------------------
+    @family("(2.24)")
+    def min_speed_indicator(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
+        """b̄(k) ≥ Σ_{|k'−k| ≤ t̄} b(k') − 2t̄ and b̄ ≤ b.
+
+        (2.24)'s domain leaves out the first and last ``t̄`` steps; there the window is cut at
+        the horizon, and the time outside counts as the UAV's state at the start (end): on the
+        ground it never forces ``b̄`` (the UAV is still accelerating), airborne it does.
+        """
+        core, grid = ctx.block("core"), ctx.grid
+        windows: dict[tuple[str, int], list[int]] = {}
+        for uid, u in ctx.uavs.items():
+            steps = min_speed_steps(u, grid, cfg)
+            for k in sorted(core_index(ctx).flyable[uid]):
+                lo, hi = k - steps, k + steps
+                if (lo < 0 and u.start[2] < u.min_altitude) or (
+                    hi > grid.steps and u.end[2] < u.min_altitude
+                ):
+                    continue
+                windows[(uid, k)] = [kk for kk in range(lo, hi + 1) if 0 <= kk <= grid.steps]
+        m.min_speed_indicator = pyo.Constraint(
+            list(windows),
+            rule=lambda _m, u, k: (
+                m.b_bar[u, k]
+                >= sum(core.b[u, kk] for kk in windows[(u, k)]) - (len(windows[(u, k)]) - 1)
+            ),
+            doc="(2.24) minimum speed once airborne for t̄ steps on both sides",
+        )
+        m.min_speed_indicator_le = pyo.Constraint(
+            [(u, k) for u in ctx.uavs for k in sorted(core_index(ctx).flyable[u])],
+            rule=lambda _m, u, k: m.b_bar[u, k] <= core.b[u, k],
+            doc="(2.24) minimum speed only while airborne",
+        )
+
+    # --- replacements of core families ---------------------------------------------------
+    @family("(2.4')")
+    def altitude_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
+        """h̲_u b̄(⟦t⟧) ≤ r^z ≤ h̄_u b(⟦t⟧): the minimum altitude only at minimum speed."""
+        core, g = ctx.block("core"), ctx.grid
+        hmax = {u: ctx.envelopes[u].hi[2] for u in ctx.uavs}
+        m.altitude_limits_lo = pyo.Constraint(
+            core_index(ctx).fly_t,
+            rule=lambda _m, u, t: (
+                ctx.uavs[u].min_altitude * m.b_bar[u, g.coarse(t)] <= core.z[u, t]
+            ),
+            doc="(2.4') minimum altitude at minimum speed",
+        )
+        m.altitude_limits_hi = pyo.Constraint(
+            [(u, t) for u in ctx.uavs for t in g.T_f],
+            rule=lambda _m, u, t: core.z[u, t] <= hmax[u] * core.b[u, g.coarse(t)],
+            doc="(2.4') maximum altitude while airborne, 0 on the ground",
+        )
+
+    @family("(2.8'')")
+    def speed_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
+        """‖v‖ ≤ v̲ b + Σ_i (v̄_{u,i} − v̲) σ_i + (v̄_u − v̲)(b − b̄): band maximum speeds."""
+        core, g, poly = ctx.block("core"), ctx.grid, ctx.polygon
+
+        def cap(u: str, t: int) -> Any:
+            p, k = ctx.uavs[u], g.coarse(t)
+            bands = CorePlugin.band_sum(
+                ctx, core, u, k, lambda i, j: p.band_max_speeds[i] - p.min_speed
+            )
+            rolling = (p.max_speed - p.min_speed) * (core.b[u, k] - m.b_bar[u, k])
+            return p.min_speed * core.b[u, k] + bands + rolling
+
+        m.speed_limits = pyo.Constraint(
+            [(u, t, e) for u, t in core_index(ctx).fly_t for e in range(poly.size)],
+            rule=lambda _m, u, t, e: (
+                poly.dot(e, core.vx[u, t], core.vy[u, t]) <= poly.factor * cap(u, t)
+            ),
+            doc="(2.8'') maximum speed of the altitude band (v̄_u in take-off/landing phases)",
+        )
+
+    @family("(2.9')")
+    def acceleration_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
+        """‖a‖ ≤ ā_u (gate(t) − (1 − C_Tcr) b̄(⟦t⟧)): cruise thrust once at minimum speed."""
+        core, g, poly = ctx.block("core"), ctx.grid, ctx.polygon
+        loss = 1 - cfg.cruise_thrust
+
+        def cap(u: str, t: int) -> Any:
+            gate = CorePlugin.accel_gate(ctx, core, u, t)
+            return ctx.uavs[u].max_acceleration * (gate - loss * m.b_bar[u, g.coarse(t)])
+
+        m.acceleration_limits = pyo.Constraint(
+            [(u, t, e) for u, t in core_index(ctx).move_t for e in range(poly.size)],
+            rule=lambda _m, u, t, e: (
+                poly.dot(e, core.ax[u, t], core.ay[u, t]) <= poly.factor * cap(u, t)
+            ),
+            doc="(2.9') take-off thrust, cruise thrust (0.95) at minimum speed",
+        )
+
+    @family("(2.21')")
+    def band_choice(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
+        """Σ s_{u,i,j} = b̄_u: a band (and its fuel flow) only at minimum speed."""
+        core = ctx.block("core")
+        m.band_choice = pyo.Constraint(
+            [(u, k) for u in ctx.uavs for k in ctx.grid.K],
+            rule=lambda _m, u, k: (
+                CorePlugin.band_sum(ctx, core, u, k, lambda i, j: 1) == m.b_bar[u, k]
+            ),
+            doc="(2.21') one band at minimum speed",
+        )
+
+    @family("(2.22')")
+    def speed_definition(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
+        """‖v‖ = Σ θ_{u,i,j} s_{u,i,j} at minimum speed; free in [0, v̄_u] while b − b̄ = 1."""
+        core, g = ctx.block("core"), ctx.grid
+
+        def upper(u: str, t: int) -> Any:
+            k = g.coarse(t)
+            return core.speed[u, t] + ctx.uavs[u].max_speed * (core.b[u, k] - m.b_bar[u, k])
+
+        speed_equality(
+            ctx,
+            m,
+            "speed_definition",
+            "(2.22')",
+            upper=upper,
+            lower=lambda u, t: core.speed[u, t],
+            on=lambda u, t: m.b_bar[u, g.coarse(t)],
+        )
+
+    @family("(2.23)")
+    def altitude_bands(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
+        """H_{i−1} ≤ z ≤ H_i of the band; within the lowest band while b − b̄ = 1."""
+        core, g = ctx.block("core"), ctx.grid
+
+        def lo(_m: Any, u: str, t: int) -> Any:
+            p = ctx.uavs[u]
+            return (
+                CorePlugin.band_sum(ctx, core, u, g.coarse(t), lambda i, j: p.band_floors[i])
+                <= core.z[u, t]
+            )
+
+        def hi(_m: Any, u: str, t: int) -> Any:
+            p, k = ctx.uavs[u], g.coarse(t)
+            bands = CorePlugin.band_sum(ctx, core, u, k, lambda i, j: p.band_ceilings[i])
+            return core.z[u, t] <= bands + p.band_ceilings[0] * (core.b[u, k] - m.b_bar[u, k])
+
+        m.altitude_bands_lo = pyo.Constraint(
+            core_index(ctx).fly_t, rule=lo, doc="(2.23) band floor"
+        )
+        m.altitude_bands_hi = pyo.Constraint(
+            core_index(ctx).fly_t, rule=hi, doc="(2.23) band ceiling (lowest band while b − b̄ = 1)"
+        )
+
+    # --- new families --------------------------------------------------------------------
+    @family("(2.25)")
+    def descent_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
+        """v^{z,−}(t) ≤ Σ s_{u,i,j}(⟦t⟧) v̄^{z,−}_{u,i,j} (lowest band's rate while b − b̄ = 1)."""
+        core, g = ctx.block("core"), ctx.grid
+        rows = []
+        for u in ctx.uavs:
+            for t in g.T_f_minus:
+                if g.coarse(t) in core_index(ctx).flyable[u]:
+                    rows.append((u, t))
+                else:
+                    core.descent[u, t].fix(0)  # on the ground for the whole coarse step
+
+        def rule(_m: Any, u: str, t: int) -> Any:
+            p, k = ctx.uavs[u], g.coarse(t)
+            bands = CorePlugin.band_sum(ctx, core, u, k, lambda i, j: p.descent_rates[i][j])
+            phase = max(p.descent_rates[0]) * (core.b[u, k] - m.b_bar[u, k])
+            return core.descent[u, t] <= bands + phase
+
+        m.descent_limits = pyo.Constraint(rows, rule=rule, doc="(2.25) band descent rate")
+
+    @family("(2.26)")
+    def climb_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
+        """v^{z,+}(t) ≤ v̄^{z,+,0} − Σ s_{u,i,j}(⟦t⟧)(v̄^{z,+,0} − v̄^{z,+}_{u,i,j}) (take-off)."""
+        core, g = ctx.block("core"), ctx.grid
+        rows = []
+        for u, p in ctx.uavs.items():
+            if all(c == p.initial_climb_rate for r in p.climb_rates for c in r) and (
+                p.max_climb_rate <= p.initial_climb_rate
+            ):
+                continue  # every band climbs at the take-off rate: the variable bound suffices
+            rows += [(u, t) for t in g.T_f_minus]
+
+        def rule(_m: Any, u: str, t: int) -> Any:
+            p = ctx.uavs[u]
+            top = p.initial_climb_rate
+            less = CorePlugin.band_sum(
+                ctx, core, u, g.coarse(t), lambda i, j: top - p.climb_rates[i][j]
+            )
+            return core.climb[u, t] <= top - less
+
+        m.climb_limits = pyo.Constraint(rows, rule=rule, doc="(2.26) band climb rate")

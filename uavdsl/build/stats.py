@@ -36,11 +36,11 @@ def family_stats(built: BuiltModel) -> list[FamilyStats]:
     for rec in built.records:
         if rec.member.kind != "family":
             continue
-        block = built.ctx.block(rec.plugin)
         rows = nnz = 0
         names = []
         for name in rec.components:
-            comp = block.component(name)
+            owner, _, local = name.rpartition(".")  # "plugin.name" when built into another block
+            comp = built.ctx.block(owner or rec.plugin).component(local)
             if isinstance(comp, pyo.Constraint):
                 names.append(name)
                 for con in comp.values():
