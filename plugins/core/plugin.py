@@ -78,6 +78,25 @@ class CorePlugin(Plugin):
     def check(self, mission: LoadedMission, cfg: Any) -> list[Problem]:
         return check_core(mission)
 
+    def objective_bounds(self, mission: LoadedMission, cfg: Any) -> dict[str, tuple[float, float]]:
+        """Largest penalty / reward of the subordinate terms of (3), as in (29)–(30)."""
+        w, grid = mission.spec.objective, mission.grid
+        steps = grid.steps
+        airtime = len(mission.uavs) * sum(k / (steps * w.M_air) for k in grid.K)
+        return {
+            "core.objective.airtime": (airtime, 0.0),
+            "core.objective.speed": (
+                sum(u.max_speed for u in mission.uavs.values()) / w.M_vel,
+                0.0,
+            ),
+            "core.objective.fuel": (0.0, len(mission.uavs) / w.M_fuel),
+            "core.objective.altitude": (
+                0.0,
+                sum(min(u.max_altitude, mission.spec.area.max[2]) for u in mission.uavs.values())
+                / w.M_alt,
+            ),
+        }
+
     def derive(self, ctx: BuildContext, cfg: Any) -> None:
         area = ctx.mission.spec.area
         for uid, u in ctx.uavs.items():

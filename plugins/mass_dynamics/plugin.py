@@ -149,6 +149,12 @@ class MassDynamicsPlugin(Plugin):
                 )
         return out
 
+    def objective_bounds(
+        self, mission: LoadedMission, cfg: MassDynamicsConfig
+    ) -> dict[str, tuple[float, float]]:
+        """(3')'s take-off fuel term costs at most 1/M_fuel (every tank full), see (29)."""
+        return {"mass_dynamics.objective.takeoff_fuel": (1 / mission.spec.objective.M_fuel, 0.0)}
+
     def derive(self, ctx: BuildContext, cfg: MassDynamicsConfig) -> None:
         table = {uid: MassParams(u, cfg) for uid, u in ctx.uavs.items()}
         ctx.state[self.name] = table

@@ -10,7 +10,7 @@ import pyomo.environ as pyo
 
 from uavdsl.build.context import BuildContext
 from uavdsl.build.plugin import Member, Plugin
-from uavdsl.build.registry import PluginError, Registry, discover
+from uavdsl.build.registry import PluginError, Registry, discover, replacements
 from uavdsl.mission.loader import LoadedMission
 
 
@@ -47,34 +47,6 @@ class BuiltModel:
     @property
     def mission(self) -> LoadedMission:
         return self.ctx.mission
-
-
-def replacements(plugins: list[Plugin], registry: Registry) -> dict[str, str]:
-    """Target full name → ``"plugin: replacement"`` for every replaced or removed member.
-
-    Two plugins touching the same member is an error unless one requires the other; then the
-    dependent plugin's replacement wins.
-    """
-    by_target: dict[str, tuple[str, str]] = {}
-    for p in plugins:
-        claims = [
-            *((t, what) for t, what in p.replaces.items()),
-            *((t, "removed") for t in p.removes),
-        ]
-        for target, what in claims:
-            if target in by_target:
-                other = by_target[target][0]
-                if registry.depends_on(p.name, other):
-                    pass  # p builds on `other`: p's choice wins
-                elif registry.depends_on(other, p.name):
-                    continue
-                else:
-                    raise PluginError(
-                        f"plugins {other!r} and {p.name!r} both replace {target!r}; "
-                        "one of them must require the other"
-                    )
-            by_target[target] = (p.name, what)
-    return {t: f"{name}: {what}" for t, (name, what) in by_target.items()}
 
 
 def build_model(mission: LoadedMission, registry: Registry | None = None) -> BuiltModel:

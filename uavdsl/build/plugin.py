@@ -140,6 +140,11 @@ class Plugin:
     def contribute(self, ctx: BuildContext, block: Any, cfg: Any) -> None:
         """Add terms to other plugins' slots (e.g. wind drift into the core's motion equation)."""
 
+    def objective_bounds(self, mission: LoadedMission, cfg: Any) -> dict[str, tuple[float, float]]:
+        """For each subordinate objective term (full name): the largest penalty and the largest
+        reward it can contribute, for the weight check (29)–(30) (score terms: leave out)."""
+        return {}
+
     def unused_members(self, cfg: Any) -> dict[str, str]:
         """This plugin's own members not to build under ``cfg`` (member name → reason), e.g. the
         constant range (2.3) when the section selects the altitude-dependent mode (2.3')."""

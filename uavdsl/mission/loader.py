@@ -178,6 +178,8 @@ def _load(doc: YamlDocument, registry: Registry | None, disabled: Sequence[str])
     for plugin in registry.ordered(active):
         if complete or plugin.name == "core":
             problems += plugin.check(loaded, configs[plugin.name])
+    if not any(p.is_error for p in problems):
+        problems += objective_weight_problems(loaded, registry)
     placed = _place(doc.source, problems)
     if any(p.is_error for p in placed):
         raise MissionError(file, placed)
@@ -211,6 +213,41 @@ def _non_finite(data: Any, path: YamlPath) -> list[Problem]:
 
 def _position(p: Problem) -> tuple[int, int]:
     return (p.line or 0, p.column or 0)
+
+
+def objective_weight_problems(mission: LoadedMission, registry: Registry) -> list[Problem]:
+    """(29)–(30): warn when the subordinate objective terms could outweigh the smallest score.
+
+    Each active plugin reports the largest penalty and reward of its terms; terms another
+    plugin replaces (e.g. the fuel term of (3) by that of (3')) do not count.
+    """
+    from uavdsl.build.registry import replacements
+
+    if not mission.spec.waypoints:
+        return []
+    plugins = registry.ordered(mission.active)
+    replaced = replacements(plugins, registry)
+    penalty: dict[str, float] = {}
+    reward: dict[str, float] = {}
+    for p in plugins:
+        for term, (neg, pos) in p.objective_bounds(mission, mission.configs[p.name]).items():
+            if term not in replaced:
+                penalty[term], reward[term] = neg, pos
+    smallest = min(w.score for w in mission.spec.waypoints)
+    out = []
+    for kind, parts, eq in (("penalties", penalty, "(29)"), ("rewards", reward, "(30)")):
+        total = sum(parts.values())
+        if total >= smallest:
+            detail = ", ".join(f"{t.split('.')[-1]} {v:.3g}" for t, v in parts.items() if v)
+            out.append(
+                warning(
+                    ("objective",),
+                    f"the subordinate {kind} can add up to {total:.3g} ({detail}), not less than "
+                    f"the smallest waypoint score {smallest:g} {eq}: a waypoint may be skipped "
+                    "to save them; raise the M weights",
+                )
+            )
+    return out
 
 
 def _active_plugins(
