@@ -638,7 +638,7 @@ class FakeResults:
 
 
 class FakeHighs:
-    """Stands in for ``pyomo.contrib.solver.solvers.highs.Highs``."""
+    """Stands in for the adapter's Pyomo HiGHS interface (``uavdsl.solve.highs._highs``)."""
 
     def __init__(self, results: FakeResults, log: str = "") -> None:
         self.results = results
@@ -664,10 +664,10 @@ def fake_solve(
     settings: SolveSettings | None = None,
     **kwargs: Any,
 ) -> tuple[Any, FakeHighs]:
-    import pyomo.contrib.solver.solvers.highs as pyomo_highs
+    import uavdsl.solve.highs as adapter
 
     fake = FakeHighs(results, kwargs.pop("log", ""))
-    monkeypatch.setattr(pyomo_highs, "Highs", lambda: fake)
+    monkeypatch.setattr(adapter, "_highs", lambda start: fake)
     return solve_model(object(), settings or SolveSettings(), **kwargs), fake
 
 

@@ -12,7 +12,7 @@ import pytest
 from typer.testing import CliRunner
 
 from uavdsl.build.plugin import Plugin, family
-from uavdsl.build.registry import discover
+from uavdsl.build.registry import Registry, discover
 from uavdsl.cli import app
 from uavdsl.docsgen import (
     SECT2_EQUATIONS,
@@ -89,9 +89,12 @@ def test_every_sect2_equation_has_a_status(pages: dict[str, str]) -> None:
     }
     assert status["(2.15')"] == "`airspaces.sides`"
     assert status["(2.15)"].startswith("superseded by (2.15')")
-    assert status["(2.17)"] == "planned"
+    assert status["(2.17)"] == "`collision.safety`"
     assert status["(1)"].startswith("`uavdsl.timegrid.TimeGrid.floor`")
-    assert status["(4)"] == "planned" and status["(8)"] == "planned"
+    assert status["(4)"].startswith("`uavdsl_plugins.mass_dynamics.plugin.phi_acc`")
+    assert status["(8)"].startswith("`uavdsl_plugins.operating_range.plugin.range_fit`")
+    planned = [label for label, st in status.items() if st == "planned"]
+    assert planned == [], f"Sect. 2 equations without an implementation: {planned}"
 
 
 def test_sect2_constant_covers_the_paper() -> None:
@@ -239,7 +242,12 @@ class _NeedsPlugin(Plugin):
 
 
 def test_replaced_members_and_unbuildable_sections() -> None:
-    reg = discover(extra=[_MassPlugin, _NeedsPlugin])
+    full = discover()  # only the base plugins, so the fakes are the only replacers
+    reg = Registry()
+    for name in ("core", "operating_range", "airspaces"):
+        reg.add(type(full[name]), full.origins[name])
+    reg.add(_MassPlugin, "test")
+    reg.add(_NeedsPlugin, "test")
     table = member_rows(reg)
     rows = {r.full_name: r for r in table.rows}
     balance = rows["core.fuel_balance"]

@@ -328,8 +328,10 @@ def wall_stats(tmp_path_factory: pytest.TempPathFactory) -> Result:
 
 def test_build_stats_lists_every_family_with_rows(wall_stats: Result) -> None:
     rows = table_rows(wall_stats.stdout, "constraint families")
+    built = [c for c in rows if c[6] == "built"]  # range_altitude (2.3') is off in mode constant
+    assert any(c[1] == "range_altitude" and c[6].startswith("not built") for c in rows)
     families = {
-        (c[0], c[1]): c for c in rows if not c[1].startswith("objective.") and c[2] != "slot"
+        (c[0], c[1]): c for c in built if not c[1].startswith("objective.") and c[2] != "slot"
     }
     assert {f for p, f in families if p == "core"} == CORE_FAMILIES
     assert {f for p, f in families if p == "airspaces"} == {"sides", "outside"}
@@ -393,7 +395,7 @@ def test_plugins_lists_the_builtin_plugins_with_their_equations() -> None:
     for eq in ("(2.1)", "(2.13)", "(2.20)", "(2.22)", "(2.23)", "(3)"):
         assert eq in core, eq
     assert rows["airspaces"][2] == "(2.15'), (2.16')"
-    assert rows["operating_range"][2] == "(2.3)"
+    assert rows["operating_range"][2] == "(2.3), (2.3')"
     assert rows["core"][1] == "(always)"
     assert rows["operating_range"][1] == "operating_range (default on)"
     assert rows["airspaces"][1] == "airspaces"

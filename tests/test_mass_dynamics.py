@@ -84,7 +84,9 @@ def test_takes_off_with_less_than_a_full_tank_and_burns_by_2_20(heavy: Solved) -
         band = tr.band[k]
         eta = 0.0
         if band is not None:
-            eta = u.fuel_flow[u.band_names.index(band.altitude)][u.throttle_names.index(band.throttle)]
+            eta = u.fuel_flow[u.band_names.index(band.altitude)][
+                u.throttle_names.index(band.throttle)
+            ]
         burn = grid.dt_fine * (u.climb_fuel * tr.climb[t] + eta + 0.01 * tr.fuel[t])
         assert tr.fuel[t + 1] == pytest.approx(tr.fuel[t] - burn, abs=1e-6)  # (2.20i)-(ii)
     term = heavy.solution.objective_terms["mass_dynamics.objective.takeoff_fuel"]

@@ -161,7 +161,7 @@ def plugins() -> None:
     reg = discover()
     table = Table(title="uavdsl plugins")
     for col in ("plugin", "YAML section", "equations", "requires", "replaces / removes", "origin"):
-        table.add_column(col)
+        table.add_column(col, no_wrap=col in ("plugin", "origin"))
     for p in reg:
         section = "(always)" if p.name == "core" else (p.name if p.Config else "-")
         if p.default_active and p.name != "core":

@@ -128,6 +128,8 @@ SECT2_EQUATIONS: tuple[PaperEquation, ...] = (
 NON_PLUGIN_IMPLEMENTATIONS: dict[str, str] = {
     "(1)": "uavdsl.timegrid.TimeGrid.floor",
     "(11)": "uavdsl.mission.shapes.ShapeSpec.halfspaces_list",
+    "(4)": "uavdsl_plugins.mass_dynamics.plugin.phi_acc",
+    "(8)": "uavdsl_plugins.operating_range.plugin.range_fit",
 }
 
 SECTION_TITLES: dict[str, str] = {
@@ -360,11 +362,12 @@ def _components(built: BuiltModel) -> dict[str, list[ComponentInfo]]:
     for rec in built.records:
         if rec.replaced_by is not None:
             continue
-        block = getattr(built.model, rec.plugin)
-        out[rec.full_name] = [
-            ComponentInfo(f"m.{rec.plugin}.{c}", str(getattr(block, c).doc or ""))
-            for c in rec.components
-        ]
+        infos = []
+        for c in rec.components:  # "owner.name" when built into another plugin's block (slots)
+            owner, _, local = c.rpartition(".")
+            comp = getattr(built.model, owner or rec.plugin).component(local)
+            infos.append(ComponentInfo(f"m.{owner or rec.plugin}.{local}", str(comp.doc or "")))
+        out[rec.full_name] = infos
     return out
 
 
@@ -450,9 +453,14 @@ def equation_rows(rows: list[MemberRow]) -> tuple[list[EquationRow], list[tuple[
     """Status of every Sect. 2 equation, and the plugin equations that are not in Sect. 2."""
     by_label: dict[str, list[str]] = {}
     by_name = {r.full_name: r for r in rows}
+    via_slot: dict[str, list[str]] = {}  # components a plugin had built into a slot (caps)
     for r in rows:
         for label in equation_labels(r.equations):
             by_label.setdefault(label, []).append(r.full_name)
+        for c in r.components:
+            if not c.name.startswith(f"m.{r.plugin}."):
+                for label in equation_labels(c.doc):
+                    via_slot.setdefault(label, []).append(f"{code(c.name)} (via `{r.full_name}`)")
     known = {e.label for e in SECT2_EQUATIONS}
     superseded_by: dict[str, list[str]] = {}
     for e in SECT2_EQUATIONS:
@@ -461,6 +469,7 @@ def equation_rows(rows: list[MemberRow]) -> tuple[list[EquationRow], list[tuple[
 
     def implemented(label: str) -> str:
         parts = [_status(by_name[n]) for n in by_label.get(label, [])]
+        parts += via_slot.get(label, [])
         if label in NON_PLUGIN_IMPLEMENTATIONS:
             parts.append(code(NON_PLUGIN_IMPLEMENTATIONS[label]) + " (not a plugin)")
         return ", ".join(parts)

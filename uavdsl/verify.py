@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 from uavdsl.mission.fleet import UavParams
 from uavdsl.mission.loader import LoadedMission, load_mission_data
-from uavdsl.mission.shapes import HalfSpace3, signed_depth
+from uavdsl.mission.shapes import HalfSpace3, halfspaces_per_step, signed_depth
 from uavdsl.results.solution import Solution, UavTrajectory
 from uavdsl.timegrid import TimeGrid
 
@@ -78,6 +78,7 @@ CHECKS = (
     "airspaces",
     "airspace_margin",
     "airspace_segments",
+    "collision",  # collision section below
 )
 
 
@@ -278,6 +279,7 @@ class _Checker:
         self.check_visits(uavs)
         self.check_range(uavs)
         self.check_airspaces(uavs)
+        check_collision(self, uavs)  # collision section below
         return self.report
 
     # --- format: is there anything to check, and does it fit the mission? --------------------
@@ -786,33 +788,37 @@ class _Checker:
                     len(who) - 1,
                 )
 
-    # --- (2.3) -------------------------------------------------------------------------------
+    # --- (2.3), (2.3') -----------------------------------------------------------------------
     def check_range(self, uavs: Sequence[_Uav]) -> None:
-        """Horizontal distance to the ground station within ``ϱ_u`` at every fine point."""
+        """Horizontal distance to the ground station within the range at every fine point:
+        ``ϱ_u`` (mode ``constant``, (2.3)) or ``ϱ^alt z + ϱ̃^init`` at the point's altitude
+        (mode ``altitude``, (2.3'))."""
         if "operating_range" not in self.mission.active:
             self.skip("range", "operating_range is not active")
             return
         cfg = self.mission.config("operating_range")
-        if getattr(cfg, "mode", "constant") != "constant":
-            self.skip("range", f"mode {cfg.mode!r} is not checked")
+        mode = getattr(cfg, "mode", "constant")
+        if mode not in ("constant", "altitude"):
+            self.skip("range", f"mode {mode!r} is not checked")
             return
         from uavdsl_plugins.operating_range.plugin import (  # type: ignore[import-not-found]
-            range_of,
+            range_at,
         )
 
         for u in uavs:
             tr, p = u.traj, u.params
-            rho = float(range_of(cfg, p.id, p.type_name))
             gs = p.ground_station
             for t in range(self.grid.n_fine + 1):
                 self.count("range")
+                rho = float(range_at(cfg, p.id, p.type_name, tr.z[t]))
                 d = math.hypot(tr.x[t] - gs[0], tr.y[t] - gs[1])
                 if d > rho + DISTANCE_TOL:
+                    at = f" at altitude {_v(tr.z[t])} km" if mode == "altitude" else ""
                     self.fail(
                         "range",
                         tr.id,
                         t,
-                        f"{_v(d)} km from the ground station > range {_v(rho)} km",
+                        f"{_v(d)} km from the ground station > range {_v(rho)} km{at}",
                         d - rho,
                     )
 
@@ -829,19 +835,25 @@ class _Checker:
         )
 
         cfg = self.mission.config("airspaces")
-        zones = [(q.id, q.halfspaces_list()) for q in cfg.zones]
+        g = self.grid
+        # Time-varying airspaces (11): fine point t and the segment [t, t+1] are checked against
+        # the shape of coarse step ⌊t⌋ (what the model holds them to); absent there: no check.
+        zones = [(q.id, halfspaces_per_step(q, g)) for q in cfg.zones]
         segments = bool(cfg.inter_sample)
         if not segments:
             self.skip("airspace_segments", "inter_sample is off (the paper's formulation)")
-        n = self.grid.n_fine
+        n = g.n_fine
         for u in uavs:
             tr, p = u.traj, u.params
-            pad = float(margin_for(cfg, p.max_acceleration, self.grid.dt_fine))
+            pad = float(margin_for(cfg, p.max_acceleration, g.dt_fine))
             if pad <= 0:
                 self.skip("airspace_margin", "no margin configured")
             pts = [(tr.x[t], tr.y[t], tr.z[t]) for t in range(n + 1)]
-            for qid, hs in zones:
+            for qid, steps in zones:
                 for t, pos in enumerate(pts):
+                    hs = steps[g.coarse(t)]
+                    if hs is None:
+                        continue
                     self.count("airspaces")
                     depth = signed_depth(hs, pos)
                     if depth < -DISTANCE_TOL:
@@ -866,6 +878,9 @@ class _Checker:
                 if not segments:
                     continue
                 for t in range(n):
+                    hs = steps[g.coarse(t)]
+                    if hs is None:
+                        continue
                     self.count("airspace_segments")
                     if segment_interior(hs, pts[t], pts[t + 1], shrink=DISTANCE_TOL) is None:
                         continue
@@ -874,7 +889,7 @@ class _Checker:
                         "airspace_segments",
                         tr.id,
                         t,
-                        f"segment to t={self.grid.time(t + 1):.3f} h passes {_v(-depth)} km deep "
+                        f"segment to t={g.time(t + 1):.3f} h passes {_v(-depth)} km deep "
                         f"through airspace {qid}",
                         -depth,
                     )
@@ -903,6 +918,56 @@ def _sensor_radius(mission: LoadedMission, w_index: int, u: UavParams) -> float:
     from uavdsl_plugins.core.plugin import sensor_radius  # type: ignore[import-not-found]
 
     return float(sensor_radius(mission, w_index, u))
+
+
+# --- collision: (2.17), (2.18) ---------------------------------------------------------------
+# Kept apart from the checks above: owned by the ``collision`` plugin.
+
+#: Safety box (2.17): an axis counts as separated when ``|Δ| ≥ ε_axis − COLLISION_TOL`` (km).
+COLLISION_TOL = 1e-6
+
+
+def check_collision(checker: _Checker, uavs: Sequence[_Uav]) -> None:
+    """(2.17)–(2.18): every pair the ``collision`` section names keeps the safety box at every
+    fine point where both are airborne (``airborne[k] = 1`` for both): on at least one axis the
+    true coordinate difference is at least ``ε_axis``. Between fine points nothing is checked
+    (the plugin does not enforce it either)."""
+    mission = checker.mission
+    if "collision" not in mission.active:
+        checker.skip("collision", "collision is not active")
+        return
+    from uavdsl_plugins.collision.plugin import (  # type: ignore[import-not-found]
+        pair_list,
+    )
+
+    cfg = mission.config("collision")
+    eps = [float(e) for e in cfg.safety]
+    g = checker.grid
+    by_id = {u.traj.id: u.traj for u in uavs}
+    for a, b in pair_list(cfg, [u.id for u in mission.spec.uavs]):
+        if a not in by_id or b not in by_id:
+            continue  # reported by `format`
+        ta, tb = by_id[a], by_id[b]
+        for t in range(g.n_fine + 1):
+            k = g.coarse(t)
+            if ta.airborne[k] != 1 or tb.airborne[k] != 1:
+                continue
+            checker.count("collision")
+            gap = [
+                abs(pa - pb)
+                for pa, pb in zip(
+                    (ta.x[t], ta.y[t], ta.z[t]), (tb.x[t], tb.y[t], tb.z[t]), strict=True
+                )
+            ]
+            if any(gap[i] >= eps[i] - COLLISION_TOL for i in range(3)):
+                continue
+            checker.fail(
+                "collision",
+                a,
+                t,
+                f"{b} within the safety box: |Δ| = {_pt(gap)} km, ε = {_pt(eps)} km",
+                min(eps[i] - gap[i] for i in range(3)),
+            )
 
 
 def verify_solution(sol: Solution, mission: LoadedMission | None = None) -> VerifyReport:

@@ -12,9 +12,15 @@ paper's open problem. The flown constant-acceleration arc leaves that straight l
 ``‖a‖Δt_f²/8``; ``margin`` (km, or ``auto`` = ``ā_u Δt_f²/8``) enlarges every airspace to cover it.
 ``inter_sample: false`` is the paper's formulation exactly.
 
-Index pruning from the reach boxes: (u, q, k) whose reach boxes lie outside one half-space get
-no binaries; sides that the UAV can never be on get none; rows that hold anywhere in the box are
-left out; every big-M is ``c^{rhs} − min_{box} c·x``.
+Airspaces may change with time, (11) ``c_{q,i}(⌊t⌋)``: a shape's ``active`` window and
+``velocity`` (:mod:`uavdsl.mission.shapes`) give its half-spaces per coarse step ``k``; a step on
+which it does not exist gets no binaries and no rows, and the fine points of step ``k`` (with
+``inter_sample`` also the first of ``k+1``) are held to step ``k``'s half-spaces.
+
+Index pruning from the reach boxes: (u, q, k) whose reach boxes lie outside one half-space (or
+whose bounding box the airspace does not reach into) get no binaries; sides that the UAV can
+never be on get none; rows that hold anywhere in the box are left out; every big-M is
+``c^{rhs} − min_{box} c·x``.
 
 Components: ``airspaces.side[u,q,i,k]``, ``airspaces.sides[u,q,i,k,t]`` (2.15'),
 ``airspaces.outside[u,q,k]`` (2.16').
@@ -22,6 +28,8 @@ Components: ``airspaces.side[u,q,i,k]``, ``airspaces.sides[u,q,i,k,t]`` (2.15'),
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -36,7 +44,14 @@ from uavdsl.mission.fleet import given_endpoints
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.model import Identifier
 from uavdsl.mission.problems import Problem, error, warning
-from uavdsl.mission.shapes import HalfSpace3, ShapeSpec, interior_volume, signed_depth
+from uavdsl.mission.shapes import (
+    HalfSpace3,
+    ShapeSpec,
+    boxes_outside,
+    halfspaces_per_step,
+    interior_volume,
+    signed_depth,
+)
 
 
 class Airspace(ShapeSpec):
@@ -64,18 +79,31 @@ def margin_for(cfg: AirspacesConfig, max_acceleration: float, dt_fine: float) ->
     return max_acceleration * dt_fine**2 / 8 if cfg.margin == "auto" else float(cfg.margin)
 
 
-def effective_zones(cfg: AirspacesConfig, mission: LoadedMission) -> dict[str, list[HalfSpace3]]:
-    """The airspaces that reach into the mission area once enlarged by the largest margin."""
+Steps = list[list[HalfSpace3] | None]
+"""A shape's half-spaces per coarse index ``k`` (``None``: it does not exist on that step)."""
+
+
+def effective_zones(cfg: AirspacesConfig, mission: LoadedMission) -> dict[str, Steps]:
+    """Per airspace that reaches into the mission area (enlarged by the largest margin) on some
+    coarse step: its half-spaces per step, ``None`` on the steps where it is absent or outside."""
     pad = max(
         (margin_for(cfg, u.max_acceleration, mission.grid.dt_fine) for u in mission.uavs.values()),
         default=0.0,
     )
     area = mission.spec.area
-    out = {}
+
+    def inside(hs: list[HalfSpace3] | None) -> bool:
+        return hs is not None and interior_volume([(n, o + pad) for n, o in hs], area.min, area.max)
+
+    out: dict[str, Steps] = {}
     for q in cfg.zones:
-        hs = q.halfspaces_list()
-        if interior_volume([(n, o + pad) for n, o in hs], area.min, area.max):
-            out[q.id] = hs
+        if q.varies:
+            steps = [hs if inside(hs) else None for hs in halfspaces_per_step(q, mission.grid)]
+        else:
+            hs = q.halfspaces_list()
+            steps = [hs if inside(hs) else None] * len(mission.grid.K)
+        if any(hs is not None for hs in steps):
+            out[q.id] = steps
     return out
 
 
@@ -83,7 +111,7 @@ def effective_zones(cfg: AirspacesConfig, mission: LoadedMission) -> dict[str, l
 class _Index:
     """What ``declare`` prepared for the families."""
 
-    shapes: dict[str, list[HalfSpace3]]
+    shapes: dict[str, Steps]
     groups: list[tuple[str, str, int]] = field(default_factory=list)
     """(u, q, k) that need a decision (2.16')."""
     rows: dict[tuple[str, str, int, int, int], float] = field(default_factory=dict)
@@ -106,34 +134,54 @@ class AirspacesPlugin(Plugin):
             if q.id in seen:
                 out.append(error((*path, "id"), f"airspace id {q.id!r} is used twice"))
             seen.add(q.id)
-            hs = q.halfspaces_list()
             if q.id not in inside_area:
-                out.append(warning(path, f"airspace {q.id} has no volume inside the mission area"))
+                when = " while it is active" if q.varies else ""
+                out.append(
+                    warning(path, f"airspace {q.id} has no volume inside the mission area{when}")
+                )
                 continue
-            for ui, u in enumerate(mission.spec.uavs):
-                params = mission.uavs[u.id]
-                pad = margin_for(cfg, params.max_acceleration, mission.grid.dt_fine)
-                for key, p in given_endpoints(u):
-                    # on the ground, the first airborne point is right above: test it too
-                    lifted = (p[0], p[1], max(p[2], params.min_altitude))
-                    if min(signed_depth(hs, p), signed_depth(hs, lifted)) < pad - 1e-9:
-                        where = "inside" if signed_depth(hs, p) < pad - 1e-9 else "right under"
-                        out.append(
-                            error(
-                                ("uavs", ui, key),
-                                f"{key} [{', '.join(f'{c:g}' for c in p)}] lies {where} "
-                                f"airspace {q.id}",
-                            )
-                        )
-            for wi, w in enumerate(mission.spec.waypoints):
-                if signed_depth(hs, w.position) < 0:
+            out += self._check_points(cfg, mission, q.id, inside_area[q.id])
+        return out
+
+    def _check_points(
+        self, cfg: AirspacesConfig, mission: LoadedMission, qid: str, steps: Steps
+    ) -> list[Problem]:
+        """Start and end outside the airspace (on the steps they are at); waypoints seeable."""
+        out: list[Problem] = []
+        grid = mission.grid
+
+        def depth(k: int, p: Sequence[float]) -> float:
+            hs = steps[k]
+            return math.inf if hs is None else signed_depth(hs, p)
+
+        for ui, u in enumerate(mission.spec.uavs):
+            params = mission.uavs[u.id]
+            pad = margin_for(cfg, params.max_acceleration, grid.dt_fine) - 1e-9
+            for key, p in given_endpoints(u):
+                # The start (end) is there on the first (last) step. On the ground, the first
+                # (last) airborne point is right above it: blocked if the airspace is there always.
+                at = 0 if key == "start" else grid.steps
+                lifted = (p[0], p[1], max(p[2], params.min_altitude))
+                inside = depth(at, p) < pad
+                if inside or all(depth(k, lifted) < pad for k in grid.K):
+                    where = "inside" if inside else "right under"
                     out.append(
-                        warning(
-                            ("waypoints", wi, "position"),
-                            f"waypoint {w.id} lies inside airspace {q.id}; "
-                            "it can only be seen from outside",
+                        error(
+                            ("uavs", ui, key),
+                            f"{key} [{', '.join(f'{c:g}' for c in p)}] lies {where} airspace {qid}",
                         )
                     )
+        for wi, w in enumerate(mission.spec.waypoints):
+            opens, closes = w.window or (0.0, grid.horizon)
+            ks = grid.coarse_in_window(opens, closes) or list(grid.K)
+            if all(depth(k, w.position) < 0 for k in ks):
+                out.append(
+                    warning(
+                        ("waypoints", wi, "position"),
+                        f"waypoint {w.id} lies inside airspace {qid}; "
+                        "it can only be seen from outside",
+                    )
+                )
         return out
 
     def derive(self, ctx: BuildContext, cfg: AirspacesConfig) -> None:
@@ -160,12 +208,15 @@ class AirspacesPlugin(Plugin):
         sides: list[tuple[str, str, int, int]] = []
         for uid, u in ctx.uavs.items():
             pad = margin_for(cfg, u.max_acceleration, ctx.grid.dt_fine)
-            for qid, hs in shapes.items():
+            for qid, steps in shapes.items():
                 for k in ctx.grid.K:
+                    hs = steps[k]
+                    if hs is None:  # the airspace does not exist on this step
+                        continue
                     pts = self._points(ctx, k, cfg)
                     boxes = [ctx.reach[uid][t] for t in pts]
-                    # Outside via one half-space at every point already: nothing to decide.
-                    if any(all(box_min_dot(n, *b) >= o + pad for b in boxes) for n, o in hs):
+                    # Outside at every point (and segment) already: nothing to decide.
+                    if boxes_outside([(n, o + pad) for n, o in hs], boxes):
                         continue
                     usable = [
                         i
@@ -198,7 +249,9 @@ class AirspacesPlugin(Plugin):
         core = ctx.block("core")
 
         def rule(_m: Any, u: str, q: str, i: int, k: int, t: int) -> Any:
-            n, o = shapes[q][i]
+            hs = shapes[q][k]
+            assert hs is not None
+            n, o = hs[i]
             pad = margin_for(cfg, ctx.uavs[u].max_acceleration, ctx.grid.dt_fine)
             lhs = sum(
                 c * v

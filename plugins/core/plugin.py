@@ -177,13 +177,13 @@ class CorePlugin(Plugin):
                         m.vy[uid, t].fix(0)
         fly_t = [(u, t) for u, t in ut if grid.coarse(t) in flyable[u]]
         move_t = []
-        for u, t in ut_minus:
+        for uid, t in ut_minus:
             k = grid.coarse(t)
-            if k in flyable[u] or (grid.is_last_fine_of_coarse(t) and k + 1 in flyable[u]):
-                move_t.append((u, t))
+            if k in flyable[uid] or (grid.is_last_fine_of_coarse(t) and k + 1 in flyable[uid]):
+                move_t.append((uid, t))
             else:
-                m.ax[u, t].fix(0)
-                m.ay[u, t].fix(0)
+                m.ax[uid, t].fix(0)
+                m.ay[uid, t].fix(0)
         visits = visit_index(ctx)
         ctx.state["core"] = CoreIndex(flyable, fly_t, visits, move_t)
         pk = ctx.polygon.size

@@ -65,12 +65,12 @@ class FlightDynamicsPlugin(Plugin):
     Config = FlightDynamicsConfig
     summary = "minimum-velocity indicator and altitude/throttle-band limits of Sect. 2.1"
     replaces: ClassVar[dict[str, str]] = {
-        "core.altitude_limits": "(2.4') flight_dynamics.altitude_limits",
-        "core.speed_limits": "(2.8'') flight_dynamics.speed_limits",
-        "core.acceleration_limits": "(2.9') flight_dynamics.acceleration_limits",
-        "core.band_choice": "(2.21') flight_dynamics.band_choice",
-        "core.speed_definition": "(2.22') flight_dynamics.speed_definition",
-        "core.altitude_bands": "(2.23) relaxed by (b − b̄): flight_dynamics.altitude_bands",
+        "core.altitude_limits": "(2.4')",
+        "core.speed_limits": "(2.8'')",
+        "core.acceleration_limits": "(2.9')",
+        "core.band_choice": "(2.21')",
+        "core.speed_definition": "(2.22')",
+        "core.altitude_bands": "(2.23) relaxed by (b − b̄)",
     }
 
     def check(self, mission: LoadedMission, cfg: FlightDynamicsConfig) -> list[Problem]:

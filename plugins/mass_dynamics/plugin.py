@@ -115,8 +115,8 @@ class MassDynamicsPlugin(Plugin):
     requires = ("flight_dynamics",)
     summary = "fuel-dependent ceiling, speed, acceleration and fuel burn of Sect. 2.2"
     replaces: ClassVar[dict[str, str]] = {
-        "core.fuel_balance": "(2.20i)-(2.20iv) mass_dynamics.fuel_balance",
-        "core.objective.fuel": "(3') mass_dynamics.objective.takeoff_fuel",
+        "core.fuel_balance": "(2.20i)–(2.20iv)",
+        "core.objective.fuel": "(3') take-off fuel",
     }
     removes: ClassVar[tuple[str, ...]] = ("core.fuel_start",)
 

@@ -56,8 +56,8 @@ def build_model(mission: LoadedMission, registry: Registry | None = None) -> Bui
     plugins = registry.ordered(mission.active)
     replaced = replacements(plugins, registry)
     for p in plugins:
-        for member, reason in p.unused_members(mission.configs[p.name]).items():
-            replaced.setdefault(f"{p.name}.{member}", f"{p.name}: {reason}")
+        for unused, reason in p.unused_members(mission.configs[p.name]).items():
+            replaced.setdefault(f"{p.name}.{unused}", f"{p.name}: {reason}")
     known = {m.full_name(p.name) for p in plugins for m in p.members}
     for target in replaced:
         plugin = target.split(".", 1)[0]

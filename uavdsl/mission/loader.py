@@ -221,12 +221,15 @@ def objective_weight_problems(mission: LoadedMission, registry: Registry) -> lis
     Each active plugin reports the largest penalty and reward of its terms; terms another
     plugin replaces (e.g. the fuel term of (3) by that of (3')) do not count.
     """
-    from uavdsl.build.registry import replacements
+    from uavdsl.build.registry import PluginError, replacements
 
     if not mission.spec.waypoints:
         return []
     plugins = registry.ordered(mission.active)
-    replaced = replacements(plugins, registry)
+    try:
+        replaced = replacements(plugins, registry)
+    except PluginError:
+        return []  # conflicting plugins: the build reports it
     penalty: dict[str, float] = {}
     reward: dict[str, float] = {}
     for p in plugins:

@@ -6,6 +6,11 @@ A shape is given in exactly one of three ways and always compiles to half-spaces
 * ``halfspaces``: the paper's form (11)/(13), a list of ``{normal, offset}``;
 * ``box``: an axis-parallel box ``{min, max}`` (6 half-spaces);
 * ``prism``: a convex polygon ``footprint`` extruded from ``floor`` to ``ceiling``.
+
+A shape may also change with time, as (11) and (13) allow (``c_{q,i}(⌊t⌋)``, ``n_{p,i}(⌊t⌋)``):
+``active`` limits it to a time window and ``velocity`` lets it translate. The model samples a
+shape once per coarse step, at the step's time ``kΔt``; :func:`halfspaces_at_step` gives the
+half-spaces of coarse index ``k`` (``None`` when the shape does not exist then).
 """
 
 from __future__ import annotations
@@ -17,9 +22,13 @@ from collections.abc import Sequence
 import numpy as np
 from pydantic import Field, model_validator
 
-from uavdsl.mission.base import Km, Section, Vec2, Vec3
+from uavdsl.mission.base import Hours, Km, Section, Speed, Vec2, Vec3
+from uavdsl.timegrid import TimeGrid
 
 HalfSpace3 = tuple[tuple[float, float, float], float]
+
+#: Tolerance (h) of the ``active`` window's edges against a coarse step's time.
+TIME_EDGE_TOL = 1e-9
 
 
 class HalfSpaceSpec(Section):
@@ -80,6 +89,15 @@ class ShapeSpec(Section):
     """Axis-parallel box shorthand."""
     prism: PrismSpec | None = None
     """Vertical prism over a convex polygon."""
+    active: tuple[Hours, Hours] | None = None
+    """Time window ``[from, to]`` (h) in which the shape exists; outside it there is none. The
+    model samples the shape at each coarse step's time ``kΔt``, so step ``k`` (which lasts until
+    ``(k+1)Δt``) has it when ``from ≤ kΔt < to``: a shape active during ``[0, 0.5]`` is gone on the
+    step that starts at 0.5 h. Default: always."""
+    velocity: tuple[Speed, Speed, Speed] | None = None
+    """The shape translates at ``[vx, vy, vz]`` (km/h) from where it is given at ``t = 0``: on
+    coarse step ``k`` every offset is ``o_i + n_i · v · kΔt`` (unit normals ``n_i``). Default:
+    static."""
 
     @model_validator(mode="after")
     def _exactly_one(self) -> ShapeSpec:
@@ -90,6 +108,17 @@ class ShapeSpec(Section):
                 + (f" (got {', '.join(given)})" if given else "")
             )
         return self
+
+    @model_validator(mode="after")
+    def _window(self) -> ShapeSpec:
+        if self.active is not None and not self.active[0] < self.active[1]:
+            raise ValueError("active: the window [from, to] needs from < to")
+        return self
+
+    @property
+    def varies(self) -> bool:
+        """True when the shape has a time window or moves."""
+        return self.active is not None or self.velocity is not None
 
     def halfspaces_list(self) -> list[HalfSpace3]:
         """The shape as unit-normal half-spaces ``n · x ≤ o``."""
@@ -104,6 +133,35 @@ class ShapeSpec(Section):
             return box_halfspaces(self.box.min, self.box.max)
         assert self.prism is not None
         return prism_halfspaces(self.prism.footprint, self.prism.floor, self.prism.ceiling)
+
+    def exists_at(self, hours: float) -> bool:
+        """Whether the shape exists at time ``hours`` (``from ≤ hours < to`` of ``active``)."""
+        if self.active is None:
+            return True
+        start, stop = self.active
+        return start - TIME_EDGE_TOL <= hours < stop - TIME_EDGE_TOL
+
+    def halfspaces_at(self, hours: float) -> list[HalfSpace3] | None:
+        """The half-spaces ``n_i · x ≤ o_i + n_i · v · hours`` at a time, ``None`` if it does not
+        exist then (the time-dependent form (11) / (13))."""
+        if not self.exists_at(hours):
+            return None
+        hs = self.halfspaces_list()
+        if self.velocity is None:
+            return hs
+        shift = [self.velocity[a] * hours for a in range(3)]
+        return [(n, o + sum(n[a] * shift[a] for a in range(3))) for n, o in hs]
+
+
+def halfspaces_at_step(shape: ShapeSpec, grid: TimeGrid, k: int) -> list[HalfSpace3] | None:
+    """``c_{q,i}(⌊t⌋), c^{rhs}_{q,i}(⌊t⌋)`` of (11) / (13) for the coarse index ``k``: the shape
+    sampled at ``kΔt``; ``None`` when it does not exist on that step."""
+    return shape.halfspaces_at(grid.coarse_time(k))
+
+
+def halfspaces_per_step(shape: ShapeSpec, grid: TimeGrid) -> list[list[HalfSpace3] | None]:
+    """:func:`halfspaces_at_step` for every coarse index ``k = 0..T``."""
+    return [halfspaces_at_step(shape, grid, k) for k in grid.K]
 
 
 def _cross(o: Sequence[float], a: Sequence[float], b: Sequence[float]) -> float:
@@ -194,3 +252,30 @@ def interior_volume(
     pts = np.array(verts)
     centred = pts - pts.mean(axis=0)
     return bool(np.linalg.matrix_rank(centred, tol=1e-6) == 3)
+
+
+#: Boxes are enlarged by this much (km) before the volume test of :func:`boxes_outside`, so that a
+#: flat or point box (a fixed start position) is tested as well.
+BOX_PAD = 1e-3
+
+
+def boxes_outside(
+    halfspaces: Sequence[HalfSpace3], boxes: Sequence[tuple[Sequence[float], Sequence[float]]]
+) -> bool:
+    """True when no straight segment between points of the boxes enters the shape's interior.
+
+    Either one half-space keeps every box out (``min_box n · x ≥ o``), or the shape has no volume
+    inside the boxes' common bounding box, which contains all those segments. Used to prune
+    (u, q, k) of airspaces and wind zones from reach boxes; ``False`` means "may enter".
+    """
+    if not boxes:
+        return True
+
+    def min_dot(n: Sequence[float], lo: Sequence[float], hi: Sequence[float]) -> float:
+        return sum(n[a] * (lo[a] if n[a] > 0 else hi[a]) for a in range(3))
+
+    if any(all(min_dot(n, lo, hi) >= o for lo, hi in boxes) for n, o in halfspaces):
+        return True
+    lo = [min(b[0][a] for b in boxes) - BOX_PAD for a in range(3)]
+    hi = [max(b[1][a] for b in boxes) + BOX_PAD for a in range(3)]
+    return not interior_volume(halfspaces, lo, hi)

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import io
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
@@ -147,17 +147,42 @@ def parse_progress(line: str, p: Progress) -> bool:
     return True
 
 
+def _highs(start: Sequence[tuple[Any, float]] | None) -> Any:
+    """Pyomo's HiGHS interface, handing HiGHS a starting solution right before it runs.
+
+    The start must be set after Pyomo's last model update (an update may reset HiGHS's
+    solution), hence the hook in ``_solve``; it uses the interface's column map, and is skipped
+    if a future Pyomo renames it.
+    """
+    import highspy
+    from pyomo.contrib.solver.solvers.highs import Highs
+
+    class StartedHighs(Highs):  # type: ignore[misc]
+        def _solve(self) -> Any:
+            columns = getattr(self, "_pyomo_var_to_solver_var_map", None)
+            if start and columns:
+                by_id = {id(v): x for v, x in start}
+                sol = highspy.HighsSolution()
+                sol.col_value = [by_id.get(vid, 0.0) for vid in sorted(columns, key=columns.get)]
+                sol.value_valid = True
+                self._solver_model.setSolution(sol)
+            return super()._solve()
+
+    return StartedHighs()
+
+
 def solve_model(
     model: Any,
     settings: SolveSettings,
     log_path: Path | None = None,
     on_progress: Callable[[Progress], None] | None = None,
+    start: Sequence[tuple[Any, float]] | None = None,
 ) -> SolveOutcome:
-    """Solve ``model`` in place (values loaded when a solution exists)."""
+    """Solve ``model`` in place (values loaded when a solution exists); ``start`` pairs Pyomo
+    variables with the values of a feasible solution HiGHS starts from."""
     from pyomo.contrib.solver.common.results import SolutionStatus, TerminationCondition
-    from pyomo.contrib.solver.solvers.highs import Highs
 
-    opt = Highs()
+    opt = _highs(start)
     if not opt.available():
         raise RuntimeError("HiGHS (highspy) is not available")
     version = ".".join(map(str, opt.version()))
