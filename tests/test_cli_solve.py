@@ -243,6 +243,7 @@ def test_solver_section_of_the_yaml_is_used_without_flags(small: Run) -> None:
         "gap": 5e-5,
         "threads": None,
         "seed": 3,
+        "start": "routes",
         "options": {},
     }
     assert "(tolerance: 0.005%)" in log  # the YAML gap reached HiGHS
@@ -873,6 +874,13 @@ def test_relative_gap(objective: float | None, bound: float | None, gap: float |
 def test_solve_settings_as_dict() -> None:
     s = SolveSettings(time_limit=5.0, gap=0.001, threads=2, seed=4, options={"a": 1})
     d = s.as_dict()
-    assert d == {"time_limit": 5.0, "gap": 0.001, "threads": 2, "seed": 4, "options": {"a": 1}}
+    assert d == {
+        "time_limit": 5.0,
+        "gap": 0.001,
+        "threads": 2,
+        "seed": 4,
+        "start": "routes",
+        "options": {"a": 1},
+    }
     d["options"]["b"] = 2
     assert s.options == {"a": 1}  # a copy

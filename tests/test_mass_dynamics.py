@@ -120,3 +120,18 @@ def test_mass_parameters_are_checked() -> None:
 def test_mass_dynamics_activates_flight_dynamics() -> None:
     mission = load_mission_text(SURVEY + MASS)
     assert mission.active.index("flight_dynamics") < mission.active.index("mass_dynamics")
+
+
+def test_verifier_replays_the_mass_model(heavy: Solved) -> None:
+    from uavdsl.verify import verify_solution
+
+    report = verify_solution(heavy.solution, heavy.mission)
+    assert report.ok, "\n".join(report.lines())
+    assert report.checks["mass"] > 0 and report.checks["fuel"] > 0
+    sol = heavy.solution.model_copy(deep=True)
+    tr = sol.uavs[0]
+    t = next(i for i in range(len(tr.t)) if tr.airborne[i // 3] and tr.z[i] > 1)
+    tr.fuel[t] += 5.0  # breaks (2.20i)
+    tr.z[t] = 13.7  # above the (2.27) ceiling at that fuel
+    bad = verify_solution(sol, heavy.mission)
+    assert {v.check for v in bad.violations} >= {"fuel", "mass"}

@@ -225,17 +225,6 @@ def test_fuel_start_must_be_full(basic: Solved) -> None:
     assert [v.message.split(",")[0] for v in report.of("fuel")] == ["fuel 1995 kg at the start"]
 
 
-def test_balance_skipped_when_mass_dynamics_is_active(basic: Solved) -> None:
-    sol, traj = _copy(basic)
-    traj.fuel[_airborne_fine(sol, traj)[1]] -= 10.0
-    mission = dataclasses.replace(basic.mission, active=(*basic.mission.active, "mass_dynamics"))
-    report = verify_solution(sol, mission)
-    assert report.ok
-    assert "mass_dynamics" in report.skipped["fuel"]
-    traj.fuel[3] = -1.0  # the bounds still hold
-    assert "fuel" in _violated(verify_solution(sol, mission))
-
-
 def test_moved_waypoint_breaks_visit(basic: Solved) -> None:
     sol, _ = _copy(basic)
     moved = load_mission_text(BASIC.replace("[60, 40, 5]", "[160, 40, 5]"))

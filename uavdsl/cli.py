@@ -246,6 +246,12 @@ def _print_stats(built: Any) -> None:
     out.print(v)
 
 
+class StartKind(StrEnum):
+    routes = "routes"
+    grounded = "grounded"
+    none = "none"
+
+
 class ExportFormat(StrEnum):
     lp = "lp"
     mps = "mps"
@@ -329,6 +335,10 @@ def solve(
     ] = None,
     threads: Annotated[int | None, typer.Option("--threads", show_default=False)] = None,
     seed: Annotated[int | None, typer.Option("--seed", show_default=False)] = None,
+    start: Annotated[
+        StartKind | None,
+        typer.Option("--start", help="Starting solution: routes (default), grounded or none."),
+    ] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing outputs.")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress display.")] = False,
     disable: DisableOpt = None,
@@ -343,8 +353,8 @@ def solve(
         prepare_output_dir,
         write_outputs,
     )
-    from uavdsl.solve.highs import solve_model
     from uavdsl.solve.progress import ProgressDisplay
+    from uavdsl.solve.start import solve_with_start
 
     for name, value, ok, rule in (
         ("--time-limit", time_limit, time_limit is None or time_limit > 0, "> 0"),
@@ -358,11 +368,11 @@ def solve(
     loaded = _load(mission, disable)
     folder = output if output is not None else default_output_dir(loaded.name)
     check_output_dir(folder, force)  # before solving: never lose a solve to a refused write
-    settings = settings_for(loaded, time_limit, gap, threads, seed)
+    settings = settings_for(loaded, time_limit, gap, threads, seed, start.value if start else None)
     built = build_model(loaded)
     prepare_output_dir(folder, force)  # only now: a build error leaves no empty folder
     with ProgressDisplay(enabled=not quiet, name=loaded.name) as display:
-        outcome = solve_model(built.model, settings, folder / "solver.log", display.update)
+        outcome = solve_with_start(built, settings, folder / "solver.log", display.update)
     solution = extract_solution(built, outcome, settings)
     write_outputs(folder, solution, log=None)
     _summary(solution, folder)

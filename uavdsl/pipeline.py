@@ -11,7 +11,8 @@ from uavdsl.build.registry import Registry, discover
 from uavdsl.mission.loader import LoadedMission, load_mission, load_mission_text
 from uavdsl.results.extract import extract_solution
 from uavdsl.results.solution import Solution
-from uavdsl.solve.highs import Progress, SolveOutcome, SolveSettings, solve_model
+from uavdsl.solve.highs import Progress, SolveOutcome, SolveSettings
+from uavdsl.solve.start import solve_with_start
 
 
 def settings_for(
@@ -20,6 +21,7 @@ def settings_for(
     gap: float | None = None,
     threads: int | None = None,
     seed: int | None = None,
+    start: str | None = None,
 ) -> SolveSettings:
     """The mission's ``solver`` section with command-line values winning."""
     s = mission.spec.solver
@@ -29,6 +31,7 @@ def settings_for(
         threads=threads if threads is not None else s.threads,
         seed=seed if seed is not None else s.seed,
         options=dict(s.options),
+        start=s.start if start is None else start,
     )
 
 
@@ -49,7 +52,7 @@ def solve_loaded(
 ) -> Solved:
     built = build_model(mission, registry)
     settings = settings or settings_for(mission)
-    outcome = solve_model(built.model, settings, log_path, on_progress)
+    outcome = solve_with_start(built, settings, log_path, on_progress)
     return Solved(mission, built, outcome, extract_solution(built, outcome, settings))
 
 

@@ -79,6 +79,8 @@ CHECKS = (
     "airspace_margin",
     "airspace_segments",
     "collision",  # collision section below
+    "mass",
+    "wind_zones",
 )
 
 
@@ -280,6 +282,9 @@ class _Checker:
         self.check_range(uavs)
         self.check_airspaces(uavs)
         check_collision(self, uavs)  # collision section below
+        for u in uavs:
+            self.check_mass(u)
+        self.check_wind_zones(uavs)
         return self.report
 
     # --- format: is there anything to check, and does it fit the mission? --------------------
@@ -540,13 +545,27 @@ class _Checker:
 
     # --- climb / descent bounds --------------------------------------------------------------
     def check_climb(self, u: _Uav) -> None:
-        """``0 ≤ v^{z,+} ≤ v̄^{z,+}_u`` and ``0 ≤ v^{z,-} ≤ v̄^{z,-}_u``."""
+        """``0 ≤ v^{z,+} ≤ v̄^{z,+}_u`` and ``0 ≤ v^{z,-} ≤ v̄^{z,-}_u``; with ``flight_dynamics``
+        the band's rates (2.25), (2.26) and the lowest band's descent rate in the phases."""
         tr, p = u.traj, u.params
+        banded = "flight_dynamics" in self.mission.active
         for t in range(self.grid.n_fine):
             self.count("climb")
+            k = self.grid.coarse(t)
+            climb_top, descent_top = p.max_climb_rate, p.max_descent_rate
+            if banded:
+                band = u.bands[k]
+                if band is not None:
+                    climb_top = min(climb_top, p.climb_rates[band[0]][band[1]])
+                    descent_top = p.descent_rates[band[0]][band[1]]
+                elif tr.airborne[k] == 1:
+                    climb_top = min(climb_top, p.initial_climb_rate)
+                    descent_top = max(p.descent_rates[0])
+                else:
+                    climb_top, descent_top = min(climb_top, p.initial_climb_rate), 0.0
             for name, value, top in (
-                ("climb", tr.climb[t], p.max_climb_rate),
-                ("descent", tr.descent[t], p.max_descent_rate),
+                ("climb", tr.climb[t], climb_top),
+                ("descent", tr.descent[t], descent_top),
             ):
                 if value < -RATE_TOL:
                     self.fail("climb", tr.id, t, f"{name} rate {_v(value)} km/h < 0", -value)
@@ -579,6 +598,16 @@ class _Checker:
                 )
             band = u.bands[k]
             if band is None:
+                top = p.band_ceilings[0]  # take-off / landing phase: within the lowest band
+                if k in self.phase_steps(u) and z > top + ALTITUDE_TOL:
+                    self.fail(
+                        "altitude",
+                        tr.id,
+                        t,
+                        f"z = {_v(z)} km above the lowest band ({_v(top)} km) in a take-off or "
+                        "landing phase",
+                        z - top,
+                    )
                 continue
             i = band[0]
             lo, hi = p.band_floors[i], p.band_ceilings[i]
@@ -624,9 +653,8 @@ class _Checker:
         module does not know; then only the bounds are checked.
         """
         tr, p, g = u.traj, u.params, self.grid
-        own_model = "mass_dynamics" in self.mission.active
-        if own_model:
-            self.skip("fuel", "start and balance skipped: mass_dynamics is active")
+        if "mass_dynamics" in self.mission.active:
+            self.check_mass_fuel(u)
         else:
             self.count("fuel")
             if abs(tr.fuel[0] - p.fuel_capacity) > _dyn_tol(p.fuel_capacity):
@@ -672,6 +700,142 @@ class _Checker:
                     f - p.fuel_capacity,
                 )
 
+    def phase_steps(self, u: _Uav) -> set[int]:
+        """Coarse steps of the take-off and landing phases of ``flight_dynamics`` (Sect. 2.1):
+        the first and last ``t̄_u`` airborne steps, where no band and no minimum speed apply."""
+        if "flight_dynamics" not in self.mission.active:
+            return set()
+        from uavdsl_plugins.flight_dynamics.plugin import min_speed_steps
+
+        ones = [k for k, b in enumerate(u.traj.airborne) if b == 1]
+        if not ones:
+            return set()
+        steps = min_speed_steps(u.params, self.grid, self.mission.config("flight_dynamics"))
+        return set(ones[:steps]) | set(ones[-steps:] if steps else [])
+
+    def check_mass_fuel(self, u: _Uav) -> None:
+        """(2.20i)–(2.20iv): airborne ``g(t+1) = g(t) − Δt_f (ξ v^{z,+} + η + φ^fuel g(t))``,
+        on the ground constant; the take-off fuel is free ((2.19) is dropped)."""
+        from uavdsl_plugins.mass_dynamics.plugin import MassParams
+
+        tr, p, g = u.traj, u.params, self.grid
+        mp = MassParams(p, self.mission.config("mass_dynamics"))
+        dt = g.dt_fine
+        for t in range(g.n_fine):
+            k = g.coarse(t)
+            self.count("fuel")
+            if tr.airborne[k] != 1:
+                predicted = tr.fuel[t]
+            else:
+                band = u.bands[k]
+                eta = 0.0 if band is None else p.fuel_flow[band[0]][band[1]]
+                burn = p.climb_fuel * tr.climb[t] + eta + mp.phi_fuel * tr.fuel[t]
+                predicted = tr.fuel[t] - dt * burn
+            res = tr.fuel[t + 1] - predicted
+            if abs(res) > _dyn_tol(tr.fuel[t + 1], tr.fuel[t]):
+                self.fail(
+                    "fuel",
+                    tr.id,
+                    t + 1,
+                    f"fuel {_v(tr.fuel[t + 1])} kg, (2.20i)–(2.20iv) give {_v(predicted)} kg",
+                    abs(res),
+                )
+
+    def check_mass(self, u: _Uav) -> None:
+        """``mass_dynamics``: ceiling (2.27), speed caps (2.28) (and the share of ``v̄_u`` in the
+        take-off/landing phases), acceleration cap (2.29), all at the solution's fuel."""
+        if "mass_dynamics" not in self.mission.active:
+            self.skip("mass", "mass_dynamics is not active")
+            return
+        from uavdsl_plugins.mass_dynamics.plugin import MassParams
+
+        tr, p, g = u.traj, u.params, self.grid
+        mp = MassParams(p, self.mission.config("mass_dynamics"))
+        for t in range(g.n_fine + 1):
+            k = g.coarse(t)
+            if tr.airborne[k] != 1:
+                continue
+            self.count("mass")
+            fuel = tr.fuel[t]
+            ceiling = min(p.max_altitude, mp.ceiling(fuel))
+            if tr.z[t] > ceiling + ALTITUDE_TOL:
+                self.fail(
+                    "mass",
+                    tr.id,
+                    t,
+                    f"z = {_v(tr.z[t])} km > (2.27) ceiling {_v(ceiling)} km at {_v(fuel)} kg",
+                    tr.z[t] - ceiling,
+                )
+            band = u.bands[k]
+            top = mp.factor(fuel) * (p.band_max_speeds[band[0]] if band else p.max_speed)
+            speed = math.hypot(tr.vx[t], tr.vy[t])
+            if speed > top + SPEED_TOL:
+                self.fail(
+                    "mass",
+                    tr.id,
+                    t,
+                    f"|v| = {_v(speed)} km/h > (2.28) cap {_v(top)} km/h at {_v(fuel)} kg",
+                    speed - top,
+                )
+            if t < g.n_fine:
+                acc_top = mp.factor(fuel) * mp.acceleration
+                acc = math.hypot(tr.ax[t], tr.ay[t])
+                if acc > acc_top * (1 + ACCELERATION_REL_TOL) + ACCELERATION_ABS_TOL:
+                    self.fail(
+                        "mass",
+                        tr.id,
+                        t,
+                        f"|a| = {_v(acc)} km/h² > (2.29) cap {_v(acc_top)} km/h² at {_v(fuel)} kg",
+                        acc - acc_top,
+                    )
+
+    def check_wind_zones(self, uavs: Sequence[_Uav]) -> None:
+        """Wind zones: a zone flag 1 means every fine point of that step lies inside the zone
+        (the corrected (2.30)–(2.32)), 0 means none lies strictly inside; no drift on the ground."""
+        cfg = self.mission.config("wind") if "wind" in self.mission.active else None
+        if cfg is None or not getattr(cfg, "zones", None):
+            self.skip("wind_zones", "no wind zones")
+            return
+        from uavdsl.mission.shapes import halfspaces_at_step, signed_depth
+
+        g = self.grid
+        for u in uavs:
+            tr = u.traj
+            for zone in cfg.zones:
+                flags = tr.series.get(f"wind.zone_{zone.id}")
+                if flags is None:
+                    continue
+                for k, flag in enumerate(flags):
+                    hs = halfspaces_at_step(zone, g, k)
+                    for t in g.fine_in(k):
+                        self.count("wind_zones")
+                        depth = 0.0 if hs is None else signed_depth(hs, (tr.x[t], tr.y[t], tr.z[t]))
+                        if flag and (hs is None or depth > DISTANCE_TOL):
+                            self.fail(
+                                "wind_zones",
+                                tr.id,
+                                t,
+                                f"flagged inside zone {zone.id} but {_v(depth)} km outside",
+                                depth,
+                            )
+                        elif not flag and depth < -DISTANCE_TOL:
+                            self.fail(
+                                "wind_zones",
+                                tr.id,
+                                t,
+                                f"{_v(-depth)} km inside zone {zone.id} without its wind",
+                                -depth,
+                            )
+            drift_x, drift_y = _drift(tr, "drift_x"), _drift(tr, "drift_y")
+            for t in range(g.n_fine):
+                k = g.coarse(t)
+                grounded = tr.airborne[k] != 1 and tr.airborne[min(k + 1, g.steps)] != 1
+                drift = math.hypot(drift_x(t), drift_y(t))
+                if grounded and drift > SPEED_TOL:
+                    self.fail(
+                        "wind_zones", tr.id, t, f"drift {_v(drift)} km/h on the ground", drift
+                    )
+
     # --- (2.10)–(2.12), (2.21) ---------------------------------------------------------------
     def check_airborne(self, u: _Uav) -> None:
         """One flight: the flags read ``0…0 1…1 0…0``; a band is set exactly while airborne."""
@@ -695,10 +859,11 @@ class _Checker:
                     f"coarse step(s) {', '.join(map(str, gaps))}",
                     float(len(gaps)),
                 )
+        phases = self.phase_steps(u)
         for k in range(g.steps + 1):
             self.count("airborne")
             has_band = tr.band[k] is not None
-            if flags[k] == 1 and not has_band:
+            if flags[k] == 1 and not has_band and k not in phases:
                 self.fail("airborne", tr.id, g.fine_of(k), "airborne without a band", 1.0)
             elif flags[k] != 1 and has_band:
                 self.fail("airborne", tr.id, g.fine_of(k), "band set on the ground", 1.0)

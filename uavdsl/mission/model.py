@@ -203,6 +203,10 @@ class SolverOptions(Section):
     """HiGHS threads (the MIP search itself is single-threaded)."""
     seed: int = Field(default=0, ge=0)
     """Random seed."""
+    start: Literal["routes", "grounded", "none"] = "routes"
+    """Starting solution handed to HiGHS: ``routes`` (a greedy route plan flown by the model
+    with the visits fixed), ``grounded`` (every UAV stays on the ground) or ``none``; see
+    docs/model.md."""
     options: dict[str, bool | int | float | str] = Field(default_factory=dict)
     """Further raw HiGHS options, e.g. ``{mip_heuristic_effort: 0.2}``."""
 

@@ -35,6 +35,7 @@ class SolveSettings:
     threads: int | None = None
     seed: int = 0
     options: dict[str, Any] = field(default_factory=dict)
+    start: str = "routes"
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -42,6 +43,7 @@ class SolveSettings:
             "gap": self.gap,
             "threads": self.threads,
             "seed": self.seed,
+            "start": self.start,
             "options": dict(self.options),
         }
 

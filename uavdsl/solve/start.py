@@ -2,19 +2,31 @@
 
 On paper-sized missions HiGHS's own heuristics may find no feasible point for minutes: its
 dives head for the many-waypoint region of the LP bound, where the speed equalities and band
-choices rarely fit. Every mission whose UAVs start and end at the same place on the ground has
-a trivial solution: nobody takes off. Handing it to HiGHS gives an incumbent from the first
-second (so a time limit always returns a valid plan) and a reference for its improvement
-heuristics (RINS, local branching).
+choices rarely fit. Two starts help:
+
+* ``grounded``: nobody takes off — feasible whenever every UAV may stay at its start; an
+  incumbent from the first second, so a time limit always returns a valid plan.
+* ``routes`` (default): a greedy team-orienteering plan (:mod:`uavdsl.solve.routes`) fixes which
+  UAV visits which waypoint around which step; with the assignment given, HiGHS finds the
+  trajectories in seconds. Waypoints the plan cannot fly are dropped one by one; if nothing
+  works, the grounded start is used.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import math
+import time
+from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import pyomo.environ as pyo
 
-from uavdsl.solve.highs import SolveSettings, solve_model
+from uavdsl.build.builder import BuiltModel
+from uavdsl.solve.highs import Progress, SolveOutcome, SolveSettings, solve_model
+from uavdsl.solve.routes import PLANNING_SPEED_SHARE, PlanningUav, Route, plan_routes
+from uavdsl.timegrid import TimeGrid
 
 
 def grounded_start(model: Any, time_limit: float = 30.0) -> list[tuple[Any, float]] | None:
@@ -34,6 +46,145 @@ def grounded_start(model: Any, time_limit: float = 30.0) -> list[tuple[Any, floa
             v.unfix()
     if not outcome.has_solution:
         return None
+    return _values(model)
+
+
+def _planning_uavs(built: BuiltModel) -> list[PlanningUav]:
+    ctx = built.ctx
+    grid, factor = ctx.grid, ctx.polygon.inner_factor
+    out = []
+    for uid, u in ctx.uavs.items():
+        settle = int(ctx.derived.get("flight_dynamics", {}).get(uid, {}).get("t_bar", 0))
+        on_ground_start = u.start[2] < u.min_altitude
+        on_ground_end = u.end[2] < u.min_altitude
+        out.append(
+            PlanningUav(
+                id=uid,
+                start=(u.start[0], u.start[1]),
+                end=(u.end[0], u.end[1]),
+                speed=u.max_speed * factor * PLANNING_SPEED_SHARE,
+                first_step=(1 + settle) if on_ground_start else 0,
+                last_step=(grid.steps - 1 - settle) if on_ground_end else grid.steps,
+            )
+        )
+    return out
+
+
+def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]] | None:
+    """Plan routes, let HiGHS fly them, return the solution; ``None`` when no plan with at
+    least one visit can be flown within ``time_limit``.
+
+    Each attempt fixes every visit binary to the plan and first also the airborne blocks
+    (take off just in time, land as soon as the way home allows), which HiGHS completes in
+    seconds; failing that, the blocks are freed; failing that too, the longest route loses its
+    last visit.
+    """
+    from uavdsl_plugins.core.plugin import core_index
+
+    ctx, m = built.ctx, built.model
+    candidates: dict[tuple[str, str], list[int]] = {}
+    for u, w, k in core_index(ctx).visits:
+        candidates.setdefault((u, w), []).append(k)
+    wps = ctx.mission.spec.waypoints
+    positions = {w.id: (w.position[0], w.position[1]) for w in wps}
+    uavs = {u.id: u for u in _planning_uavs(built)}
+    routes = plan_routes(
+        list(uavs.values()),
+        positions,
+        {w.id: w.score for w in wps},
+        {key: sorted(ks) for key, ks in candidates.items()},
+        ctx.grid.dt,
+    )
+    deadline = time.perf_counter() + time_limit
+    while any(r.stops for r in routes):
+        planned = {(r.uav, s.waypoint): s.step for r in routes for s in r.stops}
+        blocks = {r.uav: _airborne_block(uavs[r.uav], r, positions, ctx.grid) for r in routes}
+        for fix_blocks in (True, False):
+            left = deadline - time.perf_counter()
+            if left < 1:
+                return None
+            fixed = _fix_plan(m, planned, blocks if fix_blocks else None)
+            try:
+                outcome = solve_model(
+                    m,
+                    SolveSettings(
+                        time_limit=min(left, 30.0), gap=0.02, options={"mip_max_improving_sols": 1}
+                    ),
+                )
+            finally:
+                for var in fixed:
+                    var.unfix()
+            if outcome.has_solution:
+                return _values(m)
+        longest = max(routes, key=lambda r: len(r.stops))
+        longest.stops = longest.stops[:-1]
+    return None
+
+
+def _airborne_block(
+    uav: PlanningUav, route: Route, positions: dict[str, tuple[float, float]], grid: TimeGrid
+) -> tuple[int, int] | None:
+    """Coarse steps (first, last) the plan is airborne; ``None`` for an empty route."""
+    if not route.stops:
+        return None
+    first, last = route.stops[0], route.stops[-1]
+    out_steps = math.ceil(math.dist(uav.start, positions[first.waypoint]) / (uav.speed * grid.dt))
+    back_steps = math.ceil(math.dist(positions[last.waypoint], uav.end) / (uav.speed * grid.dt))
+    lead = uav.first_step - (1 if uav.first_step else 0)  # take-off roll and acceleration
+    take_off = max(1 if uav.first_step else 0, first.step - out_steps - lead - 1)
+    land = min(uav.last_step + lead, last.step + back_steps + lead)
+    return take_off, land
+
+
+def _fix_plan(
+    m: Any, planned: dict[tuple[str, str], int], blocks: dict[str, tuple[int, int] | None] | None
+) -> list[Any]:
+    """Fix the visits (and, if given, the airborne blocks) of the plan; returns what it fixed."""
+    fixed = []
+    for (u, w, k), var in m.core.d.items():
+        var.fix(1 if planned.get((u, w)) == k else 0)
+        fixed.append(var)
+    if blocks is not None:
+        for (u, k), var in m.core.b.items():
+            if var.fixed:
+                continue
+            block = blocks.get(u)
+            var.fix(1 if block is not None and block[0] <= k <= block[1] else 0)
+            fixed.append(var)
+    return fixed
+
+
+def _values(model: Any) -> list[tuple[Any, float]]:
+    """Every variable with its current value (a loaded solution)."""
     return [
         (v, float(v.value)) for v in model.component_data_objects(pyo.Var) if v.value is not None
     ]
+
+
+def solve_with_start(
+    built: BuiltModel,
+    settings: SolveSettings,
+    log_path: Path | None = None,
+    on_progress: Callable[[Progress], None] | None = None,
+) -> SolveOutcome:
+    """:func:`solve_model` from the starting solution ``settings.start`` asks for.
+
+    The time spent on the start counts against the time limit, and the reported seconds
+    include it.
+    """
+    model = built.model
+    t0 = time.perf_counter()
+    start = None
+    if settings.start in ("routes", "grounded"):
+        share = 0.4 if settings.start == "routes" else 0.2
+        budget = 60.0 if settings.time_limit is None else max(1.0, share * settings.time_limit)
+        if settings.start == "routes":
+            start = route_start(built, budget)
+        if start is None:
+            start = grounded_start(model, max(1.0, budget - (time.perf_counter() - t0)))
+    spent = time.perf_counter() - t0
+    if settings.time_limit is not None:
+        settings = dataclasses.replace(settings, time_limit=max(1.0, settings.time_limit - spent))
+    outcome = solve_model(model, settings, log_path, on_progress, start)
+    outcome.seconds += spent
+    return outcome
