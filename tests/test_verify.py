@@ -7,7 +7,6 @@ a deep copy and asserts which check fires and by how much, so a verifier that ac
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import pytest
