@@ -173,7 +173,15 @@ class MassDynamicsPlugin(Plugin):
             )
 
     def contribute(self, ctx: BuildContext, block: Any, cfg: MassDynamicsConfig) -> None:
-        """(2.28) per altitude band and (2.29) as caps in the core's slots."""
+        """(2.28) and (2.29) as caps in the core's slots.
+
+        (2.28) caps ``‖v‖`` at ``f(g) v̄_{u,i} + V̄_u (1 − Σ_j s_{u,i,j})`` for each altitude band.
+        For a band as fast as the fastest (all bands of the paper's UAVs) the row holds without
+        its big-M: ``‖v‖ ≤ f(g) V̄_u`` is valid in every band, on the ground and in the take-off
+        and landing phases (where (2.8'') allows ``v̄_u``; uncapped by the literal (2.28), which
+        would let a heavy UAV roll off at full speed). One unconditional row replaces those
+        bands; slower bands keep theirs with ``M = V̄_u − f(F) v̄_{u,i}``, the least that is valid.
+        """
         core, g = ctx.block("core"), ctx.grid
         idx = core_index(ctx)
         # no mass dependence: the caps equal (2.8'') / (2.9') and are left out
@@ -185,34 +193,74 @@ class MassDynamicsPlugin(Plugin):
         }
         if not dependent:
             return
+
+        def top(u: str) -> float:
+            p = ctx.uavs[u]
+            return max(p.max_speed, *p.band_max_speeds)
+
+        overall = {
+            (u, t): mass_params(ctx, u).factor(core.fuel[u, t]) * top(u)
+            for u, t in idx.fly_t
+            if u in dependent
+        }
+        ctx.slots.add_speed_cap(self.name, "speed_cap", "(2.28)", overall)
         for i in range(max(len(ctx.uavs[u].band_names) for u in dependent)):
             bounds = {}
             for u, t in idx.fly_t:
                 p = ctx.uavs[u]
-                if u not in dependent or i >= len(p.band_names):
+                if u not in dependent or i >= len(p.band_names) or p.band_max_speeds[i] >= top(u):
                     continue
+                mp = mass_params(ctx, u)
                 in_band = sum(core.s[u, p.band_names[i], j, g.coarse(t)] for j in p.throttle_names)
-                factor = mass_params(ctx, u).factor(core.fuel[u, t])
-                bounds[(u, t)] = factor * p.band_max_speeds[i] + max(p.band_max_speeds) * (
+                slack = top(u) - mp.factor(p.fuel_capacity) * p.band_max_speeds[i]
+                bounds[(u, t)] = mp.factor(core.fuel[u, t]) * p.band_max_speeds[i] + slack * (
                     1 - in_band
                 )
-            ctx.slots.add_speed_cap(self.name, f"speed_cap_band{i + 1}", "(2.28)", bounds)
-        # (2.28) leaves the take-off and landing phases (no band: b − b̄ = 1) uncapped; cap them at
-        # the mass-dependent share of v̄_u, so a heavy UAV does not roll off at full speed.
-        fd = ctx.block("flight_dynamics")
-        phase = {}
-        for u, t in idx.fly_t:
-            if u in dependent:
-                p, k = ctx.uavs[u], g.coarse(t)
-                slack = max(p.band_max_speeds) * (1 - core.b[u, k] + fd.b_bar[u, k])
-                phase[(u, t)] = mass_params(ctx, u).factor(core.fuel[u, t]) * p.max_speed + slack
-        ctx.slots.add_speed_cap(self.name, "speed_cap_phase", "(2.28) take-off/landing", phase)
+            if bounds:
+                ctx.slots.add_speed_cap(self.name, f"speed_cap_band{i + 1}", "(2.28)", bounds)
         accel = {
             (u, t): mass_params(ctx, u).factor(core.fuel[u, t]) * mass_params(ctx, u).acceleration
             for u, t in idx.move_t
             if u in dependent
         }
         ctx.slots.add_accel_cap(self.name, "acceleration_cap", "(2.29)", accel)
+
+    @family("(2.28) valid inequality")
+    def band_fuel_limit(self, ctx: BuildContext, m: Any, cfg: MassDynamicsConfig) -> None:
+        """g(t) ≤ F − Σ (F − G_{u,i,j}) s_{u,i,j}(⟦t⟧): a fast band needs a light UAV (a cut).
+
+        In band (i, j) the speed is at least ``θ_{u,i,j} cos(π/K)`` by (2.22') but at most
+        ``f(g) v̄_{u,i}`` by (2.28), with ``f(g) = φ^acc g/(F+m) + 1`` falling in ``g``; so the
+        band can only be flown with at most ``G = (1 − θ cos(π/K)/v̄_{u,i}) (F+m)/(−φ^acc)`` kg on
+        board. Valid for every integer solution; the LP relaxation cannot see it, because it
+        mixes bands, and without it it proves optimality many times slower.
+        """
+        core, g = ctx.block("core"), ctx.grid
+        c = ctx.polygon.inner_factor
+        limits: dict[str, dict[tuple[int, int], float]] = {}
+        for uid, u in ctx.uavs.items():
+            mp = mass_params(ctx, uid)
+            if mp.phi_acc >= 0:
+                continue
+            for i, j in u.bands:
+                need = u.band_speeds[i][j] * c / u.band_max_speeds[i]
+                most = (1 - need) * (u.fuel_capacity + u.empty_mass) / -mp.phi_acc
+                if most < u.fuel_capacity:
+                    limits.setdefault(uid, {})[(i, j)] = max(most, 0.0)
+
+        def rule(_m: Any, u: str, t: int) -> Any:
+            p, k = ctx.uavs[u], g.coarse(t)
+            cut = sum(
+                (p.fuel_capacity - most) * core.s[u, p.band_names[i], p.throttle_names[j], k]
+                for (i, j), most in limits[u].items()
+            )
+            return core.fuel[u, t] <= p.fuel_capacity - cut
+
+        m.band_fuel_limit = pyo.Constraint(
+            [(u, t) for u, t in core_index(ctx).fly_t if u in limits],
+            rule=rule,
+            doc="(2.28) valid inequality: fast bands only with little fuel",
+        )
 
     @family("(2.27)")
     def ceiling(self, ctx: BuildContext, m: Any, cfg: MassDynamicsConfig) -> None:
@@ -227,7 +275,13 @@ class MassDynamicsPlugin(Plugin):
 
     @family("(2.20i)–(2.20iv)")
     def fuel_balance(self, ctx: BuildContext, m: Any, cfg: MassDynamicsConfig) -> None:
-        """Airborne: g(t+1) = g(t) − Δt_f (ξ v^{z,+} + Σ η s + φ^fuel g(t)); grounded: constant."""
+        """Airborne: g(t+1) = g(t) − Δt_f (ξ v^{z,+} + Σ η s + φ^fuel g(t)); grounded: constant.
+
+        The paper writes every big-M as ``F_u``; the rows only need the most one fine step can
+        burn, so each gets that instead (tighter LP, same integer solutions):
+        (2.20i) ``M = Δt_f (ξ v̄^{z,+} + φ^fuel F)`` (no band on the ground), (2.20ii) and
+        (2.20iii) need none (burn ≥ 0), (2.20iv) ``M = Δt_f (ξ v̄^{z,+} + max η + φ^fuel F)``.
+        """
         core, g = ctx.block("core"), ctx.grid
         dt = g.dt_fine
         rows = [(u, t) for u in ctx.uavs for t in g.T_f_minus]
@@ -238,30 +292,38 @@ class MassDynamicsPlugin(Plugin):
             extra = mass_params(ctx, u).phi_fuel * core.fuel[u, t]
             return core.fuel[u, t] - dt * (p.climb_fuel * core.climb[u, t] + bands + extra)
 
-        def cap(u: str) -> float:
-            return ctx.uavs[u].fuel_capacity
+        def grounded_burn(u: str) -> float:
+            p = ctx.uavs[u]
+            return dt * (
+                p.climb_fuel * p.max_climb_rate + mass_params(ctx, u).phi_fuel * p.fuel_capacity
+            )
+
+        def max_burn(u: str) -> float:
+            return grounded_burn(u) + dt * max(max(r) for r in ctx.uavs[u].fuel_flow)
 
         def b(u: str, t: int) -> Any:
             return core.b[u, g.coarse(t)]
 
         m.fuel_balance_i = pyo.Constraint(
             rows,
-            rule=lambda _m, u, t: core.fuel[u, t + 1] <= cap(u) * (1 - b(u, t)) + burned(u, t),
+            rule=lambda _m, u, t: (
+                core.fuel[u, t + 1] <= burned(u, t) + grounded_burn(u) * (1 - b(u, t))
+            ),
             doc="(2.20i) fuel burn while airborne",
         )
         m.fuel_balance_ii = pyo.Constraint(
             rows,
-            rule=lambda _m, u, t: core.fuel[u, t + 1] >= -cap(u) * (1 - b(u, t)) + burned(u, t),
-            doc="(2.20ii) fuel burn while airborne",
+            rule=lambda _m, u, t: core.fuel[u, t + 1] >= burned(u, t),
+            doc="(2.20ii) fuel burn while airborne (needs no big-M: burn ≥ 0)",
         )
         m.fuel_balance_iii = pyo.Constraint(
             rows,
-            rule=lambda _m, u, t: core.fuel[u, t + 1] <= core.fuel[u, t] + cap(u) * b(u, t),
-            doc="(2.20iii) no consumption on the ground",
+            rule=lambda _m, u, t: core.fuel[u, t + 1] <= core.fuel[u, t],
+            doc="(2.20iii) fuel never increases (needs no big-M)",
         )
         m.fuel_balance_iv = pyo.Constraint(
             rows,
-            rule=lambda _m, u, t: core.fuel[u, t + 1] >= core.fuel[u, t] - cap(u) * b(u, t),
+            rule=lambda _m, u, t: core.fuel[u, t + 1] >= core.fuel[u, t] - max_burn(u) * b(u, t),
             doc="(2.20iv) no consumption on the ground",
         )
 

@@ -62,6 +62,8 @@ def _planning_uavs(built: BuiltModel) -> list[PlanningUav]:
                 id=uid,
                 start=(u.start[0], u.start[1]),
                 end=(u.end[0], u.end[1]),
+                # wind is left out: the model rides tail- and avoids headwinds by itself, and a
+                # leg it cannot fly only costs that route its last visit
                 speed=u.max_speed * factor * PLANNING_SPEED_SHARE,
                 first_step=(1 + settle) if on_ground_start else 0,
                 last_step=(grid.steps - 1 - settle) if on_ground_end else grid.steps,
@@ -71,13 +73,15 @@ def _planning_uavs(built: BuiltModel) -> list[PlanningUav]:
 
 
 def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]] | None:
-    """Plan routes, let HiGHS fly them, return the solution; ``None`` when no plan with at
-    least one visit can be flown within ``time_limit``.
+    """Plan routes, let HiGHS fly them one UAV after the other, return the solution; ``None``
+    when no UAV's plan can be flown within ``time_limit``.
 
-    Each attempt fixes every visit binary to the plan and first also the airborne blocks
-    (take off just in time, land as soon as the way home allows), which HiGHS completes in
-    seconds; failing that, the blocks are freed; failing that too, the longest route loses its
-    last visit.
+    UAVs are handled in order of planned score, the others on the ground (not yet planned) or
+    fixed to the trajectory found for them (already planned), so each solve is a one-UAV
+    problem that respects everything already decided (airspaces, collisions). An attempt fixes
+    the UAV's visit binaries to its plan and first also its airborne block (take off just in
+    time, land as soon as the way home allows), which HiGHS completes in seconds; failing that
+    the block is freed; failing that too, the route loses its last visit.
     """
     from uavdsl_plugins.core.plugin import core_index
 
@@ -87,38 +91,100 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
         candidates.setdefault((u, w), []).append(k)
     wps = ctx.mission.spec.waypoints
     positions = {w.id: (w.position[0], w.position[1]) for w in wps}
+    scores = {w.id: w.score for w in wps}
     uavs = {u.id: u for u in _planning_uavs(built)}
     routes = plan_routes(
         list(uavs.values()),
         positions,
-        {w.id: w.score for w in wps},
+        scores,
         {key: sorted(ks) for key, ks in candidates.items()},
         ctx.grid.dt,
     )
+    if not any(r.stops for r in routes):
+        return None
     deadline = time.perf_counter() + time_limit
-    while any(r.stops for r in routes):
-        planned = {(r.uav, s.waypoint): s.step for r in routes for s in r.stops}
-        blocks = {r.uav: _airborne_block(uavs[r.uav], r, positions, ctx.grid) for r in routes}
-        for fix_blocks in (True, False):
-            left = deadline - time.perf_counter()
-            if left < 1:
+    per_attempt = max(3.0, time_limit / (2 * len(routes)))
+    owners = _owners(m, set(uavs))
+    fixed_here: list[Any] = []  # everything this function fixes, to be released at the end
+
+    def fix(var: Any, value: float) -> None:
+        """Fix at the solver's value, rounded into the variable's domain (solver noise)."""
+        if var.fixed:
+            return
+        if var.is_integer():
+            value = round(value)
+        lo, hi = var.bounds
+        value = min(max(value, lo if lo is not None else value), hi if hi is not None else value)
+        var.fix(value)
+        fixed_here.append(var)
+
+    def ground(uav: str) -> list[Any]:
+        out = [v for v in (*m.core.b.values(), *m.core.d.values()) if not v.fixed]
+        out = [v for v in out if v.index()[0] == uav]
+        for v in out:
+            v.fix(0)
+        return out
+
+    grounded = {r.uav: ground(r.uav) for r in routes}
+    done: set[str] = set()
+    flown = 0
+    try:
+        for route in sorted(routes, key=lambda r: -sum(scores[s.waypoint] for s in r.stops)):
+            for v in grounded.pop(route.uav):
+                v.unfix()
+            ok = False
+            while not ok and time.perf_counter() < deadline - 1:
+                planned = {(route.uav, s.waypoint): s.step for s in route.stops}
+                block = _airborne_block(uavs[route.uav], route, positions, ctx.grid)
+                for fix_block in (True, False) if route.stops else (True,):
+                    attempt = _fix_plan(m, route.uav, planned, block if fix_block else None)
+                    try:
+                        outcome = solve_model(
+                            m,
+                            SolveSettings(
+                                time_limit=min(deadline - time.perf_counter(), per_attempt),
+                                gap=0.05,
+                                options={"mip_max_improving_sols": 1},
+                            ),
+                        )
+                    finally:
+                        for v in attempt:
+                            v.unfix()
+                    ok = outcome.has_solution
+                    if ok:
+                        break
+                if not ok:
+                    if not route.stops:
+                        return None
+                    route.stops = route.stops[:-1]
+            if not ok:
                 return None
-            fixed = _fix_plan(m, planned, blocks if fix_blocks else None)
-            try:
-                outcome = solve_model(
-                    m,
-                    SolveSettings(
-                        time_limit=min(left, 30.0), gap=0.02, options={"mip_max_improving_sols": 1}
-                    ),
-                )
-            finally:
-                for var in fixed:
-                    var.unfix()
-            if outcome.has_solution:
-                return _values(m)
-        longest = max(routes, key=lambda r: len(r.stops))
-        longest.stops = longest.stops[:-1]
-    return None
+            flown += bool(route.stops)
+            done.add(route.uav)
+            for v, who in owners:  # keep what is decided for the UAVs handled so far
+                if who <= done and v.value is not None:
+                    fix(v, v.value)
+        return _values(m) if flown else None
+    finally:
+        for v in fixed_here:
+            v.unfix()
+        for rest in grounded.values():
+            for v in rest:
+                v.unfix()
+
+
+def _owners(m: Any, uav_ids: set[str]) -> list[tuple[Any, frozenset[str]]]:
+    """Every free variable with the UAVs its index names (a pair for collision binaries)."""
+    out = []
+    for v in m.component_data_objects(pyo.Var):
+        if v.fixed:
+            continue
+        key = v.index()
+        parts = key if isinstance(key, tuple) else (key,)
+        who = frozenset(x for x in parts if isinstance(x, str) and x in uav_ids)
+        if who:
+            out.append((v, who))
+    return out
 
 
 def _airborne_block(
@@ -137,19 +203,18 @@ def _airborne_block(
 
 
 def _fix_plan(
-    m: Any, planned: dict[tuple[str, str], int], blocks: dict[str, tuple[int, int] | None] | None
+    m: Any, uav: str, planned: dict[tuple[str, str], int], block: tuple[int, int] | None
 ) -> list[Any]:
-    """Fix the visits (and, if given, the airborne blocks) of the plan; returns what it fixed."""
+    """Fix ``uav``'s visits to the plan (and, if given, its airborne block); returns them."""
     fixed = []
     for (u, w, k), var in m.core.d.items():
-        var.fix(1 if planned.get((u, w)) == k else 0)
-        fixed.append(var)
-    if blocks is not None:
-        for (u, k), var in m.core.b.items():
-            if var.fixed:
-                continue
-            block = blocks.get(u)
-            var.fix(1 if block is not None and block[0] <= k <= block[1] else 0)
+        if u == uav and not var.fixed:
+            var.fix(1 if planned.get((u, w)) == k else 0)
+            fixed.append(var)
+    for (u, k), var in m.core.b.items():
+        if u == uav and not var.fixed and (block is not None or not planned):
+            on = block is not None and block[0] <= k <= block[1]
+            var.fix(1 if on else 0)
             fixed.append(var)
     return fixed
 
@@ -176,7 +241,7 @@ def solve_with_start(
     t0 = time.perf_counter()
     start = None
     if settings.start in ("routes", "grounded"):
-        share = 0.4 if settings.start == "routes" else 0.2
+        share = 0.5 if settings.start == "routes" else 0.2
         budget = 60.0 if settings.time_limit is None else max(1.0, share * settings.time_limit)
         if settings.start == "routes":
             start = route_start(built, budget)

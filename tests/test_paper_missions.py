@@ -1,0 +1,121 @@
+"""The Sect. 4.2 analogues in missions/: full-size ones build and return a verified plan under a
+short time limit, the reduced ones solve to optimality and show what their feature does."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from uavdsl.build.builder import build_model
+from uavdsl.mission.loader import load_mission, load_mission_text
+from uavdsl.pipeline import Solved, settings_for, solve_loaded
+from uavdsl.results.extract import model_size
+from uavdsl.verify import verify_solution
+from uavdsl_plugins.operating_range.plugin import range_fit
+
+MISSIONS = Path(__file__).resolve().parents[1] / "missions"
+FULL = ["wind-zones", "mass-dynamics", "mass-absent", "altitude-range"]
+
+
+def _solve(name: str, **limits: float) -> Solved:
+    mission = load_mission(MISSIONS / f"{name}.yaml")
+    return solve_loaded(mission, settings_for(mission, **limits))  # type: ignore[arg-type]
+
+
+def _verified(solved: Solved) -> None:
+    report = verify_solution(solved.solution, solved.mission)
+    assert report.ok, "\n".join(report.lines())
+
+
+@pytest.mark.parametrize("name", FULL)
+def test_full_size_missions_validate_and_build(name: str) -> None:
+    mission = load_mission(MISSIONS / f"{name}.yaml")
+    built = build_model(mission)
+    size = model_size(built)
+    assert size["binaries"] > 1000 and size["rows"] > 5000  # paper-sized, not a toy
+    assert built.seconds < 30
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", FULL)
+def test_full_size_missions_return_a_verified_plan_within_a_short_limit(name: str) -> None:
+    """The route-plan start gives HiGHS a plan with visits; the incumbent passes the replay."""
+    solved = _solve(name, time_limit=60)
+    sol = solved.solution
+    assert sol.status in ("feasible", "optimal")
+    assert len(sol.visited()) >= 2
+    _verified(solved)
+
+
+# --- wind (Sect. 4.2.1) -------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def windy() -> Solved:
+    solved = _solve("wind-zones-small")
+    assert solved.solution.status == "optimal"
+    return solved
+
+
+def test_wind_zones_small_is_optimal_and_verified(windy: Solved) -> None:
+    assert windy.solution.solve_seconds < 60
+    _verified(windy)
+    for tr in windy.solution.uavs:  # airborne, every UAV is in some zone: Table 9 covers all
+        drift = [
+            math.hypot(a, b)
+            for a, b in zip(tr.series["wind.drift_x"], tr.series["wind.drift_y"], strict=True)
+        ]
+        assert max(drift) >= 100 - 1e-6
+
+
+def test_tailwinds_save_fuel_against_calm_air(windy: Solved) -> None:
+    text = (MISSIONS / "wind-zones-small.yaml").read_text().split("\nwind:", 1)[0]
+    calm = solve_loaded(load_mission_text(text)).solution
+    assert calm.status == "optimal"
+    burned = {u.id: u.fuel[0] - u.fuel[-1] for u in windy.solution.uavs}
+    burned_calm = {u.id: u.fuel[0] - u.fuel[-1] for u in calm.uavs}
+    assert sorted(windy.solution.visited()) == sorted(calm.visited())
+    assert burned["UAV-1"] < burned_calm["UAV-1"]
+
+
+# --- range (Sect. 4.2.2) ------------------------------------------------------------------------
+
+
+def test_altitude_range_small_sends_each_uav_where_its_altitude_reaches() -> None:
+    solved = _solve("altitude-range-small")
+    sol = solved.solution
+    assert sol.status == "optimal"
+    assert sol.visited() == {"WP-1": "UAV-1", "WP-2": "UAV-2"}
+    _verified(solved)
+    rho_alt, rho_init = range_fit(15, 6371)
+    rho0 = rho_init + math.sqrt(2 * 0.005 * 6371 - 0.005**2)
+    heron = sol.uav("UAV-1")
+    visit = heron.visits[0]
+    t = visit.step * (sol.time_grid.fine_steps + 1)
+    reach = math.dist((heron.x[t], heron.y[t]), (20, 50))
+    assert reach > 185  # beyond the constant range (2.3)
+    assert reach <= rho_alt * heron.z[t] + rho0 + 1e-6  # covered at the altitude flown
+    for x, y, z in zip(heron.x, heron.y, heron.z, strict=True):
+        assert math.dist((x, y), (20, 50)) <= rho_alt * z + rho0 + 1e-6
+
+
+# --- mass (Sect. 4.2.3) -------------------------------------------------------------------------
+
+
+def test_mass_dependencies_cost_against_their_absence() -> None:
+    heavy = _solve("mass-dynamics-small")
+    light = _solve("mass-absent-small")
+    assert heavy.solution.status == light.solution.status == "optimal"
+    _verified(heavy)
+    _verified(light)
+    assert heavy.solution.objective is not None and light.solution.objective is not None
+    # the absence run drops restrictions only: its optimum can be no worse
+    assert light.solution.objective >= heavy.solution.objective - 2e-4 * abs(
+        heavy.solution.objective
+    )
+    h, l = heavy.solution.uav("UAV-1"), light.solution.uav("UAV-1")
+    assert sum(h.airborne) >= sum(l.airborne)  # slowed by (2.28), the Heron needs longer
+    for tr in (h, l):
+        assert tr.fuel[0] < 2000  # (2.19) dropped in both
