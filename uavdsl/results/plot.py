@@ -67,23 +67,43 @@ def plot_solution(sol: Solution, path: Path) -> Path:
 
 
 def _airspaces(ax: Any, mission: dict[str, Any]) -> None:
-    """Draw each airspace's footprint (box or prism; half-space shapes are clipped to the area)."""
+    """Draw airspace footprints (grey) and wind-zone footprints (dashed blue) as they are at
+    t = 0 (a moving or temporary shape is marked so); half-space shapes are clipped to the area."""
     from matplotlib.patches import Polygon
 
+    area = mission["area"]
+    for zone in (mission.get("airspaces") or {}).get("zones", []):
+        footprint = _footprint(zone, area)
+        if footprint:
+            ax.add_patch(Polygon(footprint[0], closed=True, alpha=0.25, color="tab:gray"))
+            ax.annotate(_label(zone), footprint[1], ha="center", fontsize=8, color="dimgray")
+    for zone in (mission.get("wind") or {}).get("zones", []):
+        footprint = _footprint(zone, area)
+        if footprint:
+            ax.add_patch(
+                Polygon(footprint[0], closed=True, fill=False, ls="--", ec="tab:blue", alpha=0.6)
+            )
+            ax.annotate(_label(zone), footprint[1], ha="center", fontsize=8, color="tab:blue")
+
+
+def _label(zone: dict[str, Any]) -> str:
+    moving = " (moves)" if zone.get("velocity") else ""
+    timed = " (temporary)" if zone.get("active") else ""
+    return f"{zone['id']}{moving}{timed}"
+
+
+def _footprint(
+    zone: dict[str, Any], area: dict[str, Any]
+) -> tuple[list[tuple[float, float]], tuple[float, float]] | None:
     from uavdsl.mission.shapes import ShapeSpec, clip_to_box
 
-    section = mission.get("airspaces") or {}
-    area = mission["area"]
-    for zone in section.get("zones", []):
-        shape = ShapeSpec.model_validate(
-            {k: v for k, v in zone.items() if k in ("halfspaces", "box", "prism")}
-        )
-        verts = clip_to_box(shape.halfspaces_list(), area["min"], area["max"])
-        if len(verts) < 3:
-            continue
-        pts = sorted({(round(float(v[0]), 6), round(float(v[1]), 6)) for v in verts})
-        cx = sum(p[0] for p in pts) / len(pts)
-        cy = sum(p[1] for p in pts) / len(pts)
-        pts.sort(key=lambda p: math.atan2(p[1] - cy, p[0] - cx))
-        ax.add_patch(Polygon(pts, closed=True, alpha=0.25, color="tab:gray"))
-        ax.annotate(zone["id"], (cx, cy), ha="center", fontsize=8, color="dimgray")
+    keys = ("halfspaces", "box", "prism")
+    shape = ShapeSpec.model_validate({k: v for k, v in zone.items() if k in keys})
+    verts = clip_to_box(shape.halfspaces_list(), area["min"], area["max"])
+    if len(verts) < 3:
+        return None
+    pts = sorted({(round(float(v[0]), 6), round(float(v[1]), 6)) for v in verts})
+    cx = sum(p[0] for p in pts) / len(pts)
+    cy = sum(p[1] for p in pts) / len(pts)
+    pts.sort(key=lambda p: math.atan2(p[1] - cy, p[0] - cx))
+    return pts, (cx, cy)

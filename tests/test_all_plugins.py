@@ -1,0 +1,28 @@
+"""Every built-in plugin in one mission: they compose, solve and pass the physics replay."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from uavdsl.build.registry import builtin_registry
+from uavdsl.mission.loader import load_mission
+from uavdsl.pipeline import solve_loaded
+from uavdsl.verify import verify_solution
+
+MISSION = Path(__file__).parent / "data" / "all-plugins.yaml"
+
+
+def test_all_builtin_plugins_compose() -> None:
+    mission = load_mission(MISSION)
+    assert set(mission.active) == set(builtin_registry().names())
+    solved = solve_loaded(mission)
+    sol = solved.solution
+    assert sol.status == "optimal"
+    assert sol.visited() == {"W": "UAV-1", "W2": "UAV-2"}
+    for name in mission.active:  # every plugin built something into its block
+        block = getattr(solved.built.model, name)
+        assert list(block.component_objects(descend_into=False)), name
+    report = verify_solution(sol, mission)
+    assert report.ok, "\n".join(report.lines())
+    checked = {c for c, n in report.checks.items() if n}
+    assert {"motion", "speed", "fuel", "mass", "range", "airspaces", "collision"} <= checked
