@@ -237,6 +237,9 @@ class AirspacesPlugin(Plugin):
                             big_m = o + pad - box_min_dot(n, *ctx.reach[uid][t])
                             if big_m > 1e-9:
                                 rows[(uid, qid, i, k, t)] = big_m
+        for uid in ctx.uavs:
+            ms = [v for key, v in rows.items() if key[0] == uid]
+            ctx.record(self.name, uid, side_big_m_max_km=max(ms, default=0.0))
         block.side = pyo.Var(
             sides, domain=pyo.Binary, doc="outside airspace q via half-space i on step k"
         )

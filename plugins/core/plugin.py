@@ -378,6 +378,10 @@ class CorePlugin(Plugin):
                     rows.append((u, w, k, e))
                     big_m[(u, w, k, e)] = worst - reach
 
+        for uid in ctx.uavs:
+            ms = [v for key, v in big_m.items() if key[0] == uid]
+            ctx.record("core", uid, visit_big_m_max_km=max(ms, default=0.0))
+
         def rule(_m: Any, u: str, w: str, k: int, e: int) -> Any:
             i, wp = wps[w]
             t = g.fine_of(k)
@@ -604,6 +608,8 @@ def speed_equality(
         u: poly.ge_big_m(max(max(r) for r in p.band_speeds), p.max_speed)
         for u, p in ctx.uavs.items()
     }
+    for u, value in big_m.items():
+        ctx.record("core", u, speed_equality_big_m_kmh=value)
     log = ctx.mission.spec.linearization.heading_encoding == "log"
     width = selector.bits(poly.size)
 
