@@ -93,7 +93,8 @@ def check_core(mission: LoadedMission) -> list[Problem]:
                 warning(
                     ("waypoints", idx),
                     f"waypoint {w.id} cannot be reached by any UAV within its window, even at "
-                    "maximum speed",
+                    "maximum airspeed in calm air"
+                    + (" (a tailwind may still make it)" if "wind" in mission.active else ""),
                 )
             )
     return out
