@@ -307,28 +307,28 @@ class CorePlugin(Plugin):
     @family("(2.8)")
     def speed_limits(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
         """‖v‖ ≤ v̄_u b_u(⟦t⟧) (inscribed polygon); the lower side is implied by (2.22)."""
-        poly, g = ctx.polygon, ctx.grid
-        m.speed_limits = pyo.Constraint(
-            [(u, t, e) for u, t in core_index(ctx).fly_t for e in range(poly.size)],
-            rule=lambda _m, u, t, e: (
-                poly.dot(e, m.vx[u, t], m.vy[u, t])
-                <= poly.factor * ctx.uavs[u].max_speed * m.b[u, g.coarse(t)]
-            ),
-            doc="(2.8) maximum speed while airborne",
+        g = ctx.grid
+        norm_cap(
+            ctx,
+            m,
+            "speed_limits",
+            (m.vx, m.vy),
+            core_index(ctx).fly_t,
+            lambda u, t: ctx.uavs[u].max_speed * m.b[u, g.coarse(t)],
+            "(2.8) maximum speed while airborne",
         )
 
     @family("(2.9)")
     def acceleration_limits(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
         """‖a‖ ≤ ā_u · gate(t): airborne, or rolling for take-off (see module doc)."""
-        poly = ctx.polygon
-        rows = [(u, t, e) for u, t in core_index(ctx).move_t for e in range(poly.size)]
-        m.acceleration_limits = pyo.Constraint(
-            rows,
-            rule=lambda _m, u, t, e: (
-                poly.dot(e, m.ax[u, t], m.ay[u, t])
-                <= poly.factor * ctx.uavs[u].max_acceleration * self.accel_gate(ctx, m, u, t)
-            ),
-            doc="(2.9) maximum acceleration (airborne or take-off roll)",
+        norm_cap(
+            ctx,
+            m,
+            "acceleration_limits",
+            (m.ax, m.ay),
+            core_index(ctx).move_t,
+            lambda u, t: ctx.uavs[u].max_acceleration * self.accel_gate(ctx, m, u, t),
+            "(2.9) maximum acceleration (airborne or take-off roll)",
         )
 
     @family("(2.10)")
@@ -518,22 +518,22 @@ class CorePlugin(Plugin):
     @family("slot", name="extra_caps")
     def extra_caps(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
         """Speed / acceleration caps other plugins put into the core's slots (e.g. (2.28))."""
-        poly = ctx.polygon
-        for cap, (xv, yv) in [
+
+        def bound_of(bounds: dict[tuple[str, int], Any]) -> Callable[[str, int], Any]:
+            return lambda u, t: bounds[(u, t)]
+
+        for cap, vector in [
             *((c, (m.vx, m.vy)) for c in ctx.slots.speed_caps),
             *((c, (m.ax, m.ay)) for c in ctx.slots.accel_caps),
         ]:
-            keys = [(u, t, e) for (u, t) in cap.bounds for e in range(poly.size)]
-            owner = ctx.block(cap.owner)
-            owner.add_component(
+            norm_cap(
+                ctx,
+                ctx.block(cap.owner),
                 cap.name,
-                pyo.Constraint(
-                    keys,
-                    rule=lambda _m, u, t, e, cap=cap, xv=xv, yv=yv: (
-                        poly.dot(e, xv[u, t], yv[u, t]) <= poly.factor * cap.bounds[(u, t)]
-                    ),
-                    doc=f"{cap.equations} {cap.name}",
-                ),
+                vector,
+                list(cap.bounds),
+                bound_of(cap.bounds),
+                f"{cap.equations} {cap.name}",
             )
 
     # --- objective (3) ----------------------------------------------------------------------
@@ -573,6 +573,29 @@ class CorePlugin(Plugin):
         g, w = ctx.grid, ctx.mission.spec.objective
         n = len(g.T_f)
         return -sum(m.speed[u, t] / (n * w.M_vel) for u, t in core_index(ctx).fly_t)
+
+
+def norm_cap(
+    ctx: BuildContext,
+    block: Any,
+    name: str,
+    vector: tuple[Any, Any],
+    index: list[tuple[str, int]],
+    cap: Callable[[str, int], Any],
+    doc: str,
+) -> None:
+    """``‖(x, y)[u, t]‖ ≤ cap(u, t)`` on ``index`` with the inscribed polygon: component ``name``
+    in ``block``, indexed ``[u, t, direction]``. Every speed and acceleration limit uses it."""
+    poly = ctx.polygon
+    xv, yv = vector
+    block.add_component(
+        name,
+        pyo.Constraint(
+            [(u, t, e) for u, t in index for e in range(poly.size)],
+            rule=lambda _m, u, t, e: poly.dot(e, xv[u, t], yv[u, t]) <= poly.factor * cap(u, t),
+            doc=doc,
+        ),
+    )
 
 
 def speed_equality(

@@ -36,7 +36,7 @@ from uavdsl.mission.fleet import UavParams
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem, warning
 from uavdsl.timegrid import TimeGrid
-from uavdsl_plugins.core.plugin import CorePlugin, core_index, speed_equality
+from uavdsl_plugins.core.plugin import CorePlugin, core_index, norm_cap, speed_equality
 
 #: BADA's reduction from take-off to cruise thrust, C_Tcr = 0.95 (Sect. 2.1, (2.9')).
 CRUISE_THRUST = 0.95
@@ -161,7 +161,7 @@ class FlightDynamicsPlugin(Plugin):
     @family("(2.8'')")
     def speed_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """‖v‖ ≤ v̲ b + Σ_i (v̄_{u,i} − v̲) σ_i + (v̄_u − v̲)(b − b̄): band maximum speeds."""
-        core, g, poly = ctx.block("core"), ctx.grid, ctx.polygon
+        core, g = ctx.block("core"), ctx.grid
 
         def cap(u: str, t: int) -> Any:
             p, k = ctx.uavs[u], g.coarse(t)
@@ -171,30 +171,34 @@ class FlightDynamicsPlugin(Plugin):
             rolling = (p.max_speed - p.min_speed) * (core.b[u, k] - m.b_bar[u, k])
             return p.min_speed * core.b[u, k] + bands + rolling
 
-        m.speed_limits = pyo.Constraint(
-            [(u, t, e) for u, t in core_index(ctx).fly_t for e in range(poly.size)],
-            rule=lambda _m, u, t, e: (
-                poly.dot(e, core.vx[u, t], core.vy[u, t]) <= poly.factor * cap(u, t)
-            ),
-            doc="(2.8'') maximum speed of the altitude band (v̄_u in take-off/landing phases)",
+        norm_cap(
+            ctx,
+            m,
+            "speed_limits",
+            (core.vx, core.vy),
+            core_index(ctx).fly_t,
+            cap,
+            "(2.8'') maximum speed of the altitude band (v̄_u in take-off/landing phases)",
         )
 
     @family("(2.9')")
     def acceleration_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """‖a‖ ≤ ā_u (gate(t) − (1 − C_Tcr) b̄(⟦t⟧)): cruise thrust once at minimum speed."""
-        core, g, poly = ctx.block("core"), ctx.grid, ctx.polygon
+        core, g = ctx.block("core"), ctx.grid
         loss = 1 - cfg.cruise_thrust
 
         def cap(u: str, t: int) -> Any:
             gate = CorePlugin.accel_gate(ctx, core, u, t)
             return ctx.uavs[u].max_acceleration * (gate - loss * m.b_bar[u, g.coarse(t)])
 
-        m.acceleration_limits = pyo.Constraint(
-            [(u, t, e) for u, t in core_index(ctx).move_t for e in range(poly.size)],
-            rule=lambda _m, u, t, e: (
-                poly.dot(e, core.ax[u, t], core.ay[u, t]) <= poly.factor * cap(u, t)
-            ),
-            doc="(2.9') take-off thrust, cruise thrust (0.95) at minimum speed",
+        norm_cap(
+            ctx,
+            m,
+            "acceleration_limits",
+            (core.ax, core.ay),
+            core_index(ctx).move_t,
+            cap,
+            "(2.9') take-off thrust, cruise thrust (0.95) at minimum speed",
         )
 
     @family("(2.21')")
