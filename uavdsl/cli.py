@@ -5,19 +5,24 @@ Exit codes (also in ``uavdsl --help`` and docs/cli.md):
 ====  =====================================================================
 0     success; for ``solve``: proven optimal within the gap
 1     internal error (a bug: please report it)
-2     invalid input (mission, flags, refused overwrite)
+2     invalid input or an I/O problem (mission, flags, refused overwrite, a locked or
+      unwritable folder, a full disk, an unreadable solution, a closed stdout)
 3     ``solve``: feasible solution, optimality not proven (limit reached)
 4     ``solve``: the model is infeasible
 5     ``solve``: no solution found within the limits
 6     ``solve``: the solver failed; ``verify``: the solution violates the physics
+130   interrupted by SIGINT (``solve`` keeps the best plan found, if any)
+143   interrupted by SIGTERM (likewise)
 ====  =====================================================================
 """
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import json
 import os
+import signal
 import sys
 from collections.abc import Callable
 from enum import StrEnum
@@ -46,18 +51,36 @@ STATUS_EXIT = {
 app = typer.Typer(
     name="uavdsl",
     help="Mission and flight planning for inhomogeneous UAV fleets (Schmidt & Fügenschuh 2023).\n\n"
-    "Exit codes: 0 ok/optimal, 1 internal error, 2 invalid input, 3 feasible (not proven "
-    "optimal), 4 infeasible, 5 no solution within limits, 6 solver failure / verification failed.",
+    "Exit codes: 0 ok/optimal, 1 internal error, 2 invalid input or I/O problem, 3 feasible (not "
+    "proven optimal), 4 infeasible, 5 no solution within limits, 6 solver failure / verification "
+    "failed, 130/143 interrupted by SIGINT/SIGTERM.",
     no_args_is_help=True,
     pretty_exceptions_enable=False,
     add_completion=False,
 )
 
 
+def _silence(stream: Any) -> None:
+    """Point ``stream``'s descriptor at /dev/null, so the interpreter's final flush into a
+    closed pipe is quiet."""
+    with contextlib.suppress(AttributeError, OSError, ValueError):
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, stream.fileno())
+        os.close(devnull)
+
+
+class _Console(Console):
+    def on_broken_pipe(self) -> None:
+        """The reader went away (``uavdsl plugins | head -1``): stop, exit 2 (rich exits 1)."""
+        self.quiet = True
+        _silence(self.file)
+        raise typer.Exit(EXIT_INVALID)
+
+
 def _console(stderr: bool) -> Console:
     """Wide tables when piped (rich would default to 80 columns)."""
     probe = Console(stderr=stderr)
-    return Console(
+    return _Console(
         stderr=stderr, highlight=False, emoji=False, width=None if probe.is_terminal else 160
     )
 
@@ -82,7 +105,8 @@ def handled(fn: F) -> F:
         from uavdsl.build.plugin import BuildError
         from uavdsl.build.registry import PluginError
         from uavdsl.mission.problems import MissionError
-        from uavdsl.results.files import OutputExistsError
+        from uavdsl.results.files import FilesError
+        from uavdsl.solve.highs import Interrupted
 
         try:
             return fn(*args, **kwargs)
@@ -92,14 +116,24 @@ def handled(fn: F) -> F:
             n = sum(p.is_error for p in exc.problems)
             err.print(f"{exc.file}: {n} error{'s' if n != 1 else ''}", markup=False)
             raise typer.Exit(EXIT_INVALID) from None
-        except (PluginError, BuildError, OutputExistsError) as exc:
+        except (PluginError, BuildError, FilesError) as exc:
             err.print(f"error: {exc}", markup=False, soft_wrap=True)
             raise typer.Exit(EXIT_INVALID) from None
+        except Interrupted as exc:
+            err.print(f"interrupted by {exc}: no result written", markup=False)
+            raise typer.Exit(128 + exc.signum) from None
         except KeyboardInterrupt:
             err.print("interrupted")
-            raise typer.Exit(130) from None
+            raise typer.Exit(128 + signal.SIGINT) from None
         except typer.Exit:
             raise
+        except BrokenPipeError:
+            _silence(sys.stdout)
+            raise typer.Exit(EXIT_INVALID) from None
+        except OSError as exc:
+            where = f"{exc.filename}: " if exc.filename else ""
+            err.print(f"error: {where}{os.strerror(exc.errno) if exc.errno else exc}", markup=False)
+            raise typer.Exit(EXIT_INVALID) from None
         except Exception as exc:
             if os.environ.get("UAVDSL_DEBUG"):
                 raise
@@ -273,15 +307,20 @@ def export(
 ) -> None:
     """Write the model as LP or MPS with readable names (for HiGHS, SCIP, Gurobi, CPLEX)."""
     from uavdsl.build.builder import build_model
-    from uavdsl.results.files import OutputExistsError
+    from uavdsl.results.files import OutputExistsError, cannot_write, refuse_symlink
     from uavdsl.solve.export import write_model
 
-    if output.exists() and not force:
+    refuse_symlink(output)
+    if os.path.lexists(output) and not force:
         raise OutputExistsError(f"{output} exists; pass --force to overwrite it")
     loaded = _load(mission, disable)
     built = build_model(loaded)
     kind = fmt.value if fmt else ("mps" if output.suffix.lower() == ".mps" else "lp")
-    write_model(built, output, kind)
+    refuse_symlink(output)  # again: the build took a while
+    try:
+        write_model(built, output, kind)
+    except OSError as exc:
+        raise cannot_write(output, exc) from None
     out.print(f"wrote {output} ({kind}, maximise)", markup=False)
 
 
@@ -343,43 +382,86 @@ def solve(
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress display.")] = False,
     disable: DisableOpt = None,
 ) -> None:
-    """Build and solve with HiGHS; write solution.json, trajectory.csv and solver.log."""
+    """Build and solve with HiGHS; write solution.json, trajectory.csv and solver.log.
+
+    The result is staged in a hidden folder next to the target and moved into place only when
+    complete; SIGINT/SIGTERM stop HiGHS and keep its best plan (exit 130/143).
+    """
     from uavdsl.build.builder import build_model
     from uavdsl.pipeline import settings_for
-    from uavdsl.results.extract import extract_solution
-    from uavdsl.results.files import (
-        check_output_dir,
-        default_output_dir,
-        prepare_output_dir,
-        write_outputs,
-    )
-    from uavdsl.solve.progress import ProgressDisplay
-    from uavdsl.solve.start import solve_with_start
+    from uavdsl.results.files import OutputFolder, default_output_dir
+    from uavdsl.solve.highs import InterruptGuard
 
+    cores = available_cores()
     for name, value, ok, rule in (
         ("--time-limit", time_limit, time_limit is None or time_limit > 0, "> 0"),
         ("--gap", gap, gap is None or gap >= 0, ">= 0"),
-        ("--threads", threads, threads is None or threads >= 1, ">= 1"),
+        (
+            "--threads",
+            threads,
+            threads is None or 1 <= threads <= cores,
+            f">= 1 and <= {cores} (the cores available here)",
+        ),
         ("--seed", seed, seed is None or seed >= 0, ">= 0"),
     ):
         if not ok:
             err.print(f"error: {name} must be {rule}, got {value}")
             raise typer.Exit(EXIT_INVALID)
-    loaded = _load(mission, disable)
-    folder = output if output is not None else default_output_dir(loaded.name)
-    check_output_dir(folder, force)  # before solving: never lose a solve to a refused write
-    settings = settings_for(loaded, time_limit, gap, threads, seed, start.value if start else None)
-    built = build_model(loaded)
-    prepare_output_dir(folder, force)  # only now: a build error leaves no empty folder
-    with ProgressDisplay(enabled=not quiet, name=loaded.name) as display:
-        outcome = solve_with_start(built, settings, folder / "solver.log", display.update)
-    solution = extract_solution(built, outcome, settings)
-    write_outputs(folder, solution, log=None)
-    _summary(solution, folder)
+    with InterruptGuard() as guard:
+        loaded = _load(mission, disable)
+        folder = output if output is not None else default_output_dir(loaded.name)
+        # checks and the lock come before solving: never lose a solve to a refused write
+        with OutputFolder(folder, force) as target:
+            settings = settings_for(
+                loaded, time_limit, gap, threads, seed, start.value if start else None
+            )
+            built = build_model(loaded)
+            with guard.deferred():  # from here a signal stops HiGHS, never our own writing
+                solution = _solve_into(target, built, settings, guard, quiet)
     raise typer.Exit(STATUS_EXIT[solution.status])
 
 
-def _summary(solution: Any, folder: Path) -> None:
+def _solve_into(target: Any, built: Any, settings: Any, guard: Any, quiet: bool) -> Any:
+    """Solve with the live log in the staging folder, write and commit the result, print the
+    summary; after SIGINT/SIGTERM keep the incumbent (exit 128 + signal) or write nothing."""
+    from uavdsl.results.extract import extract_solution
+    from uavdsl.results.files import OutputWriteError
+    from uavdsl.solve.highs import Interrupted
+    from uavdsl.solve.progress import ProgressDisplay
+    from uavdsl.solve.start import solve_with_start
+
+    staging = target.stage()  # only now: a build error leaves no folder behind
+    with ProgressDisplay(enabled=not quiet, name=built.mission.name) as display:
+        outcome = solve_with_start(built, settings, staging / "solver.log", display.update)
+    if guard.signum is not None and not outcome.has_solution:
+        raise Interrupted(guard.signum)  # nothing worth keeping
+    solution = extract_solution(built, outcome, settings)
+    try:
+        target.write(solution, outcome.log)  # the whole log, even if the live copy failed
+        target.commit()
+    except OutputWriteError as exc:
+        _summary(solution, None)  # the solve is not lost: its numbers are shown
+        err.print(f"error: {exc}", markup=False, soft_wrap=True)
+        raise typer.Exit(EXIT_INVALID) from None
+    _summary(solution, target.target)
+    if guard.signum is not None:
+        err.print(
+            f"interrupted by {signal.Signals(guard.signum).name}: kept the best plan found "
+            f"({solution.status}) in {target.target}",
+            markup=False,
+        )
+        raise typer.Exit(128 + guard.signum)
+    return solution
+
+
+def available_cores() -> int:
+    """Cores this process may run on (its CPU affinity), the upper bound of ``--threads``."""
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0)) or 1
+    return os.cpu_count() or 1
+
+
+def _summary(solution: Any, folder: Path | None) -> None:
     t = Table(title=f"{solution.mission_name}: {solution.status}")
     t.add_column("UAV")
     t.add_column("visits")
@@ -398,7 +480,7 @@ def _summary(solution: Any, folder: Path) -> None:
         f"objective {fmt(solution.objective)}  bound {fmt(solution.bound)}  "
         f"gap {fmt(solution.gap, '.2e')}  "
         f"build {solution.build_seconds:.2f} s  solve {solution.solve_seconds:.2f} s\n"
-        f"outputs in {folder}",
+        + (f"outputs in {folder}" if folder is not None else "outputs NOT written"),
         markup=False,
     )
 
@@ -419,11 +501,15 @@ def verify(
     ] = None,
 ) -> None:
     """Replay a solution with true Euclidean norms and physics; list every violation."""
-    from uavdsl.results.files import read_solution
+    from uavdsl.results.files import MAX_SOLUTION_BYTES, read_solution, solution_size_cap
     from uavdsl.verify import verify_solution
 
-    sol = read_solution(solution)
     loaded = _load(mission, None) if mission else None
+    cap = MAX_SOLUTION_BYTES
+    if loaded is not None:  # a tighter cap from its grid, fleet and size
+        embedded = len(json.dumps(loaded.normalised(), indent=1))
+        cap = solution_size_cap(len(loaded.uavs), len(loaded.grid.T_f), embedded)
+    sol = read_solution(solution, cap)
     report = verify_solution(sol, loaded)
     for line in report.lines():
         out.print(line, markup=False, soft_wrap=True)
@@ -448,7 +534,7 @@ def plot(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Plot ground tracks, waypoints, airspaces and the altitude / speed / fuel profiles."""
-    from uavdsl.results.files import OutputExistsError, read_solution
+    from uavdsl.results.files import OutputExistsError, cannot_write, read_solution, refuse_symlink
 
     try:
         import matplotlib  # noqa: F401
@@ -459,9 +545,14 @@ def plot(
         raise typer.Exit(EXIT_INVALID) from None
     sol = read_solution(solution)
     target = output or (solution if solution.is_dir() else solution.parent) / "plot.png"
-    if target.exists() and not force:
+    refuse_symlink(target)
+    if os.path.lexists(target) and not force:
         raise OutputExistsError(f"{target} exists; pass --force to overwrite it")
-    out.print(f"wrote {plot_solution(sol, target)}", markup=False)
+    try:
+        written = plot_solution(sol, target)
+    except OSError as exc:
+        raise cannot_write(target, exc) from None
+    out.print(f"wrote {written}", markup=False)
 
 
 @app.command()

@@ -5,12 +5,16 @@ that on coarse step ``k`` the UAV is on the outer side of half-space ``i``; at l
 per (u, q, k) must be chosen (2.16'), and every fine point of step ``k`` must then lie on that
 side (2.15').
 
-``inter_sample`` (default on) also holds the first fine point of step ``k+1`` to step ``k``'s
-sides. Every segment between consecutive fine points then has both ends in one outer half-space,
-which is convex, so the straight line between samples stays outside — no corner cutting, the
-paper's open problem. The flown constant-acceleration arc leaves that straight line by at most
-``‖a‖Δt_f²/8``; ``margin`` (km, or ``auto`` = ``ā_u Δt_f²/8``) enlarges every airspace to cover it.
-``inter_sample: false`` is the paper's formulation exactly.
+``inter_sample`` (default on) keeps the **flown arc** outside, not just the samples — no corner
+cutting, the paper's open problem. Between fine points ``t`` and ``t+1`` the UAV flies the
+parabola ``r(τ) = r_t + (v_t + w̃_t) τ + a_t τ²/2`` (z linear), a quadratic Bézier curve with
+control points ``r_t``, ``P_t = r_t + (v_t + w̃_t) Δt_f/2`` (z: the midpoint) and ``r_{t+1}``; it
+lies in their triangle. Coarse step ``k``'s sides hold its fine points, the first fine point of
+step ``k+1`` and every ``P_t`` of its fine steps (``arc_sides``): all three corners of each
+triangle lie in one outer half-space, which is convex, so the whole arc stays outside — with no
+extra binaries. ``margin`` (km, or ``auto`` = ``ā_u Δt_f²/8``, the most an arc leaves its chord)
+enlarges every airspace as a physical buffer. ``inter_sample: false`` is the paper's
+formulation exactly (samples only).
 
 Airspaces may change with time, (11) ``c_{q,i}(⌊t⌋)``: a shape's ``active`` window and
 ``velocity`` (:mod:`uavdsl.mission.shapes`) give its half-spaces per coarse step ``k``; a step on
@@ -22,7 +26,8 @@ whose bounding box the airspace does not reach into) get no binaries; sides that
 never be on get none; rows that hold anywhere in the box are left out; every big-M is
 ``c^{rhs} − min_{box} c·x``.
 
-Components: ``airspaces.side[u,q,i,k]``, ``airspaces.sides[u,q,i,k,t]`` (2.15'),
+Components: ``airspaces.side[u,q,i,k]``, ``airspaces.sides[u,q,i,k,t]`` (2.15') at the fine
+points, ``airspaces.arc_sides[u,q,i,k,t]`` (2.15') at the arcs' control points,
 ``airspaces.outside[u,q,k]`` (2.16').
 """
 
@@ -52,6 +57,8 @@ from uavdsl.mission.shapes import (
     interior_volume,
     signed_depth,
 )
+from uavdsl.verify.context import VerifyContext
+from uavdsl.verify.report import Violation
 
 
 class Airspace(ShapeSpec):
@@ -65,11 +72,12 @@ class AirspacesConfig(Section):
     """Restricted airspaces that no UAV may enter."""
 
     inter_sample: bool = True
-    """Hold the next coarse step's first fine point to the current sides (no corner cutting)."""
+    """Keep the flown arc between fine points outside, not only the points (no corner cutting):
+    each arc's control triangle is held to one outer side. ``false``: the paper's (2.15'),
+    samples only."""
     margin: Km | Literal["auto"] = 0.0
-    """Enlarge every airspace by this distance (km); ``auto`` = ``ā_u Δt_f²/8`` per UAV, the most
-    the
-    flown arc can leave the straight line between samples."""
+    """A physical buffer: enlarge every airspace by this distance (km); ``auto`` = ``ā_u Δt_f²/8``
+    per UAV, the most a flown arc can leave the straight line between samples."""
     zones: list[Airspace] = Field(default_factory=list)
     """The airspaces."""
 
@@ -116,6 +124,8 @@ class _Index:
     """(u, q, k) that need a decision (2.16')."""
     rows: dict[tuple[str, str, int, int, int], float] = field(default_factory=dict)
     """(u, q, i, k, t) → big-M of the row (2.15')."""
+    arc_rows: dict[tuple[str, str, int, int, int], float] = field(default_factory=dict)
+    """(u, q, i, k, t) → big-M of the control-point row of the arc from fine point t to t+1."""
 
 
 class AirspacesPlugin(Plugin):
@@ -171,6 +181,21 @@ class AirspacesPlugin(Plugin):
                             f"{key} [{', '.join(f'{c:g}' for c in p)}] lies {where} airspace {qid}",
                         )
                     )
+                elif p[2] < params.min_altitude and depth(at, lifted) < pad:
+                    free = [k for k in grid.K if depth(k, lifted) >= pad]
+                    when = (
+                        f"cannot take off before t = {grid.coarse_time(free[0]):g} h"
+                        if key == "start"
+                        else f"must land by t = {grid.coarse_time(free[-1]):g} h"
+                    )
+                    out.append(
+                        warning(
+                            ("uavs", ui, key),
+                            f"airspace {qid} covers the ground {key} "
+                            f"[{', '.join(f'{c:g}' for c in p)}] at t = "
+                            f"{grid.coarse_time(at):g} h: UAV {u.id} {when}",
+                        )
+                    )
         for wi, w in enumerate(mission.spec.waypoints):
             opens, closes = w.window or (0.0, grid.horizon)
             ks = grid.coarse_in_window(opens, closes) or list(grid.K)
@@ -202,6 +227,12 @@ class AirspacesPlugin(Plugin):
             pts.append(ctx.grid.fine_of(k + 1))
         return pts
 
+    def _arcs(self, ctx: BuildContext, k: int, cfg: AirspacesConfig) -> list[int]:
+        """Fine steps t whose arc to t+1 (its control point) is held to coarse step k's sides."""
+        if not cfg.inter_sample:
+            return []
+        return [t for t in ctx.grid.fine_in(k) if t < ctx.grid.n_fine]
+
     def declare(self, ctx: BuildContext, block: Any, cfg: AirspacesConfig) -> None:
         index: _Index = ctx.state[self.name]
         shapes, groups, rows = index.shapes, index.groups, index.rows
@@ -213,8 +244,9 @@ class AirspacesPlugin(Plugin):
                     hs = steps[k]
                     if hs is None:  # the airspace does not exist on this step
                         continue
-                    pts = self._points(ctx, k, cfg)
-                    boxes = [ctx.reach[uid][t] for t in pts]
+                    pts, arcs = self._points(ctx, k, cfg), self._arcs(ctx, k, cfg)
+                    arc_boxes = {t: control_box(ctx, uid, t) for t in arcs}
+                    boxes = [ctx.reach[uid][t] for t in pts] + list(arc_boxes.values())
                     # Outside at every point (and segment) already: nothing to decide.
                     if boxes_outside([(n, o + pad) for n, o in hs], boxes):
                         continue
@@ -237,6 +269,10 @@ class AirspacesPlugin(Plugin):
                             big_m = o + pad - box_min_dot(n, *ctx.reach[uid][t])
                             if big_m > 1e-9:
                                 rows[(uid, qid, i, k, t)] = big_m
+                        for t, box in arc_boxes.items():
+                            big_m = o + pad - box_min_dot(n, *box)
+                            if big_m > 1e-9:
+                                index.arc_rows[(uid, qid, i, k, t)] = big_m
         for uid in ctx.uavs:
             ms = [v for key, v in rows.items() if key[0] == uid]
             ctx.record(self.name, uid, side_big_m_max_km=max(ms, default=0.0))
@@ -265,6 +301,37 @@ class AirspacesPlugin(Plugin):
 
         m.sides = pyo.Constraint(list(rows), rule=rule, doc="(2.15') outside the chosen half-space")
 
+    @family("(2.15') arcs")
+    def arc_sides(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
+        """c_{q,i} · P_t ≥ c^{rhs}_{q,i} − M(1 − side): the control point of the arc t → t+1.
+
+        ``P_t = r_t + (v_t + w̃_t) Δt_f/2`` horizontally, ``(z_t + z_{t+1})/2`` vertically; with
+        both ends of the arc held by (2.15'), its control triangle — and the arc in it — lies on
+        the outer side of the chosen half-space.
+        """
+        index: _Index = ctx.state[self.name]
+        shapes, rows = index.shapes, index.arc_rows
+        core, half = ctx.block("core"), ctx.grid.dt_fine / 2
+        drift = ctx.slots.drift
+
+        def rule(_m: Any, u: str, q: str, i: int, k: int, t: int) -> Any:
+            hs = shapes[q][k]
+            assert hs is not None
+            n, o = hs[i]
+            pad = margin_for(cfg, ctx.uavs[u].max_acceleration, ctx.grid.dt_fine)
+            wind = [sum(term[a] for term in drift.get((u, t), ())) for a in (0, 1)]
+            point = (
+                core.x[u, t] + half * (core.vx[u, t] + wind[0]),
+                core.y[u, t] + half * (core.vy[u, t] + wind[1]),
+                (core.z[u, t] + core.z[u, t + 1]) / 2,
+            )
+            lhs = sum(c * v for c, v in zip(n, point, strict=True) if abs(c) > 1e-12)
+            return lhs >= o + pad - rows[(u, q, i, k, t)] * (1 - m.side[u, q, i, k])
+
+        m.arc_sides = pyo.Constraint(
+            list(rows), rule=rule, doc="(2.15') the flown arc's control point outside as well"
+        )
+
     @family("(2.16')")
     def outside(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
         """Σ_i side_{u,q,i}(k) ≥ 1: outside at least one half-space of every airspace."""
@@ -277,3 +344,20 @@ class AirspacesPlugin(Plugin):
             rule=lambda _m, u, q, k: sum(m.side[u, q, i, k] for i in by_group[(u, q, k)]) >= 1,
             doc="(2.16') outside every airspace",
         )
+
+    # --- verification ------------------------------------------------------------------------
+    def verify(self, vctx: VerifyContext, cfg: AirspacesConfig) -> list[Violation]:
+        from uavdsl_plugins.airspaces import verify as checks
+
+        return checks.verify(vctx, cfg)
+
+
+def control_box(ctx: BuildContext, uid: str, t: int) -> tuple[list[float], list[float]]:
+    """A box holding the control point ``P_t`` of the arc from fine point t to t+1: the reach box
+    at t widened by half a fine step at the envelope's ground speed; z between t and t+1."""
+    (lo, hi), (lo1, hi1) = ctx.reach[uid][t], ctx.reach[uid][t + 1]
+    h = ctx.envelopes[uid].max_ground_speed * ctx.grid.dt_fine / 2
+    return (
+        [lo[0] - h, lo[1] - h, min(lo[2], lo1[2])],
+        [hi[0] + h, hi[1] + h, max(hi[2], hi1[2])],
+    )

@@ -53,6 +53,8 @@ from uavdsl.mission.base import Km, Section
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.model import Identifier
 from uavdsl.mission.problems import Problem, error, warning
+from uavdsl.verify.context import VerifyContext
+from uavdsl.verify.report import Violation
 from uavdsl_plugins.core.plugin import core_index
 
 #: ICAO radar separation minimum, 5 NM = 9.26 km horizontally (the paper's Sect. 4 value), and
@@ -253,6 +255,12 @@ class CollisionPlugin(Plugin):
         m.separated = pyo.Constraint(
             list(groups), rule=rule, doc="(2.18) separated on one side while both are airborne"
         )
+
+    # --- verification ------------------------------------------------------------------------
+    def verify(self, vctx: VerifyContext, cfg: CollisionConfig) -> list[Violation]:
+        from uavdsl_plugins.collision import verify as checks
+
+        return checks.verify(vctx, cfg)
 
 
 def _fmt(p: tuple[float, ...]) -> str:

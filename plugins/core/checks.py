@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from uavdsl.linear import directions_for
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem, YamlPath, error, warning
 from uavdsl_plugins.core.reach import horizontal_distance
@@ -41,15 +42,28 @@ def check_core(mission: LoadedMission) -> list[Problem]:
                         f"[{params.min_altitude:g}, {params.max_altitude:g}] km",
                     )
                 )
+        factor = math.cos(math.pi / spec.linearization.directions)
+        if params.min_speed / factor > params.max_speed:
+            out.append(
+                error(
+                    ("linearization", "directions"),
+                    f"with {spec.linearization.directions} directions the speed polygon cannot "
+                    f"keep UAV {u.id}'s true speed in [{params.min_speed:g}, "
+                    f"{params.max_speed:g}] km/h; use at least "
+                    f"{directions_for(params.min_speed, params.max_speed)} directions",
+                )
+            )
         reach = params.max_acceleration * grid.dt_fine
-        slowest = min(params.throttle_speeds)
+        slowest = min(
+            min(max(s, params.min_speed / factor), params.max_speed) for s in params.throttle_speeds
+        )  # the radius of the slowest band's speed polygon (boundary_radius)
         if u.start[2] == 0 and reach < slowest * 0.999:
             out.append(
                 warning(
                     ("uavs", idx),
-                    f"UAV {u.id} cannot reach its slowest band speed {slowest:g} km/h in one fine "
-                    f"step (ā·Δt_f = {reach:.1f} km/h) and will never take off; use fewer fine "
-                    "steps, a larger dt, or the flight_dynamics plugin",
+                    f"UAV {u.id} cannot reach its slowest band speed {slowest:.4g} km/h in one "
+                    f"fine step (ā·Δt_f = {reach:.1f} km/h) and will never take off; use fewer "
+                    "fine steps, a larger dt, or the flight_dynamics plugin",
                 )
             )
         trip = horizontal_distance(params.start, params.end)

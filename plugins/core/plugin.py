@@ -23,16 +23,19 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cache
 from typing import Any
 
 import pyomo.environ as pyo
 
 from uavdsl.build.context import BuildContext, Envelope
 from uavdsl.build.plugin import BuildError, Plugin, family, objective_term
-from uavdsl.linear import box_max_dot, selector
+from uavdsl.linear import NormPolytope, boundary_radius, box_max_dot, selector, sphere_for_loss
 from uavdsl.mission.fleet import UavParams
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem
+from uavdsl.verify.context import VerifyContext
+from uavdsl.verify.report import Violation
 from uavdsl_plugins.core.checks import check_core
 from uavdsl_plugins.core.reach import box_distance, reach_boxes
 
@@ -54,6 +57,33 @@ class CoreIndex:
 def core_index(ctx: BuildContext) -> CoreIndex:
     idx: CoreIndex = ctx.state["core"]
     return idx
+
+
+#: ``sphere_directions: auto`` gives away at most this much of the largest sensor radius (km).
+VISIT_LOSS_KM = 0.5
+
+
+def visit_polyhedron(mission: LoadedMission) -> NormPolytope:
+    """The inscribed polyhedron of the visit distance (2.13): ``linearization.sphere_directions``
+    equatorial directions, or (``auto``) the fewest that lose at most ``VISIT_LOSS_KM`` of the
+    largest ``δ_{u,w}`` (rows only, so precision is cheap)."""
+    k = mission.spec.linearization.sphere_directions
+    if k == "auto":
+        largest = max(
+            (
+                sensor_radius(mission, i, u)
+                for i in range(len(mission.spec.waypoints))
+                for u in mission.uavs.values()
+            ),
+            default=0.0,
+        )
+        k = sphere_for_loss(largest, VISIT_LOSS_KM)
+    return _polyhedron(int(k))
+
+
+@cache
+def _polyhedron(k: int) -> NormPolytope:
+    return NormPolytope.polyhedron(k)
 
 
 def sensor_radius(mission: LoadedMission, w_index: int, u: UavParams) -> float:
@@ -361,7 +391,7 @@ class CorePlugin(Plugin):
     @family("(2.13)")
     def visit_distance(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
         """‖r_u(t) − p_w‖₃ ≤ δ_{u,w} + M(1 − d_{u,w}(t)), M per row from the reach box."""
-        sph, g = ctx.sphere, ctx.grid
+        sph, g = visit_polyhedron(ctx.mission), ctx.grid
         wps = {w.id: (i, w) for i, w in enumerate(ctx.mission.spec.waypoints)}
         rows: list[tuple[str, str, int, int]] = []
         big_m: dict[tuple[str, str, int, int], float] = {}
@@ -378,9 +408,15 @@ class CorePlugin(Plugin):
                     rows.append((u, w, k, e))
                     big_m[(u, w, k, e)] = worst - reach
 
-        for uid in ctx.uavs:
+        for uid, p in ctx.uavs.items():
             ms = [v for key, v in big_m.items() if key[0] == uid]
-            ctx.record("core", uid, visit_big_m_max_km=max(ms, default=0.0))
+            ctx.record(
+                "core",
+                uid,
+                visit_big_m_max_km=max(ms, default=0.0),
+                visit_polyhedron_directions=sph.size,
+                sensor_radius_guaranteed_km=sph.factor * p.sensor_radius,
+            )
 
         def rule(_m: Any, u: str, w: str, k: int, e: int) -> Any:
             i, wp = wps[w]
@@ -457,13 +493,14 @@ class CorePlugin(Plugin):
 
     @family("(2.20)")
     def fuel_balance(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
-        """g(t+1) = g(t) − Δt_f (ξ_u v^{z,+}(t) + Σ η_{u,i,j} s_{u,i,j}(⟦t⟧))."""
+        """g(t+1) = g(t) − Δt_f (ξ_u v^{z,+}(t) + Σ η_{u,i,j} s_{u,i,j}(⟦t⟧) + burn slot)."""
         g = ctx.grid
         dt = g.dt_fine
 
         def rule(_m: Any, u: str, t: int) -> Any:
-            p = ctx.uavs[u]
-            burn = self.band_sum(ctx, m, u, g.coarse(t), lambda i, j: p.fuel_flow[i][j])
+            p, k = ctx.uavs[u], g.coarse(t)
+            burn = self.band_sum(ctx, m, u, k, lambda i, j: p.fuel_flow[i][j])
+            burn += ctx.slots.extra_burn(u, k)
             return m.fuel[u, t + 1] == m.fuel[u, t] - dt * (p.climb_fuel * m.climb[u, t] + burn)
 
         m.fuel_balance = pyo.Constraint(
@@ -481,15 +518,27 @@ class CorePlugin(Plugin):
 
     @family("(2.22)")
     def speed_definition(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
-        """‖v‖ = Σ θ_{u,j} s_{u,i,j}: v on the boundary of the inscribed polygon of that radius."""
-        g = ctx.grid
+        """‖v‖ = θ_{u,j} of the chosen band: v on the boundary of the inscribed polygon of radius
+        R_{u,j}, the radius nearest θ whose boundary keeps the true speed in [v̲_u, v̄_u]."""
+        g, c = ctx.grid, ctx.polygon.factor
+
+        def radius(u: str, t: int) -> Any:
+            p = ctx.uavs[u]
+            return self.band_sum(
+                ctx,
+                m,
+                u,
+                g.coarse(t),
+                lambda i, j: boundary_radius(p.throttle_speeds[j], p.min_speed, p.max_speed, c),
+            )
+
         speed_equality(
             ctx,
             m,
             "speed_definition",
             "(2.22)",
-            upper=lambda u, t: m.speed[u, t],
-            lower=lambda u, t: m.speed[u, t],
+            upper=radius,
+            lower=radius,
             on=lambda u, t: m.b[u, g.coarse(t)],
         )
 
@@ -574,6 +623,17 @@ class CorePlugin(Plugin):
         n = len(g.T_f)
         return -sum(m.speed[u, t] / (n * w.M_vel) for u, t in core_index(ctx).fly_t)
 
+    # --- verification ------------------------------------------------------------------------
+    def replay(self, vctx: VerifyContext, cfg: Any) -> None:
+        from uavdsl_plugins.core import verify as checks
+
+        checks.replay(vctx)
+
+    def verify(self, vctx: VerifyContext, cfg: Any) -> list[Violation]:
+        from uavdsl_plugins.core import verify as checks
+
+        return checks.verify(vctx)
+
 
 def norm_cap(
     ctx: BuildContext,
@@ -611,9 +671,10 @@ def speed_equality(
     ``e`` and ``d_e·v ≤ c·upper`` on all, for every airborne fine step (``core.fly_t``).
 
     Shared by (2.22) and its variants (e.g. (2.22') of ``flight_dynamics``): ``upper`` and
-    ``lower`` are the speed bounds, ``on`` the indicator that an edge must be chosen (one-hot
-    encoding: ``Σ_e heading = on``). Builds ``{name}_le``, ``{name}_ge``, ``{name}_edge`` into
-    ``block`` over the core's ``heading`` binaries.
+    ``lower`` are polygon radii (expressions in the band binaries, each radius at most the
+    UAV's top speed), ``on`` the indicator that an edge must be chosen (one-hot encoding:
+    ``Σ_e heading = on``). Builds ``{name}_le``, ``{name}_ge``, ``{name}_edge`` into ``block``
+    over the core's ``heading`` binaries.
     """
     core, poly = ctx.block("core"), ctx.polygon
     fly_t = core_index(ctx).fly_t
@@ -624,11 +685,11 @@ def speed_equality(
         pyo.Constraint(
             rows,
             rule=lambda _m, u, t, e: poly.dot(e, vx[u, t], vy[u, t]) <= poly.factor * upper(u, t),
-            doc=f"{eq} speed at most the band speed (inscribed polygon)",
+            doc=f"{eq} speed at most the band radius R <= v_max (inscribed polygon)",
         ),
     )
-    big_m = {
-        u: poly.ge_big_m(max(max(r) for r in p.band_speeds), p.max_speed)
+    big_m = {  # every radius R ≤ v̄_u (boundary_radius), ‖v‖ ≤ v̄_u
+        u: poly.ge_big_m(max(p.max_speed, *p.band_max_speeds), p.max_speed)
         for u, p in ctx.uavs.items()
     }
     for u, value in big_m.items():
@@ -651,7 +712,7 @@ def speed_equality(
                 poly.dot(e, vx[u, t], vy[u, t])
                 >= poly.factor * lower(u, t) - big_m[u] * off(u, t, e)
             ),
-            doc=f"{eq} speed at least theta*cos(pi/K) on the chosen edge",
+            doc=f"{eq} speed at least R*cos(pi/K) >= v_min on the chosen edge",
         ),
     )
     if log:

@@ -8,13 +8,15 @@ and until ``t̄_u`` steps before it lands. It replaces the core's (2.4), (2.8), 
 (2.22) by (2.4'), (2.8''), (2.9'), (2.21'), (2.22') and adds the band-dependent descent (2.25)
 and climb (2.26) limits and the take-off climb rate ``v̄^{z,+,0}``.
 
-Relaxation during take-off and landing (documented in docs/model.md): read literally,
-(2.21')–(2.23) and (2.25) pin speed, altitude and descent to 0 while ``b = 1`` and ``b̄ = 0``
-(no band is chosen), so the speed would have to jump from 0 to ``v̲`` in one fine step —
-exactly what Sect. 2.1 sets out to avoid. Every such row gets a ``(b − b̄)`` term: in those
-phases the speed is free in ``[0, v̄_u]``, the altitude stays within the lowest band and the
-descent within its rate. Fuel burn of the bands is not counted there (the paper says so: it is
-underestimated), only the climb surplus ``ξ_u v^{z,+}``.
+Take-off and landing phases (documented in docs/model.md): read literally, (2.21')–(2.23) and
+(2.25) pin speed, altitude and descent to 0 while ``b = 1`` and ``b̄ = 0`` (no band is chosen),
+so the speed would have to jump from 0 to ``v̲`` in one fine step — exactly what Sect. 2.1 sets
+out to avoid. Every such row gets a ``(b − b̄)`` term: in those phases the speed lies in
+``[0, v̲_u]`` (the cap of the paper's (2.8'') without a band), the altitude within the lowest
+band and the descent within its rate. The paper charges no band fuel there (it says the burn is
+underestimated); uavdsl errs on the safe side and charges the phase fuel flow ``η^0_u``
+(``phase_fuel_flow``, default: the highest flow of the lowest altitude band, i.e. take-off
+power) through the core's burn slot, on top of the climb surplus ``ξ_u v^{z,+}``.
 
 ``b̄`` is continuous in [0, 1]: ``Σ s = b̄`` (2.21') with binary ``s`` makes it integral.
 The plugin redefines the core's speed expression ``core.speed`` as ``Σ θ_{u,i,j} s_{u,i,j}``
@@ -31,11 +33,14 @@ from pydantic import Field
 
 from uavdsl.build.context import BuildContext
 from uavdsl.build.plugin import Plugin, family
-from uavdsl.mission.base import Section
+from uavdsl.linear import boundary_radius, directions_for
+from uavdsl.mission.base import FuelFlow, Section
 from uavdsl.mission.fleet import UavParams
 from uavdsl.mission.loader import LoadedMission
-from uavdsl.mission.problems import Problem, warning
+from uavdsl.mission.problems import Problem, error, warning
 from uavdsl.timegrid import TimeGrid
+from uavdsl.verify.context import VerifyContext
+from uavdsl.verify.report import Violation
 from uavdsl_plugins.core.plugin import CorePlugin, core_index, norm_cap, speed_equality
 
 #: BADA's reduction from take-off to cruise thrust, C_Tcr = 0.95 (Sect. 2.1, (2.9')).
@@ -49,6 +54,23 @@ class FlightDynamicsConfig(Section):
     """Cruise / take-off thrust ratio of (2.9'): ``ā (b − (1 − cruise_thrust) b̄)``."""
     min_speed_steps: int | None = Field(default=None, ge=0)
     """``t̄_u`` for every UAV instead of ``⌈v̲_u / (ā_u Δt)⌉`` (Proposition 1)."""
+    phase_fuel_flow: FuelFlow | None = Field(default=None, ge=0)
+    """Fuel flow (kg/h, or e.g. ``"5 kg/min"``) charged in the take-off and landing phases,
+    where no band is flown. Default: the highest flow of each UAV's lowest altitude band (the
+    take-off power), which errs on the safe side."""
+
+
+def phase_fuel_flow(u: UavParams, cfg: FlightDynamicsConfig) -> float:
+    """``η^0_u``: the fuel flow of the take-off and landing phases (kg/h)."""
+    if cfg.phase_fuel_flow is not None:
+        return float(cfg.phase_fuel_flow)
+    return max(u.fuel_flow[0])
+
+
+def band_radius(u: UavParams, i: int, j: int, factor: float) -> float:
+    """Radius of the speed polygon of band (i, j) in (2.22'): nearest ``θ_{u,i,j}`` such that the
+    true speed stays in ``[v̲_u, v̄_{u,i}]`` (:func:`uavdsl.linear.boundary_radius`)."""
+    return boundary_radius(u.band_speeds[i][j], u.min_speed, u.band_max_speeds[i], factor)
 
 
 def min_speed_steps(u: UavParams, grid: TimeGrid, cfg: FlightDynamicsConfig) -> int:
@@ -75,8 +97,21 @@ class FlightDynamicsPlugin(Plugin):
 
     def check(self, mission: LoadedMission, cfg: FlightDynamicsConfig) -> list[Problem]:
         out: list[Problem] = []
+        factor = math.cos(math.pi / mission.spec.linearization.directions)
         for idx, spec in enumerate(mission.spec.uavs):
             u = mission.uavs[spec.id]
+            for i, top in enumerate(u.band_max_speeds):
+                if u.min_speed / factor > top:
+                    out.append(
+                        error(
+                            ("linearization", "directions"),
+                            f"with {mission.spec.linearization.directions} directions the speed "
+                            f"polygon cannot keep UAV {u.id}'s true speed in band "
+                            f"{u.band_names[i]} within [{u.min_speed:g}, {top:g}] km/h; use at "
+                            f"least {directions_for(u.min_speed, top)} directions",
+                        )
+                    )
+                    break
             steps = min_speed_steps(u, mission.grid, cfg)
             if 2 * steps + 1 > mission.grid.steps:
                 out.append(
@@ -89,8 +124,31 @@ class FlightDynamicsPlugin(Plugin):
         return out
 
     def derive(self, ctx: BuildContext, cfg: FlightDynamicsConfig) -> None:
+        c = ctx.polygon.factor
         for uid, u in ctx.uavs.items():
-            ctx.record(self.name, uid, t_bar=min_speed_steps(u, ctx.grid, cfg))
+            ctx.record(
+                self.name,
+                uid,
+                t_bar=min_speed_steps(u, ctx.grid, cfg),
+                phase_fuel_flow_kgh=phase_fuel_flow(u, cfg),
+                band_speed_range_kmh={
+                    f"{u.band_names[i]}/{u.throttle_names[j]}": (
+                        band_radius(u, i, j, c) * c,
+                        band_radius(u, i, j, c),
+                    )
+                    for i, j in u.bands
+                },
+            )
+
+    def contribute(self, ctx: BuildContext, block: Any, cfg: FlightDynamicsConfig) -> None:
+        """The phase fuel flow ``η^0_u (b − b̄)`` into the core's burn slot (every fuel balance)."""
+        core = ctx.block("core")
+        for uid, u in ctx.uavs.items():
+            flow = phase_fuel_flow(u, cfg)
+            if flow <= 0:
+                continue
+            for k in sorted(core_index(ctx).flyable[uid]):
+                ctx.slots.add_burn(uid, k, flow * (core.b[uid, k] - block.b_bar[uid, k]), flow)
 
     def declare(self, ctx: BuildContext, block: Any, cfg: FlightDynamicsConfig) -> None:
         core, grid = ctx.block("core"), ctx.grid
@@ -160,7 +218,7 @@ class FlightDynamicsPlugin(Plugin):
 
     @family("(2.8'')")
     def speed_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
-        """‖v‖ ≤ v̲ b + Σ_i (v̄_{u,i} − v̲) σ_i + (v̄_u − v̲)(b − b̄): band maximum speeds."""
+        """‖v‖ ≤ v̲ b + Σ_i (v̄_{u,i} − v̲) σ_i: band maximum speeds, v̲ in the phases."""
         core, g = ctx.block("core"), ctx.grid
 
         def cap(u: str, t: int) -> Any:
@@ -168,8 +226,7 @@ class FlightDynamicsPlugin(Plugin):
             bands = CorePlugin.band_sum(
                 ctx, core, u, k, lambda i, j: p.band_max_speeds[i] - p.min_speed
             )
-            rolling = (p.max_speed - p.min_speed) * (core.b[u, k] - m.b_bar[u, k])
-            return p.min_speed * core.b[u, k] + bands + rolling
+            return p.min_speed * core.b[u, k] + bands
 
         norm_cap(
             ctx,
@@ -178,7 +235,7 @@ class FlightDynamicsPlugin(Plugin):
             (core.vx, core.vy),
             core_index(ctx).fly_t,
             cap,
-            "(2.8'') maximum speed of the altitude band (v̄_u in take-off/landing phases)",
+            "(2.8'') maximum speed of the altitude band (v_min in take-off/landing phases)",
         )
 
     @family("(2.9')")
@@ -215,12 +272,19 @@ class FlightDynamicsPlugin(Plugin):
 
     @family("(2.22')")
     def speed_definition(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
-        """‖v‖ = Σ θ_{u,i,j} s_{u,i,j} at minimum speed; free in [0, v̄_u] while b − b̄ = 1."""
-        core, g = ctx.block("core"), ctx.grid
+        """‖v‖ = θ_{u,i,j} of the band at minimum speed (polygon radius R_{u,i,j}: true speed in
+        [v̲_u, v̄_{u,i}]); in [0, v̲_u] while b − b̄ = 1 (take-off and landing phases)."""
+        core, g, c = ctx.block("core"), ctx.grid, ctx.polygon.factor
+
+        def radius(u: str, t: int) -> Any:
+            p = ctx.uavs[u]
+            return CorePlugin.band_sum(
+                ctx, core, u, g.coarse(t), lambda i, j: band_radius(p, i, j, c)
+            )
 
         def upper(u: str, t: int) -> Any:
             k = g.coarse(t)
-            return core.speed[u, t] + ctx.uavs[u].max_speed * (core.b[u, k] - m.b_bar[u, k])
+            return radius(u, t) + ctx.uavs[u].min_speed * (core.b[u, k] - m.b_bar[u, k])
 
         speed_equality(
             ctx,
@@ -228,7 +292,7 @@ class FlightDynamicsPlugin(Plugin):
             "speed_definition",
             "(2.22')",
             upper=upper,
-            lower=lambda u, t: core.speed[u, t],
+            lower=radius,
             on=lambda u, t: m.b_bar[u, g.coarse(t)],
         )
 
@@ -298,3 +362,14 @@ class FlightDynamicsPlugin(Plugin):
             return core.climb[u, t] <= top - less
 
         m.climb_limits = pyo.Constraint(rows, rule=rule, doc="(2.26) band climb rate")
+
+    # --- verification ------------------------------------------------------------------------
+    def replay(self, vctx: VerifyContext, cfg: FlightDynamicsConfig) -> None:
+        from uavdsl_plugins.flight_dynamics import verify as checks
+
+        checks.replay(vctx, cfg)
+
+    def verify(self, vctx: VerifyContext, cfg: FlightDynamicsConfig) -> list[Violation]:
+        from uavdsl_plugins.flight_dynamics import verify as checks
+
+        return checks.verify(vctx, cfg)

@@ -10,7 +10,9 @@ fuel. It requires ``flight_dynamics`` (band maximum speeds ``v̄_{u,i}`` of (2.8
 Acceleration reference of (2.29): the paper's ``ā_u`` (eq. (28)) already uses the gross mass
 ``m_u + F_u``, so multiplying it by the fuel factor of (2.29) counts the fuel mass twice (a full
 tank lowers ``ā`` once in (28) and again by ``φ^acc F/(F+m) + 1``). ``acceleration_reference:
-empty`` uses eq. (28) with the empty mass instead, so only (2.29) accounts for the fuel.
+empty`` makes ``ā_u`` eq. (28) with the empty mass for the whole mission (``adjust_uav``):
+(2.9'), the acceleration bounds, ``t̄_u`` and ``margin: auto`` then all use it, and only (2.29)
+accounts for the fuel.
 
 The paper's "absence of mass dependencies" runs keep this plugin with ``phi_fuel: 0``,
 ``phi_acc: 0`` and ``phi_alt2: 1``: the ceiling and the caps then never bind and are not built,
@@ -19,6 +21,7 @@ while take-off fuel stays free and the objective is (3').
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Any, ClassVar, Literal
 
@@ -30,7 +33,10 @@ from uavdsl.mission.base import PerUav, Section, per_uav
 from uavdsl.mission.fleet import UavParams, acceleration_from_thrust
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem, error
+from uavdsl.verify.context import VerifyContext
+from uavdsl.verify.report import Violation
 from uavdsl_plugins.core.plugin import CorePlugin, core_index
+from uavdsl_plugins.flight_dynamics.plugin import band_radius
 
 #: The paper's Sect. 4 defaults.
 DEFAULT_PHI_ALT1 = 0.5
@@ -60,7 +66,7 @@ class MassDynamicsConfig(Section):
     """Fuel-dependent ceiling, speed, acceleration and consumption (Sect. 2.2)."""
 
     phi_fuel: Factor = DEFAULT_PHI_FUEL
-    """``φ^fuel_u`` (1/h): extra consumption per kg of remaining fuel in (2.20i)–(2.20ii)."""
+    """``φ^fuel_u`` (1/h) ≥ 0: extra consumption per kg of remaining fuel in (2.20i)–(2.20ii)."""
     phi_acc: Factor | None = None
     """``φ^acc_u`` of (2.28)/(2.29); default: eq. (4) from ``empty_mass`` and ``fuel_capacity``.
     0 switches the mass-dependent caps off."""
@@ -71,7 +77,8 @@ class MassDynamicsConfig(Section):
     (1: no fuel-dependent ceiling)."""
     acceleration_reference: Literal["gross", "empty"] = "gross"
     """Maximum acceleration that (2.29) scales: ``gross`` = the type's ``ā_u`` (the paper), or
-    ``empty`` = eq. (28) with the empty mass, so the fuel mass is not counted twice."""
+    ``empty`` = eq. (28) with the empty mass, so the fuel mass is not counted twice; ``empty``
+    sets ``ā_u`` for every use (the acceleration limits, ``t̄_u``, ``margin: auto``)."""
 
 
 class MassParams:
@@ -84,10 +91,7 @@ class MassParams:
         self.phi_acc = phi_acc(u.empty_mass, u.fuel_capacity) if math.isnan(given) else float(given)
         self.phi_alt1 = float(per_uav(cfg.phi_alt1, uid, typ, DEFAULT_PHI_ALT1))
         self.phi_alt2 = float(per_uav(cfg.phi_alt2, uid, typ, DEFAULT_PHI_ALT2))
-        if cfg.acceleration_reference == "empty" and u.static_thrust is not None:
-            self.acceleration = acceleration_from_thrust(u.static_thrust, u.empty_mass)
-        else:
-            self.acceleration = u.max_acceleration
+        self.acceleration = u.max_acceleration  # ``adjust_uav`` applied the reference
         self.u = u
 
     def factor(self, fuel: Any) -> Any:
@@ -120,6 +124,14 @@ class MassDynamicsPlugin(Plugin):
     }
     removes: ClassVar[tuple[str, ...]] = ("core.fuel_start",)
 
+    def adjust_uav(self, uav: UavParams, cfg: MassDynamicsConfig) -> UavParams:
+        """``acceleration_reference: empty``: ``ā_u`` is eq. (28) with the empty mass, for every
+        use of it (the check reports a type without ``static_thrust``)."""
+        if cfg.acceleration_reference == "empty" and uav.static_thrust is not None:
+            acc = acceleration_from_thrust(uav.static_thrust, uav.empty_mass)
+            return dataclasses.replace(uav, max_acceleration=acc)
+        return uav
+
     def check(self, mission: LoadedMission, cfg: MassDynamicsConfig) -> list[Problem]:
         out: list[Problem] = []
         known = {"types": {u.type_name for u in mission.uavs.values()}, "uavs": set(mission.uavs)}
@@ -140,6 +152,14 @@ class MassDynamicsPlugin(Plugin):
                 out.append(error((*path, "phi_alt2"), f"{spec.id}: φ^alt,2 must lie in [0, 1]"))
             if p.phi_acc > 0 or p.phi_acc < -1:
                 out.append(error((*path, "phi_acc"), f"{spec.id}: φ^acc must lie in [−1, 0]"))
+            if p.phi_fuel < 0:
+                out.append(
+                    error(
+                        (*path, "phi_fuel"),
+                        f"{spec.id}: φ^fuel = {p.phi_fuel:g} < 0 would let a fuller tank burn "
+                        "less (down to a negative burn that refuels in flight); it must be >= 0",
+                    )
+                )
             if cfg.acceleration_reference == "empty" and p.u.static_thrust is None:
                 out.append(
                     error(
@@ -185,12 +205,7 @@ class MassDynamicsPlugin(Plugin):
         core, g = ctx.block("core"), ctx.grid
         idx = core_index(ctx)
         # no mass dependence: the caps equal (2.8'') / (2.9') and are left out
-        dependent = {
-            uid
-            for uid, u in ctx.uavs.items()
-            if mass_params(ctx, uid).phi_acc != 0
-            or mass_params(ctx, uid).acceleration != u.max_acceleration
-        }
+        dependent = {uid for uid in ctx.uavs if mass_params(ctx, uid).phi_acc != 0}
         if not dependent:
             return
 
@@ -229,11 +244,12 @@ class MassDynamicsPlugin(Plugin):
     def band_fuel_limit(self, ctx: BuildContext, m: Any, cfg: MassDynamicsConfig) -> None:
         """g(t) ≤ F − Σ (F − G_{u,i,j}) s_{u,i,j}(⟦t⟧): a fast band needs a light UAV (a cut).
 
-        In band (i, j) the speed is at least ``θ_{u,i,j} cos(π/K)`` by (2.22') but at most
-        ``f(g) v̄_{u,i}`` by (2.28), with ``f(g) = φ^acc g/(F+m) + 1`` falling in ``g``; so the
-        band can only be flown with at most ``G = (1 − θ cos(π/K)/v̄_{u,i}) (F+m)/(−φ^acc)`` kg on
-        board. Valid for every integer solution; the LP relaxation cannot see it, because it
-        mixes bands, and without it it proves optimality many times slower.
+        In band (i, j) the speed is at least ``R_{u,i,j} cos(π/K)`` by (2.22') (``R`` its polygon
+        radius) but at most ``f(g) v̄_{u,i}`` by (2.28), with ``f(g) = φ^acc g/(F+m) + 1`` falling
+        in ``g``; so the band can only be flown with at most
+        ``G = (1 − R cos(π/K)/v̄_{u,i}) (F+m)/(−φ^acc)`` kg on board. Valid for every integer
+        solution; the LP relaxation cannot see it, because it mixes bands, and without it it
+        proves optimality many times slower.
         """
         core, g = ctx.block("core"), ctx.grid
         c = ctx.polygon.inner_factor
@@ -243,7 +259,7 @@ class MassDynamicsPlugin(Plugin):
             if mp.phi_acc >= 0:
                 continue
             for i, j in u.bands:
-                need = u.band_speeds[i][j] * c / u.band_max_speeds[i]
+                need = band_radius(u, i, j, c) * c / u.band_max_speeds[i]
                 most = (1 - need) * (u.fuel_capacity + u.empty_mass) / -mp.phi_acc
                 if most < u.fuel_capacity:
                     limits.setdefault(uid, {})[(i, j)] = max(most, 0.0)
@@ -275,12 +291,14 @@ class MassDynamicsPlugin(Plugin):
 
     @family("(2.20i)–(2.20iv)")
     def fuel_balance(self, ctx: BuildContext, m: Any, cfg: MassDynamicsConfig) -> None:
-        """Airborne: g(t+1) = g(t) − Δt_f (ξ v^{z,+} + Σ η s + φ^fuel g(t)); grounded: constant.
+        """Airborne: g(t+1) = g(t) − Δt_f (ξ v^{z,+} + Σ η s + burn slot + φ^fuel g(t)); grounded:
+        constant.
 
         The paper writes every big-M as ``F_u``; the rows only need the most one fine step can
         burn, so each gets that instead (tighter LP, same integer solutions):
-        (2.20i) ``M = Δt_f (ξ v̄^{z,+} + φ^fuel F)`` (no band on the ground), (2.20ii) and
-        (2.20iii) need none (burn ≥ 0), (2.20iv) ``M = Δt_f (ξ v̄^{z,+} + max η + φ^fuel F)``.
+        (2.20i) ``M = Δt_f (ξ v̄^{z,+} + φ^fuel F)`` (no band and no phase on the ground), (2.20ii)
+        and (2.20iii) need none (burn ≥ 0, since ``φ^fuel ≥ 0``), (2.20iv)
+        ``M = Δt_f (ξ v̄^{z,+} + max η + max burn slot + φ^fuel F)``.
         """
         core, g = ctx.block("core"), ctx.grid
         dt = g.dt_fine
@@ -289,6 +307,7 @@ class MassDynamicsPlugin(Plugin):
         def burned(u: str, t: int) -> Any:
             p, k = ctx.uavs[u], g.coarse(t)
             bands = CorePlugin.band_sum(ctx, core, u, k, lambda i, j: p.fuel_flow[i][j])
+            bands += ctx.slots.extra_burn(u, k)
             extra = mass_params(ctx, u).phi_fuel * core.fuel[u, t]
             return core.fuel[u, t] - dt * (p.climb_fuel * core.climb[u, t] + bands + extra)
 
@@ -299,7 +318,8 @@ class MassDynamicsPlugin(Plugin):
             )
 
         def max_burn(u: str) -> float:
-            return grounded_burn(u) + dt * max(max(r) for r in ctx.uavs[u].fuel_flow)
+            flows = max(max(r) for r in ctx.uavs[u].fuel_flow) + ctx.slots.max_extra_burn(u)
+            return grounded_burn(u) + dt * flows
 
         def b(u: str, t: int) -> Any:
             return core.b[u, g.coarse(t)]
@@ -333,3 +353,9 @@ class MassDynamicsPlugin(Plugin):
         core, w = ctx.block("core"), ctx.mission.spec.objective
         n = len(ctx.uavs)
         return -sum(core.fuel[u, 0] / (n * w.M_fuel * p.fuel_capacity) for u, p in ctx.uavs.items())
+
+    # --- verification ------------------------------------------------------------------------
+    def verify(self, vctx: VerifyContext, cfg: MassDynamicsConfig) -> list[Violation]:
+        from uavdsl_plugins.mass_dynamics import verify as checks
+
+        return checks.verify(vctx, cfg)

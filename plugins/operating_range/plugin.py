@@ -24,11 +24,13 @@ from pydantic import Field
 
 from uavdsl.build.context import BuildContext
 from uavdsl.build.plugin import Plugin, family
-from uavdsl.linear import box_max_dot
+from uavdsl.linear import NormPolytope, box_max_dot, polygon_for_loss
 from uavdsl.mission.base import Km, PerUav, Section, per_uav
 from uavdsl.mission.fleet import UavParams, given_endpoints
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem, error, warning
+from uavdsl.verify.context import VerifyContext
+from uavdsl.verify.report import Violation
 
 #: The paper's Sect. 4 value of the constant range ϱ_u.
 DEFAULT_RANGE_KM = 185.0
@@ -119,6 +121,14 @@ class RangeLine:
         return self.rho_alt * z + self.rho_init_tilde
 
 
+@dataclass(frozen=True)
+class _State:
+    """What ``derive`` resolved for the families."""
+
+    lines: dict[str, RangeLine]
+    polygon: NormPolytope
+
+
 def uses_fit(cfg: OperatingRangeConfig) -> bool:
     """Whether (8) is needed, i.e. not both coefficients are given."""
     return cfg.rho_alt is None or cfg.rho_init is None
@@ -149,6 +159,27 @@ def range_at(cfg: OperatingRangeConfig, uav_id: str, type_name: str, z: float) -
 def top_altitude(mission: LoadedMission, u: UavParams) -> float:
     """The highest altitude the UAV can fly at: its service ceiling or the area's top."""
     return min(u.max_altitude, mission.spec.area.max[2])
+
+
+#: ``range_directions: auto`` gives away at most this much of the largest range (km).
+RANGE_LOSS_KM = 0.25
+
+
+def range_polygon(mission: LoadedMission, cfg: OperatingRangeConfig) -> NormPolytope:
+    """The inscribed polygon of (2.3)/(2.3'): ``linearization.range_directions`` directions,
+    or (``auto``) the fewest multiple of 8 that lose at most ``RANGE_LOSS_KM`` of the largest
+    range any UAV can use (rows only, no binaries: precision is cheap here)."""
+    k = mission.spec.linearization.range_directions
+    if k == "auto":
+        largest = max(
+            (
+                range_line(cfg, u.id, u.type_name).at(top_altitude(mission, u))
+                for u in mission.uavs.values()
+            ),
+            default=0.0,
+        )
+        k = polygon_for_loss(largest, RANGE_LOSS_KM)
+    return NormPolytope.polygon(int(k))
 
 
 class OperatingRangePlugin(Plugin):
@@ -189,7 +220,7 @@ class OperatingRangePlugin(Plugin):
             out += self._check_altitude_inputs(mission, cfg)
             if any(p.is_error for p in out):
                 return out  # the range below is not defined
-        factor = math.cos(math.pi / mission.spec.linearization.directions)
+        factor = range_polygon(mission, cfg).factor
         for idx, spec in enumerate(mission.spec.uavs):
             u = mission.uavs[spec.id]
             line = range_line(cfg, u.id, u.type_name)
@@ -248,6 +279,7 @@ class OperatingRangePlugin(Plugin):
 
     def derive(self, ctx: BuildContext, cfg: OperatingRangeConfig) -> None:
         lines: dict[str, RangeLine] = {}
+        poly = range_polygon(ctx.mission, cfg)
         for uid, u in ctx.uavs.items():
             line = lines[uid] = range_line(cfg, uid, u.type_name)
             rho = line.at(top_altitude(ctx.mission, u))  # the largest range the UAV can use
@@ -255,8 +287,9 @@ class OperatingRangePlugin(Plugin):
             ctx.envelopes[uid].confine(
                 (g[0] - rho, g[1] - rho, -math.inf), (g[0] + rho, g[1] + rho, math.inf)
             )
+            ctx.record(self.name, uid, range_directions=poly.size)
             if cfg.mode == "constant":
-                ctx.record(self.name, uid, range=rho, range_guaranteed=rho * ctx.polygon.factor)
+                ctx.record(self.name, uid, range=rho, range_guaranteed=rho * poly.factor)
             else:
                 ctx.record(
                     self.name,
@@ -265,14 +298,15 @@ class OperatingRangePlugin(Plugin):
                     rho_init=line.rho_init,
                     rho_init_tilde=line.rho_init_tilde,
                     range_at_top=rho,
-                    range_guaranteed_at_top=rho * ctx.polygon.factor,
+                    range_guaranteed_at_top=rho * poly.factor,
                 )
-        ctx.state[self.name] = lines
+        ctx.state[self.name] = _State(lines, poly)
 
     def _rows(self, ctx: BuildContext) -> list[tuple[str, int, int]]:
         """``(u, t, l)`` where the reach box can leave the polygon of the smallest range it
         admits, ``c · line(z_min(t))`` (the range never shrinks with altitude: ``ϱ^alt ≥ 0``)."""
-        poly, lines = ctx.polygon, ctx.state[self.name]
+        st: _State = ctx.state[self.name]
+        poly, lines = st.polygon, st.lines
         rows: list[tuple[str, int, int]] = []
         for uid, u in ctx.uavs.items():
             g = u.ground_station
@@ -289,7 +323,7 @@ class OperatingRangePlugin(Plugin):
     @family("(2.3)")
     def range_limit(self, ctx: BuildContext, m: Any, cfg: OperatingRangeConfig) -> None:
         """‖r_u(t) − G_u‖₂ ≤ ϱ_u (inscribed polygon, rows only where the reach box can leave it)."""
-        core, poly = ctx.block("core"), ctx.polygon
+        core, poly = ctx.block("core"), ctx.state[self.name].polygon
 
         def rule(_m: Any, u: str, t: int, e: int) -> Any:
             p = ctx.uavs[u]
@@ -303,7 +337,8 @@ class OperatingRangePlugin(Plugin):
     @family("(2.3')")
     def range_altitude(self, ctx: BuildContext, m: Any, cfg: OperatingRangeConfig) -> None:
         """‖r_u(t) − G_u‖₂ ≤ ϱ^alt r^z_u(t) + ϱ̃^init (inscribed polygon, pruned like (2.3))."""
-        core, poly, lines = ctx.block("core"), ctx.polygon, ctx.state[self.name]
+        st: _State = ctx.state[self.name]
+        core, poly, lines = ctx.block("core"), st.polygon, st.lines
 
         def rule(_m: Any, u: str, t: int, e: int) -> Any:
             g, line = ctx.uavs[u].ground_station, lines[u]
@@ -315,3 +350,9 @@ class OperatingRangePlugin(Plugin):
             rule=rule,
             doc="(2.3') within the altitude-dependent radio range of the ground station",
         )
+
+    # --- verification ------------------------------------------------------------------------
+    def verify(self, vctx: VerifyContext, cfg: OperatingRangeConfig) -> list[Violation]:
+        from uavdsl_plugins.operating_range import verify as checks
+
+        return checks.verify(vctx, cfg)

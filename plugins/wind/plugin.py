@@ -57,6 +57,8 @@ from uavdsl.mission.shapes import (
     interior_volume,
 )
 from uavdsl.timegrid import TimeGrid
+from uavdsl.verify.context import VerifyContext
+from uavdsl.verify.report import Violation
 from uavdsl_plugins.core.plugin import core_index
 
 # --- the section --------------------------------------------------------------------------------
@@ -270,6 +272,10 @@ class _State:
     """(u, p, i, k, t) → big-M of the correction ``ω = 1 ⇒ inside``."""
     drift: dict[tuple[str, int], list[tuple[Vec, Any]]] = field(default_factory=dict)
     """(u, t) → terms ``(w, var)`` of ``w̃_u(t) = Σ w · var`` (var a binary, or 1)."""
+    carry_band: list[tuple[str, str, str, int]] = field(default_factory=list)
+    """(u, band, throttle, k) with ``carry_band = s_{u,band,throttle}(k+1) · b_u(k)``."""
+    carry_zone: list[tuple[str, str, int]] = field(default_factory=list)
+    """(u, p, k) with ``carry_zone = ω_{u,p}(k+1) · b_u(k)``."""
 
 
 def _zone_shapes(cfg: WindConfig, grid: TimeGrid) -> dict[str, list[list[HalfSpace3] | None]]:
@@ -470,29 +476,61 @@ class WindPlugin(Plugin):
         block.omega = pyo.Var(st.groups, domain=pyo.Binary, doc="(2.31) ω_{u,p}: inside zone p")
 
         # w̃_u(t) as terms (wind vector, variable): uniform (2.5), bands (12), zones (2.34).
+        # The μ-blend takes the next step's wind only while the UAV is airborne on this step:
+        # on the ground nothing may drift (the paper's (12)/(2.34) slide a UAV waiting for
+        # take-off by the next step's wind). A UAV that starts airborne is airborne on k
+        # whenever on k+1; otherwise the next step's binary is multiplied by b_u(k) (``carry``).
         omega = set(st.groups)
+        carry_band: set[tuple[str, str, str, int]] = set()
+        carry_zone: set[tuple[str, str, int]] = set()
         for uid, u in ctx.uavs.items():
+            starts_airborne = 0 in flyable[uid]
             for t in grid.T_f_minus:
                 k, mu = grid.coarse(t), grid.mu(t)
+                if k not in flyable[uid]:
+                    continue  # grounded for the whole step: no drift at all
                 terms: list[tuple[Vec, Any]] = []
-                if st.uniform is not None and k in flyable[uid]:
+                if st.uniform is not None:
                     w = _blend(st.uniform, k, mu)
                     terms.append((w, core.b[uid, k]))
                 for kk, weight in ((k, 1 - mu), (k + 1, mu)):
                     if weight <= 0 or kk not in flyable[uid]:
                         continue
+                    carried = kk == k + 1 and not starts_airborne
                     for i, j in u.bands:
                         wl = st.bands[uid][i]
-                        if wl is not None:
-                            s = core.s[uid, u.band_names[i], u.throttle_names[j], kk]
-                            terms.append(((weight * wl[kk][0], weight * wl[kk][1]), s))
+                        if wl is None or abs(wl[kk][0]) + abs(wl[kk][1]) <= 1e-12:
+                            continue
+                        key = (uid, u.band_names[i], u.throttle_names[j], kk)
+                        if carried:
+                            carry_band.add((*key[:3], k))
+                        var = ("band", (*key[:3], k)) if carried else core.s[key]
+                        terms.append(((weight * wl[kk][0], weight * wl[kk][1]), var))
                     for pid, wp in st.zone_wind.items():
                         if (uid, pid, kk) in omega:
-                            w = (weight * wp[kk][0], weight * wp[kk][1])
-                            terms.append((w, block.omega[uid, pid, kk]))
+                            if carried:
+                                carry_zone.add((uid, pid, k))
+                            var = ("zone", (uid, pid, k)) if carried else block.omega[uid, pid, kk]
+                            terms.append(((weight * wp[kk][0], weight * wp[kk][1]), var))
                 terms = [(w, v) for w, v in terms if abs(w[0]) > 1e-12 or abs(w[1]) > 1e-12]
                 if terms:
                     st.drift[(uid, t)] = terms
+        st.carry_band, st.carry_zone = sorted(carry_band), sorted(carry_zone)
+        block.carry_band = pyo.Var(
+            st.carry_band,
+            bounds=(0, 1),
+            doc="s_{u,i,j}(k+1) b_u(k): the next step's band wind, only while airborne on k",
+        )
+        block.carry_zone = pyo.Var(
+            st.carry_zone,
+            bounds=(0, 1),
+            doc="omega_{u,p}(k+1) b_u(k): the next step's zone wind, only while airborne on k",
+        )
+        resolved = {"band": block.carry_band, "zone": block.carry_zone}
+        for key, terms in st.drift.items():
+            st.drift[key] = [
+                (w, resolved[v[0]][v[1]] if isinstance(v, tuple) else v) for w, v in terms
+            ]
         vmax = st.max_wind
         block.drift_x = pyo.Var(
             list(st.drift), bounds=lambda _m, u, t: (-vmax[u], vmax[u]), doc="(2.5') w̃^x (km/h)"
@@ -521,6 +559,38 @@ class WindPlugin(Plugin):
             [(u, t, a) for u, t in terms for a in (0, 1)],
             rule=lambda _m, u, t, a: var[a][u, t] == sum(w[a] * v for w, v in terms[(u, t)]),
             doc="(2.5), (2.5'), (12), (2.34) wind drift w̃_u(t): uniform + altitude bands + zones",
+        )
+
+    @family("extension (not in the paper)")
+    def grounded_calm(self, ctx: BuildContext, m: Any, cfg: WindConfig) -> None:
+        """carry = x(k+1) · b_u(k) (exact for binaries): the μ-blend of (12) and (2.34) brings in
+        the next step's wind only while the UAV is airborne on this one, so a UAV on the ground
+        never drifts (the paper's blend slides it by ``μ w(k+1)`` before take-off)."""
+        st: _State = ctx.state[self.name]
+        core = ctx.block("core")
+
+        sides = ("le_next", "le_airborne", "ge_both")
+
+        def product(carry: Any, nxt: Any, b: Any, side: str) -> Any:
+            if side == "le_next":
+                return carry <= nxt
+            if side == "le_airborne":
+                return carry <= b
+            return carry >= nxt + b - 1
+
+        m.grounded_calm_band = pyo.Constraint(
+            [(*key, side) for key in st.carry_band for side in sides],
+            rule=lambda _m, u, i, j, k, side: product(
+                m.carry_band[u, i, j, k], core.s[u, i, j, k + 1], core.b[u, k], side
+            ),
+            doc="extension (not in the paper) next step's band wind only while airborne",
+        )
+        m.grounded_calm_zone = pyo.Constraint(
+            [(*key, side) for key in st.carry_zone for side in sides],
+            rule=lambda _m, u, p, k, side: product(
+                m.carry_zone[u, p, k], m.omega[u, p, k + 1], core.b[u, k], side
+            ),
+            doc="extension (not in the paper) next step's zone wind only while airborne",
         )
 
     @family("(13), (2.30)")
@@ -625,6 +695,17 @@ class WindPlugin(Plugin):
                 ]
             out[uid] = values
         return out
+
+    # --- verification ------------------------------------------------------------------------
+    def replay(self, vctx: VerifyContext, cfg: WindConfig) -> None:
+        from uavdsl_plugins.wind import verify as checks
+
+        checks.replay(vctx, cfg)
+
+    def verify(self, vctx: VerifyContext, cfg: WindConfig) -> list[Violation]:
+        from uavdsl_plugins.wind import verify as checks
+
+        return checks.verify(vctx, cfg)
 
 
 def _interval(b: WindBand) -> str:

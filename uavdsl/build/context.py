@@ -68,9 +68,29 @@ class Slots:
     """Extra caps on ``‖v_u(t)‖`` (e.g. (2.28)); built with the core's polygon."""
     accel_caps: list[Cap] = field(default_factory=list)
     """Extra caps on ``‖a_u(t)‖`` (e.g. (2.29)); built with the core's polygon."""
+    burn: dict[tuple[str, int], list[tuple[Any, float]]] = field(
+        default_factory=lambda: defaultdict(list)
+    )
+    """Extra fuel flow (kg/h) per (u, coarse k), added to every fuel balance ((2.20) or
+    (2.20i)–(2.20iv)), as ``(expression, largest value)`` so that big-Ms stay valid (e.g. the
+    take-off and landing phases of ``flight_dynamics``)."""
 
     def add_drift(self, u: str, t: int, wx: Any, wy: Any) -> None:
         self.drift[(u, t)].append((wx, wy))
+
+    def add_burn(self, u: str, k: int, flow: Any, largest: float) -> None:
+        self.burn[(u, k)].append((flow, largest))
+
+    def extra_burn(self, u: str, k: int) -> Any:
+        """Σ of the extra fuel flows of (u, k) (kg/h), 0 without any."""
+        return sum(flow for flow, _ in self.burn.get((u, k), ()))
+
+    def max_extra_burn(self, u: str) -> float:
+        """The largest extra fuel flow UAV ``u`` can have on any step (kg/h)."""
+        return max(
+            (sum(top for _, top in terms) for (v, _), terms in self.burn.items() if v == u),
+            default=0.0,
+        )
 
     def add_speed_cap(
         self, owner: str, name: str, equations: str, bounds: dict[tuple[str, int], Any]
@@ -109,13 +129,9 @@ class BuildContext:
 
     @property
     def polygon(self) -> NormPolytope:
-        """The 2-D polygon of every horizontal norm (speed, acceleration, range)."""
+        """The 2-D polygon of the speed and acceleration norms (``linearization.directions``);
+        families that are rows only (range, visit distance) choose their own, finer ones."""
         return _polygon(self.mission.spec.linearization.directions)
-
-    @property
-    def sphere(self) -> NormPolytope:
-        """The 3-D polyhedron of the visit distance (2.13)."""
-        return _sphere(self.mission.spec.linearization.sphere_directions)
 
     def block(self, plugin: str) -> Any:
         return getattr(self.model, plugin)
@@ -131,12 +147,8 @@ class BuildContext:
         self.derived.setdefault(plugin, {}).setdefault(uav, {}).update(values)
 
 
-_POLYS: dict[tuple[str, int], NormPolytope] = {}
+_POLYS: dict[int, NormPolytope] = {}
 
 
 def _polygon(k: int) -> NormPolytope:
-    return _POLYS.setdefault(("2d", k), NormPolytope.polygon(k))
-
-
-def _sphere(k: int) -> NormPolytope:
-    return _POLYS.setdefault(("3d", k), NormPolytope.polyhedron(k))
+    return _POLYS.setdefault(k, NormPolytope.polygon(k))

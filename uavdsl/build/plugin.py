@@ -23,8 +23,11 @@ from pydantic import BaseModel
 
 if TYPE_CHECKING:
     from uavdsl.build.context import BuildContext
+    from uavdsl.mission.fleet import UavParams
     from uavdsl.mission.loader import LoadedMission
     from uavdsl.mission.problems import Problem
+    from uavdsl.verify.context import VerifyContext
+    from uavdsl.verify.report import Violation
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -127,6 +130,16 @@ class Plugin:
         return self.Config() if self.Config is not None else None
 
     # --- phases (all optional) --------------------------------------------------------------
+    def adjust_uav(self, uav: UavParams, cfg: Any) -> UavParams:
+        """The UAV's parameters as this feature sees them (at load time, before any check).
+
+        Every consumer (model, verifier, starting heuristic) then reads one consistent set:
+        e.g. ``mass_dynamics`` with ``acceleration_reference: empty`` returns ``ā_u`` of eq. (28)
+        with the empty mass. Return ``uav`` unchanged (the default) or a
+        ``dataclasses.replace`` of it.
+        """
+        return uav
+
     def check(self, mission: LoadedMission, cfg: Any) -> list[Problem]:
         """Semantic checks of the section against the whole mission (after schema validation)."""
         return []
@@ -157,3 +170,14 @@ class Plugin:
     def derived(self, ctx: BuildContext, cfg: Any) -> dict[str, dict[str, Any]]:
         """Derived parameters per UAV for ``uavdsl derive``: ``{uav_id: {name: value}}``."""
         return {}
+
+    # --- verification (``uavdsl verify``), from the mission and the solution's numbers only ---
+    def replay(self, vctx: VerifyContext, cfg: Any) -> None:
+        """Recompute from the mission what other plugins' checks need, into the context's
+        replay slots (e.g. the wind drift ``w̃_u(t)`` for the core's motion check); the
+        counterpart of ``contribute``. Never read the solution's own series for that."""
+
+    def verify(self, vctx: VerifyContext, cfg: Any) -> list[Violation]:
+        """Independent checks of this plugin's rules on the solution (true norms, exact
+        geometry); skip the rules of members another plugin replaced (``vctx.built``)."""
+        return []

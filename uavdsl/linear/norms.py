@@ -25,7 +25,7 @@ import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cache, cached_property
 from typing import Any
 
 import numpy as np
@@ -66,22 +66,76 @@ def sphere_directions(k: int) -> tuple[tuple[float, float, float], ...]:
 def inscribed_factor(directions: Sequence[Sequence[float]]) -> float:
     """``c = 1/ρ`` with ``ρ`` the largest vertex norm of ``{x : d·x ≤ 1 ∀ d}``.
 
-    Exact: vertices are enumerated as intersections of ``n`` planes (``n`` = dimension). The
-    result is ``cos(covering radius)`` of the directions; ``cos(π/K)`` for a regular K-gon.
+    Exact: vertices are enumerated as intersections of ``n`` planes (``n`` = dimension), solved
+    in batches. The result is ``cos(covering radius)`` of the directions; ``cos(π/K)`` for a
+    regular K-gon. Cached per direction set (it is called for every build).
     """
+    return _inscribed_factor(tuple(tuple(float(c) for c in d) for d in directions))
+
+
+@cache
+def _inscribed_factor(directions: tuple[tuple[float, ...], ...]) -> float:
     d = np.asarray(directions, dtype=float)
     dim = d.shape[1]
+    combos = np.array(list(itertools.combinations(range(len(d)), dim)), dtype=np.int64)
     best = 0.0
-    for combo in itertools.combinations(range(len(d)), dim):
-        a = d[list(combo)]
-        if abs(np.linalg.det(a)) < 1e-9:
+    for chunk in np.array_split(combos, max(1, len(combos) // 50_000)):
+        a = d[chunk]  # (n, dim, dim)
+        ok = np.abs(np.linalg.det(a)) >= 1e-9
+        if not ok.any():
             continue
-        x = np.linalg.solve(a, np.ones(dim))
-        if np.all(d @ x <= 1 + 1e-9):
-            best = max(best, float(np.linalg.norm(x)))
+        x = np.linalg.solve(a[ok], np.ones((int(ok.sum()), dim, 1)))[..., 0]
+        feasible = np.all(x @ d.T <= 1 + 1e-9, axis=1)
+        if feasible.any():
+            best = max(best, float(np.linalg.norm(x[feasible], axis=1).max()))
     if best == 0.0:
         raise ValueError("directions do not bound a polytope")
     return 1.0 / best
+
+
+def boundary_radius(target: float, lo: float, hi: float, factor: float) -> float:
+    """Radius ``R`` of an inscribed polytope whose boundary keeps the true norm in ``[lo, hi]``.
+
+    A point on the boundary of the inscribed polytope of radius ``R`` has true norm in
+    ``[factor·R, R]``. The radius nearest to ``target`` with ``[factor·R, R] ⊆ [lo, hi]`` is
+    ``min(max(target, lo/factor), hi)``: a speed equality for the slowest band is scaled outward
+    (never below the stall speed ``lo``), one for the fastest inward (never above ``hi``).
+    Raises ``ValueError`` when no radius fits (``lo/factor > hi``: too few directions).
+    """
+    if lo / factor > hi * (1 + 1e-12):
+        raise ValueError(
+            f"no polytope radius keeps the norm in [{lo:g}, {hi:g}] with factor {factor:.4f}"
+        )
+    return min(max(target, lo / factor), hi)
+
+
+def directions_for(lo: float, hi: float) -> int:
+    """The fewest polygon directions ``K`` with ``lo/cos(π/K) ≤ hi`` (:func:`boundary_radius`)."""
+    if lo >= hi:
+        return 10**9
+    return max(3, math.ceil(math.pi / math.acos(lo / hi) - 1e-12))
+
+
+#: Equatorial direction counts ``sphere_directions: auto`` chooses from.
+SPHERE_CHOICES = (8, 10, 12, 16, 20, 24, 32)
+
+
+def polygon_for_loss(radius: float, loss: float, step: int = 8, most: int = 1024) -> int:
+    """The fewest multiple of ``step`` directions whose inscribed polygon gives away at most
+    ``loss`` of ``radius`` (``radius (1 − cos(π/K)) ≤ loss``), at most ``most``."""
+    if radius <= loss:
+        return step
+    need = math.pi / math.acos(1 - loss / radius)
+    return min(most, max(step, step * math.ceil(need / step - 1e-12)))
+
+
+def sphere_for_loss(radius: float, loss: float) -> int:
+    """The fewest equatorial directions (of :data:`SPHERE_CHOICES`) whose inscribed polyhedron
+    gives away at most ``loss`` of ``radius``; the finest choice when none does."""
+    for k in SPHERE_CHOICES:
+        if radius * (1 - NormPolytope.polyhedron(k).inner_factor) <= loss:
+            return k
+    return SPHERE_CHOICES[-1]
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ from pydantic import ValidationError
 
 from uavdsl.mission.model import UavSpec, UavTypeSpec
 from uavdsl.mission.problems import Problem, YamlPath, error
+from uavdsl.mission.units import LIMITS
 
 #: km/h² per m/s²: (3600 s/h)² / (1000 m/km).
 KMH2_PER_MS2 = 12960.0
@@ -225,6 +226,16 @@ def resolve_uav(
             t.fuel_capacity if (t.acceleration_mass or "gross") == "gross" else 0.0
         )
         acc = acceleration_from_thrust(t.static_thrust, mass)
+        most = LIMITS["km/h^2"][1]
+        if not acc <= most:  # each input is bounded, their ratio need not be
+            return None, [
+                error(
+                    where,
+                    f"eq. (28) gives max_acceleration {acc:.3g} km/h² from static_thrust "
+                    f"{t.static_thrust:g} kgf and mass {mass:g} kg; it must be at most "
+                    f"{most:.3g} km/h²",
+                )
+            ]
     ceilings = tuple(b.ceiling for b in bands)
     return (
         UavParams(

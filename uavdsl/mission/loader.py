@@ -2,7 +2,9 @@
 
 Steps: YAML with positions (:mod:`.source`) → the pydantic model of the core plus every
 registered plugin's section → UAV types resolved (:mod:`.fleet`) → semantic checks of the core
-and of every active plugin. Problems carry their YAML path and line/column.
+and of every active plugin → the solver settings against this machine and HiGHS → the estimated
+model size against ``solver.max_model`` (:mod:`.size`). Problems carry their YAML path and
+line/column.
 """
 
 from __future__ import annotations
@@ -10,10 +12,14 @@ from __future__ import annotations
 import difflib
 import json
 import math
+import os
 import re
+import sys
+import tempfile
 import types
 import typing
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
@@ -22,7 +28,7 @@ from typing import TYPE_CHECKING, Any, Optional
 from pydantic import BaseModel, ValidationError, create_model
 
 from uavdsl.mission.fleet import UavParams, resolve_type_specs, resolve_uav
-from uavdsl.mission.model import CoreMission
+from uavdsl.mission.model import CoreMission, SolverOptions
 from uavdsl.mission.problems import MissionError, Problem, YamlPath, error, warning
 from uavdsl.mission.source import SourceMap, YamlDocument, parse_document, read_document
 from uavdsl.timegrid import TimeGrid
@@ -99,7 +105,7 @@ def load_mission(
     path: str | Path, registry: Registry | None = None, disabled: Sequence[str] = ()
 ) -> LoadedMission:
     """Read, validate and resolve a mission file; raises :class:`MissionError` with all problems."""
-    return _load(read_document(path), registry, disabled)
+    return _load(read_document(path), registry, disabled, to_solve=True)
 
 
 def load_mission_text(
@@ -109,7 +115,7 @@ def load_mission_text(
     disabled: Sequence[str] = (),
 ) -> LoadedMission:
     """Like :func:`load_mission` for YAML text (tests, notebooks)."""
-    return _load(parse_document(text, file), registry, disabled)
+    return _load(parse_document(text, file), registry, disabled, to_solve=True)
 
 
 def load_mission_data(
@@ -117,7 +123,11 @@ def load_mission_data(
 ) -> LoadedMission:
     """Like :func:`load_mission` for already-parsed data, e.g. the normalised mission embedded in
     ``solution.json``: its ``resolved_uavs`` are resolved again, and plugins missing from its
-    ``active_plugins`` (turned off with ``--disable`` for that solve) stay off."""
+    ``active_plugins`` (turned off with ``--disable`` for that solve) stay off.
+
+    Such a mission was solved already, maybe elsewhere: what only matters for building and
+    solving it here (threads against this machine's cores, HiGHS options against this HiGHS,
+    the size guard) is not checked, so a solution can be verified on any machine."""
     clean = {k: v for k, v in data.items() if k not in ("resolved_uavs", "active_plugins")}
     disabled: list[str] = []
     if "active_plugins" in data:
@@ -127,10 +137,12 @@ def load_mission_data(
             registry = discover()
         was_on = set(data["active_plugins"])
         disabled = [p.name for p in registry if p.name != "core" and p.name not in was_on]
-    return _load(YamlDocument(clean, SourceMap(), file), registry, disabled)
+    return _load(YamlDocument(clean, SourceMap(), file), registry, disabled, to_solve=False)
 
 
-def _load(doc: YamlDocument, registry: Registry | None, disabled: Sequence[str]) -> LoadedMission:
+def _load(
+    doc: YamlDocument, registry: Registry | None, disabled: Sequence[str], to_solve: bool
+) -> LoadedMission:
     if registry is None:
         from uavdsl.build.registry import discover
 
@@ -172,14 +184,23 @@ def _load(doc: YamlDocument, registry: Registry | None, disabled: Sequence[str])
         except ValidationError:
             problems.append(error((p.name,), f"plugin {p.name!r} is needed here: add its section"))
             configs[p.name] = None
+    for p in registry.ordered(active):  # the parameters as the active features see them
+        if configs[p.name] is not None or p.Config is None:
+            uavs = {uid: p.adjust_uav(u, configs[p.name]) for uid, u in uavs.items()}
     loaded = LoadedMission(file, spec, doc.source, uavs, grid, tuple(configs), configs)
     # The core's checks cope with UAVs whose type did not resolve; a plugin may assume a fleet.
     complete = not any(p.is_error for p in problems)
     for plugin in registry.ordered(active):
         if complete or plugin.name == "core":
             problems += plugin.check(loaded, configs[plugin.name])
+    if to_solve:
+        problems += solver_problems(spec.solver)
     if not any(p.is_error for p in problems):
         problems += objective_weight_problems(loaded, registry)
+        if to_solve:  # last: the estimate assumes an otherwise valid mission
+            from uavdsl.mission.size import size_problems
+
+            problems += size_problems(loaded)
     placed = _place(doc.source, problems)
     if any(p.is_error for p in placed):
         raise MissionError(file, placed)
@@ -251,6 +272,153 @@ def objective_weight_problems(mission: LoadedMission, registry: Registry) -> lis
                 )
             )
     return out
+
+
+# --- the solver section against this machine and this HiGHS ------------------------------------
+
+#: HiGHS options that uavdsl sets from its own ``solver`` keys: giving them as raw options would
+#: fight with those (and solution.json would record a seed or gap that was not used).
+RESERVED_OPTIONS = {
+    "time_limit": "time_limit",
+    "mip_rel_gap": "gap",
+    "threads": "threads",
+    "random_seed": "seed",
+}
+
+
+def available_cores() -> int:
+    """CPU cores this process may run on (its affinity mask where the OS has one)."""
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0)) or 1
+    return os.cpu_count() or 1
+
+
+def solver_problems(solver: SolverOptions) -> list[Problem]:
+    """``threads`` within the machine's cores (HiGHS hangs starting 100000 threads) and every raw
+    option known to HiGHS with a value of its type and range."""
+    out: list[Problem] = []
+    cores = available_cores()
+    if solver.threads is not None and solver.threads > cores:
+        out.append(
+            error(
+                ("solver", "threads"),
+                f"must be at most {cores} (the CPU cores available on this machine); "
+                f"got {solver.threads}",
+            )
+        )
+    for name, value in solver.options.items():
+        path = ("solver", "options", name)
+        if name in RESERVED_OPTIONS:
+            key = RESERVED_OPTIONS[name]
+            most = f", at most {cores} here" if name == "threads" else ""
+            out.append(
+                error(
+                    path,
+                    f"{name!r} is set by uavdsl from solver.{key}; give solver.{key} instead "
+                    f"(so that solution.json records the value used{most})",
+                )
+            )
+            continue
+        message = highs_option_problem(name, value)
+        if message:
+            out.append(error(path, message))
+    return out
+
+
+@dataclass(frozen=True)
+class _HighsOptions:
+    """HiGHS's option list: a silent scratch instance to try values on, and, where HiGHS writes
+    them out (its non-advanced options), each option's description and range."""
+
+    scratch: Any  # highspy.Highs
+    ok: Any  # highspy.HighsStatus.kOk
+    described: dict[str, tuple[str, str | None]]
+    """Name → (description, range such as ``[0, 1]``)."""
+    names: tuple[str, ...]
+    """Every name known, for did-you-mean."""
+
+
+_KIND_TEXT = {"kBool": "true or false", "kInt": "a whole number", "kDouble": "a number"}
+
+
+def highs_option_problem(name: str, value: bool | int | float | str) -> str | None:
+    """Why HiGHS would refuse ``name: value``, or ``None`` (also when highspy is missing)."""
+    info = _highs_options()
+    if info is None:
+        return None
+    h = info.scratch
+    status, kind = h.getOptionType(name)
+    if status != info.ok:
+        hint = difflib.get_close_matches(name, info.names, n=1, cutoff=0.6)
+        if hint and hint[0] in RESERVED_OPTIONS:
+            key = RESERVED_OPTIONS[hint[0]]
+            return f"unknown HiGHS option {name!r}; did you mean solver.{key}?"
+        return f"unknown HiGHS option {name!r}" + (f"; did you mean {hint[0]!r}?" if hint else "")
+    wanted = kind.name
+    fits = {
+        "kBool": isinstance(value, bool),
+        "kInt": isinstance(value, int) and not isinstance(value, bool),
+        "kDouble": isinstance(value, int | float) and not isinstance(value, bool),
+        "kString": isinstance(value, str),
+    }.get(wanted, True)
+    shown = str(value).lower() if isinstance(value, bool) else repr(value)
+    if not fits:
+        return f"HiGHS option {name!r} takes {_KIND_TEXT.get(wanted, 'a string')}; got {shown}"
+    if wanted == "kString" and name.endswith("_file"):
+        return None  # any path is fine, and setting log_file would create the file right now
+    h.resetOptions()
+    h.setOptionValue("output_flag", False)
+    try:
+        ok = h.setOptionValue(name, value) == info.ok
+    except (TypeError, ValueError, OverflowError):
+        ok = False
+    if ok:
+        return None
+    description, bounds = info.described.get(name, ("", None))
+    if bounds is not None:
+        return f"HiGHS option {name!r} must lie in {bounds}; got {shown}"
+    tail = f" ({description})" if description else ""
+    return f"HiGHS refuses {shown} for option {name!r}{tail}"
+
+
+@cache
+def _highs_options() -> _HighsOptions | None:
+    try:
+        import highspy
+    except ImportError:  # pragma: no cover - highspy is a dependency
+        return None
+    with _quiet_stdout():  # HiGHS prints its banner on the first instance of a process
+        h = highspy.Highs()  # type: ignore[no-untyped-call]
+    h.setOptionValue("output_flag", False)
+    with tempfile.TemporaryDirectory() as folder:
+        listing = os.path.join(folder, "options.txt")
+        h.writeOptions(listing)
+        text = Path(listing).read_text(encoding="utf-8", errors="replace")
+    described: dict[str, tuple[str, str | None]] = {}
+    lines = text.splitlines()
+    for i, line in enumerate(lines):
+        m = re.fullmatch(r"(\w+) = .*", line)
+        if m and i >= 2 and lines[i - 1].startswith("# ["):
+            bounds = re.search(r"range: [\[{]([^\]}]*)[\]}]", lines[i - 1])
+            interval = f"[{bounds[1]}]" if bounds else None  # HiGHS writes {a, b} for integers
+            described[m[1]] = (lines[i - 2].lstrip("# ").strip(), interval)
+    names = {*described, *(a for a in dir(highspy.HighsOptions()) if not a.startswith("_"))}
+    return _HighsOptions(h, highspy.HighsStatus.kOk, described, tuple(sorted(names)))
+
+
+@contextmanager
+def _quiet_stdout() -> Iterator[None]:
+    """Silence file descriptor 1 (C code writes there directly, past ``sys.stdout``)."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, 1)
+        os.close(null)
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
 
 
 def _active_plugins(
@@ -461,7 +629,7 @@ def _message(e: _Error, group: Sequence[_Error], data: Any, model: type[BaseMode
         return f"expected {_KIND_ERRORS[kind]}; got {_show(err)}{quote}"
     if kind in _LIMITS:
         limit = next(iter(ctx.values()), "?")
-        limit = f"{limit:g}" if isinstance(limit, int | float) else limit
+        limit = f"{limit:g}" if isinstance(limit, float) else limit  # ints in full
         return f"must be {_LIMITS[kind]} {limit}; got {_show(err)}"
     if kind == "literal_error":
         expected = ctx.get("expected", "another value")

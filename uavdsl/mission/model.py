@@ -7,7 +7,7 @@ to :class:`CoreMission` by :func:`uavdsl.mission.loader.mission_model` from the 
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, field_validator, model_validator
 
@@ -24,8 +24,15 @@ from uavdsl.mission.base import (
     Speed,
     Vec3,
 )
+from uavdsl.mission.units import LIMITS, MemorySize
 
 Identifier = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.\-]+$")]
+
+#: Largest waypoint score ``S_w``.
+MAX_SCORE = 1e6
+#: Range of the objective weights ``M``: dividing by less than 1e-6 or more than 1e12 turns a
+#: subordinate term into one that swamps the scores or into noise below HiGHS's tolerances.
+WEIGHT_RANGE = (1e-6, 1e12)
 
 
 class TimeSpec(Section):
@@ -37,6 +44,16 @@ class TimeSpec(Section):
     """Length ``Δt`` of one coarse step (hours, or a string such as ``"6 min"``)."""
     fine_steps: int = Field(default=0, ge=0, le=50)
     """Number ``n_f`` of fine steps between two coarse steps (continuous dynamics only)."""
+
+    @model_validator(mode="after")
+    def _horizon(self) -> TimeSpec:
+        longest = LIMITS["h"][1]  # each value is bounded, their product must be too
+        if self.steps * self.dt > longest:
+            raise ValueError(
+                f"the horizon steps × dt = {self.steps * self.dt:.3g} h must be at most "
+                f"{longest:.3g} h"
+            )
+        return self
 
 
 class Area(Section):
@@ -163,8 +180,9 @@ class Waypoint(Section):
     """Unique name."""
     position: Vec3
     """Location ``p_w`` (km)."""
-    score: float = Field(default=1.0, gt=0)
-    """Score ``S_w`` gained when some UAV visits it."""
+    score: float = Field(default=1.0, gt=0, le=MAX_SCORE)
+    """Score ``S_w`` gained when some UAV visits it (at most 1e6: only the ratios of the scores
+    matter, and HiGHS loses the subordinate terms of (3) next to huge ones)."""
     window: tuple[Hours, Hours] | None = None
     """``[open, close]`` in hours; visits happen on coarse steps inside it (default: horizon)."""
     radius: Km | dict[str, Km] | None = None
@@ -179,17 +197,36 @@ class Waypoint(Section):
         return v
 
 
-class ObjectiveWeights(Section):
-    """Weights of the subordinate objective terms of (3)/(3'); defaults are the paper's Sect. 4."""
+def _weight(default: float) -> Any:
+    return Field(default=default, ge=WEIGHT_RANGE[0], le=WEIGHT_RANGE[1])
 
-    M_air: float = Field(default=1.0e2, gt=0)
+
+class ObjectiveWeights(Section):
+    """Weights of the subordinate objective terms of (3)/(3'); defaults are the paper's Sect. 4.
+    Each lies in [1e-6, 1e12]."""
+
+    M_air: float = _weight(1.0e2)
     """Divides the airborne-time penalty."""
-    M_fuel: float = Field(default=1.0e1, gt=0)
+    M_fuel: float = _weight(1.0e1)
     """Divides the fuel term (fuel is normalised by ``F_u``, as in (3'))."""
-    M_alt: float = Field(default=1.0e3, gt=0)
+    M_alt: float = _weight(1.0e3)
     """Divides the altitude reward."""
-    M_vel: float = Field(default=1.0e5, gt=0)
+    M_vel: float = _weight(1.0e5)
     """Divides the speed penalty."""
+
+
+class ModelLimits(Section):
+    """The largest model ``validate``, ``build`` and ``solve`` accept, compared with an estimate
+    made before building (:mod:`uavdsl.mission.size`); ``null`` switches a limit off."""
+
+    rows: int | None = Field(default=None, ge=1)
+    """Most constraint rows (default: no limit)."""
+    columns: int | None = Field(default=None, ge=1)
+    """Most variables (default: no limit)."""
+    binaries: int | None = Field(default=None, ge=1)
+    """Most binary variables (default: no limit)."""
+    memory: MemorySize | None = 4.0
+    """Most memory for building and solving (GB, or a string such as ``"16 GB"``)."""
 
 
 class SolverOptions(Section):
@@ -200,28 +237,47 @@ class SolverOptions(Section):
     gap: float = Field(default=1.0e-4, ge=0)
     """Relative MIP gap at which the search stops."""
     threads: int | None = Field(default=None, ge=1)
-    """HiGHS threads (the MIP search itself is single-threaded)."""
-    seed: int = Field(default=0, ge=0)
-    """Random seed."""
+    """HiGHS threads (the MIP search itself is single-threaded); at most the CPU cores available
+    on the machine that validates the mission."""
+    seed: int = Field(default=0, ge=0, le=2**31 - 1)
+    """Random seed (HiGHS's ``random_seed``)."""
     start: Literal["routes", "grounded", "none"] = "routes"
     """Starting solution handed to HiGHS: ``routes`` (a greedy route plan flown by the model
     with the visits fixed), ``grounded`` (every UAV stays on the ground) or ``none``; see
     docs/model.md."""
     options: dict[str, bool | int | float | str] = Field(default_factory=dict)
-    """Further raw HiGHS options, e.g. ``{mip_heuristic_effort: 0.2}``."""
+    """Further raw HiGHS options, e.g. ``{mip_heuristic_effort: 0.2}``, checked against HiGHS's own
+    list (name, type, range). ``time_limit``, ``mip_rel_gap``, ``threads`` and ``random_seed``
+    are set from the keys above instead."""
+    max_model: ModelLimits = Field(default_factory=ModelLimits)
+    """Refuse missions whose model would be larger than this (rows, columns, binaries, memory)."""
 
 
 class Linearization(Section):
     """Polygonal linearisation of the Euclidean norms (:mod:`uavdsl.linear`)."""
 
     directions: int = Field(default=8, ge=3, le=64)
-    """Directions ``K`` of the 2-D polygons (speed, acceleration, range): true speeds lie in
-    ``[θ cos(π/K), θ]``."""
+    """Directions ``K`` of the speed and acceleration polygons (each airborne fine step needs
+    one edge binary per direction for the speed equality (2.22)); every band's polygon is sized
+    so that the true speed stays within ``[v̲_u, v̄_u]``."""
     heading_encoding: Literal["one-hot", "log"] = "one-hot"
     """Binaries that pick the polygon edge of the speed equality (2.22): ``one-hot`` (K per
     airborne fine step) or ``log`` (⌈log₂K⌉, Gray-coded)."""
-    sphere_directions: int = Field(default=8, ge=4, le=32)
-    """Equatorial directions of the 3-D polyhedron of the visit distance (2.13)."""
+    range_directions: int | Literal["auto"] = Field(default="auto")
+    """Directions of the range polygon of (2.3)/(2.3') (rows only, no binaries), 3–1024;
+    ``auto``: the fewest multiple of 8 that gives away at most 0.25 km of the largest range."""
+    sphere_directions: int | Literal["auto"] = Field(default="auto")
+    """Equatorial directions of the 3-D polyhedron of the visit distance (2.13) (rows only),
+    4–32; ``auto``: the fewest that give away at most 0.5 km of the largest sensor radius."""
+
+    @field_validator("range_directions", "sphere_directions")
+    @classmethod
+    def _direction_count(cls, v: int | str, info: Any) -> int | str:
+        top = 1024 if info.field_name == "range_directions" else 32
+        low = 3 if info.field_name == "range_directions" else 4
+        if isinstance(v, int) and not low <= v <= top:
+            raise ValueError(f"must lie in [{low}, {top}] or be 'auto'; got {v}")
+        return v
 
 
 class CoreMission(Section):

@@ -9,7 +9,10 @@ keys are their source text, values are ``None``, bools, ints, floats, strings, l
 
 from __future__ import annotations
 
+import os
 import re
+import stat
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -293,6 +296,27 @@ def parse_document(text: str, file: str = "<string>") -> YamlDocument:
     return YamlDocument(data, SourceMap(conv.marks), file, conv.problems)
 
 
+_SPECIAL = (
+    (stat.S_ISFIFO, "a named pipe (FIFO)"),
+    (stat.S_ISCHR, "a character device"),
+    (stat.S_ISBLK, "a block device"),
+    (stat.S_ISSOCK, "a socket"),
+)
+
+
+def _refuse_special(mode: int, fail: Callable[[str], MissionError]) -> None:
+    """Only regular files are missions: a FIFO blocks until someone writes to it, and a device
+    such as /dev/zero or /dev/urandom never ends."""
+    if stat.S_ISREG(mode):
+        return
+    what = next((name for test, name in _SPECIAL if test(mode)), "not a regular file")
+    raise fail(f"is {what}, not a mission file; give a regular YAML file")
+
+
+def _open_nonblocking(path: str, flags: int) -> int:
+    return os.open(path, flags | getattr(os, "O_NONBLOCK", 0))
+
+
 def read_document(path: str | Path) -> YamlDocument:
     """Like :func:`read_yaml`, with the usable-data problems of :func:`parse_document`."""
     name = str(path)
@@ -303,7 +327,11 @@ def read_document(path: str | Path) -> YamlDocument:
     try:
         if Path(path).is_dir():
             raise fail("is a directory, not a mission file")
-        with open(path, "rb") as f:  # read at most MAX_BYTES + 1: /dev/zero must not hang us
+        _refuse_special(os.stat(path).st_mode, fail)
+        # Non-blocking, so that a FIFO swapped in after the check cannot block the open; read
+        # at most MAX_BYTES + 1 bytes.
+        with open(path, "rb", opener=_open_nonblocking) as f:
+            _refuse_special(os.fstat(f.fileno()).st_mode, fail)
             raw = f.read(MAX_BYTES + 1)
     except FileNotFoundError:
         raise fail("no such file") from None

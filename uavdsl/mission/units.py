@@ -29,6 +29,22 @@ MODEL_UNITS = {
     "kgf": "force",
 }
 
+#: Plausible magnitudes per model unit: ``(smallest non-zero, largest)`` absolute value, checked
+#: after conversion. Generous for real aircraft and missions, but far from what HiGHS treats as
+#: infinite (1e20) or as zero (1e-9), and small enough that products of them (a horizon of
+#: ``steps × dt``, a reach of ``speed × time``, ``ā`` from thrust and mass) stay finite.
+LIMITS = {
+    "km": (1e-6, 1e5),  # 1 mm to 2.5 times around the earth
+    "h": (1e-6, 1e4),  # 3.6 ms to 14 months
+    "s": (1e-3, 3.6e7),  # the same 1e4 h
+    "kg": (1e-6, 1e7),
+    "km/h": (1e-6, 1e4),  # Mach 8
+    "km/h^2": (1e-6, 1e7),  # 79 g
+    "kg/h": (1e-6, 1e6),
+    "kg/km": (1e-6, 1e6),
+    "kgf": (1e-6, 1e7),
+}
+
 #: What pint may see: one number, then names, ``*``, ``/``, brackets and small exponents. Pint
 #: evaluates its input, so ``"9**9**9 h"`` would otherwise compute for ever.
 _QUANTITY = re.compile(
@@ -72,7 +88,25 @@ def convert(value: Any, unit: str) -> float:
         )
     if not math.isfinite(out):
         raise ValueError(f"must be a finite number, got {out}")
-    return out
+    return bounded(out, unit, value)
+
+
+def bounded(value: float, unit: str, given: Any = None) -> float:
+    """``value`` if its magnitude is plausible for ``unit`` (:data:`LIMITS`), else a ValueError.
+
+    Absurd magnitudes are refused rather than passed on: HiGHS reads 1e20 as infinite and drops
+    coefficients below 1e-9, so they would give a plan that teleports or ignores a constraint.
+    """
+    if unit not in LIMITS or value == 0:
+        return value
+    low, high = LIMITS[unit]
+    got = f"{value:.3g}" if not isinstance(given, str) else f"{given!r} = {value:.3g} {unit}"
+    if abs(value) > high:
+        side = f"at most {high:.3g}" if value > 0 else f"at least {-high:.3g}"
+        raise ValueError(f"must be {side} {unit}; got {got}")
+    if abs(value) < low:
+        raise ValueError(f"must be 0 or at least {low:.3g} {unit} in magnitude; got {got}")
+    return value
 
 
 def _parse(text: str, unit: str) -> float:
@@ -137,3 +171,56 @@ def Quantity(unit: str) -> Any:  # reads like a type in annotations
             }
         ),
     ]
+
+
+#: Bytes per memory unit (any case). Pint counts bits as dimensionless, so memory sizes have
+#: their own small parser.
+_BYTES = {
+    "B": 1.0,
+    "KB": 1e3,
+    "MB": 1e6,
+    "GB": 1e9,
+    "TB": 1e12,
+    "KiB": 2.0**10,
+    "MiB": 2.0**20,
+    "GiB": 2.0**30,
+    "TiB": 2.0**40,
+}
+_BYTES_ANY_CASE = {k.lower(): v for k, v in _BYTES.items()}
+_MEMORY = re.compile(r"\s*((?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*([A-Za-z]+)?\s*")
+MAX_MEMORY_GB = 1e6
+
+
+def memory_gb(value: Any) -> float:
+    """A memory size in GB: a number (GB) or a string such as ``"4 GB"``, ``"512 MB"``."""
+    if isinstance(value, str):
+        m = _MEMORY.fullmatch(value) if len(value) <= _MAX_TEXT else None
+        if m is None or (m[2] is not None and m[2].lower() not in _BYTES_ANY_CASE):
+            raise ValueError(
+                f"cannot read {_short(value)} as a memory size; write e.g. '4 GB' or '512 MB' "
+                f"(units: {', '.join(_BYTES)})"
+            )
+        out = float(m[1]) * _BYTES_ANY_CASE[(m[2] or "GB").lower()] / 1e9
+    elif isinstance(value, int | float) and not isinstance(value, bool):
+        out = float(value)
+    else:
+        raise ValueError("expected a number (in GB) or a string such as '4 GB'")
+    if not (math.isfinite(out) and 0 < out <= MAX_MEMORY_GB):
+        raise ValueError(f"must be > 0 and at most {MAX_MEMORY_GB:.3g} GB; got {out:.3g} GB")
+    return out
+
+
+#: A memory size in GB (number or string such as ``"4 GB"``).
+MemorySize = Annotated[
+    float,
+    BeforeValidator(memory_gb),
+    WithJsonSchema(
+        {
+            "anyOf": [
+                {"type": "number", "exclusiveMinimum": 0, "maximum": MAX_MEMORY_GB},
+                {"type": "string", "pattern": r"^\s*[0-9.eE+-]+\s*[A-Za-z]*\s*$"},
+            ],
+            "x-unit": "GB",
+        }
+    ),
+]

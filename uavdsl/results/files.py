@@ -1,39 +1,97 @@
-"""Output folders: solution.json, trajectory.csv, solver.log; never silently replaced."""
+"""Output folders: solution.json, trajectory.csv, solver.log; never silently replaced.
+
+A solve writes into a fresh hidden staging folder next to the target and moves the complete
+result into place only at the end (:class:`OutputFolder`), under an exclusive lock, so an
+interrupted, failed or concurrent run never leaves half a result or mixes two. Every file is
+written by temporary file + rename, and nothing is written through a symbolic link.
+"""
 
 from __future__ import annotations
 
+import contextlib
 import csv
+import errno
+import fcntl
 import io
 import json
 import os
+import shutil
+import stat
 import tempfile
 from pathlib import Path
+from types import TracebackType
+
+from pydantic import ValidationError
 
 from uavdsl.results.solution import Solution
 
 OUTPUT_FILES = ("solution.json", "trajectory.csv", "solver.log")
+#: Files of a result folder a re-solve replaces (``uavdsl plot`` adds plot.png).
+RESULT_FILES = (*OUTPUT_FILES, "plot.png")
+#: Hard cap on the bytes ``verify`` / ``plot`` read (a paper-sized solution is a few MB).
+MAX_SOLUTION_BYTES = 256 * 2**20
 
 
-class OutputExistsError(Exception):
+class FilesError(Exception):
+    """An expected input/output problem: the CLI prints it and exits 2."""
+
+
+class OutputExistsError(FilesError):
     """The output location already holds results and ``--force`` was not given."""
 
 
+class OutputLockedError(FilesError):
+    """Another uavdsl process is writing into the same output folder."""
+
+
+class OutputWriteError(FilesError):
+    """A file could not be written (disk full, read-only folder, ...)."""
+
+
+class SolutionReadError(FilesError):
+    """A solution file is missing, not a regular file, too big or not a uavdsl solution."""
+
+
+def _reason(exc: OSError) -> str:
+    return os.strerror(exc.errno) if exc.errno else str(exc)
+
+
+def cannot_write(path: Path, exc: OSError) -> OutputWriteError:
+    """The user-facing error for a failed write of ``path``."""
+    return OutputWriteError(f"cannot write {path}: {_reason(exc)}")
+
+
+def refuse_symlink(path: Path) -> None:
+    """Refuse to write ``path`` when it is a symbolic link (it could point anywhere)."""
+    if path.is_symlink():
+        raise OutputExistsError(f"{path} is a symbolic link; refusing to write through it")
+
+
+def _lock_path(path: Path) -> Path:
+    return path.parent / f".{path.name}.lock"
+
+
 def default_output_dir(mission_name: str, base: Path | None = None) -> Path:
-    """A new folder named after the mission: ``name``, or ``name-2``, ``name-3``, … if taken."""
+    """A new folder named after the mission: ``name``, or ``name-2``, ``name-3``, … if taken
+    (by a file, a link or a run still writing it)."""
     base = base or Path.cwd()
     candidate = base / mission_name
     n = 2
-    while candidate.exists():
+    while os.path.lexists(candidate) or os.path.lexists(_lock_path(candidate)):
         candidate = base / f"{mission_name}-{n}"
         n += 1
     return candidate
 
 
 def check_output_dir(path: Path, force: bool) -> None:
-    """Refuse a ``path`` that is a file or already holds any of our outputs, unless ``force``."""
-    if path.exists() and not path.is_dir():
+    """Refuse a ``path`` that is a link or a file, holds a link where a result goes, or already
+    holds any of our outputs, unless ``force``."""
+    refuse_symlink(path)
+    if os.path.lexists(path) and not path.is_dir():
         raise OutputExistsError(f"{path} exists and is not a folder")
-    taken = [f for f in OUTPUT_FILES if (path / f).exists()]
+    for f in RESULT_FILES:
+        refuse_symlink(path / f)
+    taken = [f for f in OUTPUT_FILES if os.path.lexists(path / f)]
     if taken and not force:
         raise OutputExistsError(
             f"{path} already holds {', '.join(taken)}; "
@@ -47,17 +105,177 @@ def prepare_output_dir(path: Path, force: bool) -> None:
     path.mkdir(parents=True, exist_ok=True)
 
 
-def write_text_atomic(path: Path, text: str) -> None:
-    """Write via a temporary file and rename, so a crash never leaves half a file."""
+class OutputFolder:
+    """The output folder of one solve: lock, staging folder, replacement when complete.
+
+    ``with OutputFolder(target, force) as out:`` checks ``target`` and takes an exclusive
+    ``flock`` on ``.NAME.lock`` next to it (a second solve into the same folder fails with
+    :class:`OutputLockedError`); :meth:`stage` creates the hidden staging folder
+    ``.NAME.partial-XXXX`` next to the target; :meth:`commit` moves the complete result into
+    place. Leaving the block removes the staging folder (an uncommitted, interrupted or failed
+    run leaves the old result as it was) and the lock file.
+    """
+
+    def __init__(self, target: Path, force: bool) -> None:
+        self.target = target
+        self.force = force
+        self.staging: Path | None = None
+        self._lock_fd: int | None = None
+
+    def __enter__(self) -> OutputFolder:
+        check_output_dir(self.target, self.force)  # cheap refusals first, with the clear message
+        try:
+            self.target.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise cannot_write(self.target, exc) from None
+        self._lock_fd = _lock(self.target)
+        try:
+            check_output_dir(self.target, self.force)  # again: a run may have finished meanwhile
+        except BaseException:
+            self._unlock()
+            raise
+        return self
+
+    def stage(self) -> Path:
+        """Create the staging folder (mode as ``mkdir`` would make it) and return it."""
+        try:
+            tmp = tempfile.mkdtemp(dir=self.target.parent, prefix=f".{self.target.name}.partial-")
+            os.chmod(tmp, 0o777 & ~_umask())
+        except OSError as exc:
+            raise cannot_write(self.target, exc) from None
+        self.staging = Path(tmp)
+        return self.staging
+
+    def write(self, solution: Solution, log: str | None) -> None:
+        """Write the result files into the staging folder; errors name the target's files."""
+        assert self.staging is not None, "stage() first"
+        for name, text in _output_texts(solution, log):
+            try:
+                write_text_atomic(self.staging / name, text)
+            except OSError as exc:
+                raise cannot_write(self.target / name, exc) from None
+
+    def commit(self) -> None:
+        """Replace the old result by the staged one.
+
+        A new target or one that holds nothing but result files is swapped as a whole folder
+        (no stale file of the old run survives); a folder that also holds other files keeps
+        them, and only the result files are replaced (each by one rename) or removed.
+        """
+        assert self.staging is not None, "stage() first"
+        target, staging = self.target, self.staging
+        refuse_symlink(target)
+        try:
+            if not os.path.lexists(target):
+                os.rename(staging, target)
+            elif set(os.listdir(target)) <= set(RESULT_FILES):
+                old = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.old-"))
+                os.rename(target, old / "result")
+                try:
+                    os.rename(staging, target)
+                except BaseException:
+                    os.rename(old / "result", target)
+                    raise
+                shutil.rmtree(old, ignore_errors=True)
+            else:
+                _replace_files(staging, target)
+        except OSError as exc:
+            raise cannot_write(target, exc) from None
+        self.staging = None
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        if self.staging is not None:
+            shutil.rmtree(self.staging, ignore_errors=True)
+            self.staging = None
+        self._unlock()
+
+    def _unlock(self) -> None:
+        if self._lock_fd is not None:
+            # unlink while still holding the lock: a waiter that opened the old file notices
+            # (see _lock) instead of sharing the folder with the next run
+            with contextlib.suppress(OSError):
+                os.unlink(_lock_path(self.target))
+            os.close(self._lock_fd)
+            self._lock_fd = None
+
+
+def _lock(target: Path) -> int:
+    """An exclusive ``flock`` on ``.NAME.lock`` next to ``target``; the open descriptor."""
+    path = _lock_path(target)
+    while True:
+        try:
+            fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW | os.O_CLOEXEC, 0o666)
+        except OSError as exc:
+            if exc.errno == errno.ELOOP:
+                raise OutputExistsError(f"{path} is a symbolic link; refusing to use it") from None
+            raise cannot_write(target, exc) from None
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            os.close(fd)
+            raise OutputLockedError(
+                f"{target} is being written by another uavdsl solve (lock {path}); "
+                "wait for it to finish or choose another folder with -o"
+            ) from None
+        except OSError as exc:
+            os.close(fd)
+            raise cannot_write(target, exc) from None
+        try:  # the previous holder may have removed the file after we opened it
+            if os.path.samestat(os.fstat(fd), os.stat(path, follow_symlinks=False)):
+                return fd
+        except FileNotFoundError:
+            pass
+        os.close(fd)
+
+
+def _replace_files(staging: Path, target: Path) -> None:
+    """Move every staged file into ``target`` and drop the old result files it did not make,
+    through directory descriptors opened without following links."""
+    flags = os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW | os.O_CLOEXEC
+    src, dst = os.open(staging, flags), None
+    try:
+        dst = os.open(target, flags)
+        new = os.listdir(src)
+        for name in new:
+            os.replace(name, name, src_dir_fd=src, dst_dir_fd=dst)
+        for name in set(RESULT_FILES) - set(new):
+            with contextlib.suppress(FileNotFoundError):
+                os.unlink(name, dir_fd=dst)
+    finally:
+        os.close(src)
+        if dst is not None:
+            os.close(dst)
+    os.rmdir(staging)
+
+
+def write_bytes_atomic(path: Path, data: bytes) -> None:
+    """Write via a temporary file in the same folder and rename, so a crash never leaves half
+    a file and a link at ``path`` is never followed (it is refused)."""
+    refuse_symlink(path)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
+        try:
+            view = memoryview(data)
+            while view:  # os.write may write less than asked
+                view = view[os.write(fd, view) :]
+            os.fsync(fd)
+        finally:
+            os.close(fd)
         os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; results are ordinary files
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def write_text_atomic(path: Path, text: str) -> None:
+    """:func:`write_bytes_atomic` of UTF-8 text."""
+    write_bytes_atomic(path, text.encode("utf-8"))
 
 
 def _umask() -> int:
@@ -125,23 +343,88 @@ def trajectory_csv(solution: Solution) -> str:
     return buf.getvalue()
 
 
-def write_outputs(path: Path, solution: Solution, log: str | None) -> list[Path]:
-    """Write the output files into ``path`` (already prepared); ``log=None``: solver.log was
-    written live during the solve."""
-    out = []
+def _output_texts(solution: Solution, log: str | None) -> list[tuple[str, str]]:
     files = [
         ("solution.json", solution_json(solution)),
         ("trajectory.csv", trajectory_csv(solution)),
     ]
     if log is not None:
         files.append(("solver.log", log))
-    for name, text in files:
+    return files
+
+
+def write_outputs(path: Path, solution: Solution, log: str | None) -> list[Path]:
+    """Write the output files into ``path`` (already prepared); ``log=None``: solver.log was
+    written live during the solve."""
+    out = []
+    for name, text in _output_texts(solution, log):
         write_text_atomic(path / name, text)
         out.append(path / name)
     return out
 
 
-def read_solution(path: Path) -> Solution:
-    """Load ``solution.json`` (or the folder holding it)."""
+def solution_size_cap(n_uavs: int, fine_points: int, mission_json_bytes: int) -> int:
+    """Most bytes a ``solution.json`` of such a mission can reasonably hold.
+
+    Per UAV and fine time point at most 64 series (12 core ones, the rest plugins') of at most
+    40 bytes each as :func:`solution_json` writes them (real files use an eighth of that), the
+    embedded normalised mission twice over, plus 1 MB for everything else; never more than
+    :data:`MAX_SOLUTION_BYTES`.
+    """
+    estimate = 2**20 + n_uavs * fine_points * 64 * 40 + 2 * mission_json_bytes
+    return min(MAX_SOLUTION_BYTES, estimate)
+
+
+def read_bounded(path: Path, limit: int) -> bytes:
+    """The bytes of the regular file ``path``, refusing FIFOs, devices and files over ``limit``.
+
+    Opened non-blocking, so a FIFO without a writer cannot hang us before it is refused.
+    """
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+    except FileNotFoundError:
+        raise SolutionReadError(f"{path}: no such file") from None
+    except OSError as exc:
+        raise SolutionReadError(f"cannot read {path}: {_reason(exc)}") from None
+    try:
+        info = os.fstat(fd)
+        if not stat.S_ISREG(info.st_mode):
+            raise SolutionReadError(f"{path} is not a regular file")
+        chunks: list[bytes] = []
+        total = info.st_size if info.st_size > limit else 0  # too big already: read nothing
+        while total <= limit:
+            chunk = os.read(fd, min(2**20, limit + 1 - total))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            total += len(chunk)
+    except OSError as exc:
+        raise SolutionReadError(f"cannot read {path}: {_reason(exc)}") from None
+    finally:
+        os.close(fd)
+    if total > limit:
+        raise SolutionReadError(
+            f"{path} is larger than {limit} bytes, more than a solution of this size can hold"
+        )
+    return b"".join(chunks)
+
+
+def read_solution(path: Path, max_bytes: int | None = None) -> Solution:
+    """Load ``solution.json`` (or the folder holding it), reading at most ``max_bytes``
+    (default :data:`MAX_SOLUTION_BYTES`)."""
     p = path / "solution.json" if path.is_dir() else path
-    return Solution.model_validate_json(p.read_text(encoding="utf-8"))
+    if path.is_dir() and not os.path.lexists(p):
+        raise SolutionReadError(f"{path} holds no solution.json")
+    data = read_bounded(p, MAX_SOLUTION_BYTES if max_bytes is None else max_bytes)
+    if not data.strip():
+        raise SolutionReadError(f"{p} is empty")
+    try:
+        return Solution.model_validate_json(data)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        if first["type"] == "json_invalid":
+            why = f"not valid JSON ({first['msg'].removeprefix('Invalid JSON: ')})"
+        else:
+            where = ".".join(str(x) for x in first["loc"]) or "top level"
+            why = f"not a uavdsl solution ({exc.error_count()} problem(s); {where}: {first['msg']})"
+        raise SolutionReadError(f"{p}: {why}") from None

@@ -5,10 +5,12 @@ Needs the optional dependency matplotlib (``pip install uavdsl[plot]``).
 
 from __future__ import annotations
 
+import io
 import math
 from pathlib import Path
 from typing import Any
 
+from uavdsl.results.files import write_bytes_atomic
 from uavdsl.results.solution import Solution
 
 
@@ -60,9 +62,11 @@ def plot_solution(sol: Solution, path: Path) -> Path:
     for ax in (ax_alt, ax_spd, ax_fuel):
         ax.grid(alpha=0.3)
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
     plt.close(fig)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_bytes_atomic(path, buf.getvalue())  # temp file + rename; never through a link
     return path
 
 

@@ -9,21 +9,128 @@ decide from (solution present?, termination, gap) as follows:
 * a solution otherwise → ``feasible`` (best incumbent kept with its bound and gap)
 * no solution and proven infeasible → ``infeasible``
 * no solution otherwise (limits) → ``no_solution``; solver failures → ``error``
+
+A returned point is never taken on trust: :func:`max_violation` recomputes the rows, bounds and
+integrality from the values loaded into the Pyomo variables, and a point that breaks them by
+more than :data:`VIOLATION_TOL` (relative) is reported as ``error`` with the amount.
+
+Under an :class:`InterruptGuard` (the CLI), SIGINT/SIGTERM stop a running HiGHS solve through
+its interrupt callback, so the incumbent is kept (``feasible``); anywhere else they raise
+:class:`Interrupted`.
 """
 
 from __future__ import annotations
 
+import contextlib
 import io
+import logging
+import os
+import signal
+import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import FrameType, TracebackType
 from typing import Any, TextIO
 
 from uavdsl.results.solution import Status
 
 #: HiGHS's default ``mip_abs_gap``: it also stops when the absolute gap falls below this.
 HIGHS_ABS_GAP = 1e-6
+#: Largest violation of a row, bound or integrality accepted in a returned point, relative to
+#: ``max(1, |bound|, largest |coefficient × value| of the row)``; HiGHS itself keeps 1e-6 absolute.
+VIOLATION_TOL = 1e-5
+
+
+class Interrupted(Exception):
+    """SIGINT or SIGTERM arrived (``signum``); the CLI exits with 128 + ``signum``."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+
+class InterruptGuard:
+    """Context manager turning SIGINT/SIGTERM into a clean stop.
+
+    While a HiGHS solve runs, a signal only asks HiGHS to stop (``cancelSolve``: its interrupt
+    callbacks end the run and keep the incumbent); inside :meth:`deferred` it is only recorded
+    (``signum``) for the caller to act on; elsewhere it raises :class:`Interrupted` at once.
+    :func:`solve_model` refuses to start a new solve once a signal was recorded, so a starting
+    heuristic of many small solves stops at the next one. Handlers are installed only in the
+    main thread (Python allows no other); the previous ones are restored on exit.
+    """
+
+    def __init__(self) -> None:
+        self.signum: int | None = None
+        self._highs: Any = None
+        self._defer = 0
+        self._previous: dict[int, Any] = {}
+
+    def __enter__(self) -> InterruptGuard:
+        global _guard
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._previous[sig] = signal.signal(sig, self._handle)
+        _guard = self
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        global _guard
+        _guard = None
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+        self._previous.clear()
+
+    def _handle(self, signum: int, frame: FrameType | None) -> None:
+        if self.signum is None:
+            self.signum = signum
+        if self._highs is not None:
+            self._highs.cancelSolve()
+        elif not self._defer:
+            raise Interrupted(signum)
+
+    @contextlib.contextmanager
+    def deferred(self) -> Iterator[None]:
+        """Only record signals inside the block (solving, writing results)."""
+        self._defer += 1
+        try:
+            yield
+        finally:
+            self._defer -= 1
+
+    def check(self) -> None:
+        """Raise :class:`Interrupted` if a signal was recorded."""
+        if self.signum is not None:
+            raise Interrupted(self.signum)
+
+    def attach(self, highs: Any) -> None:
+        """``highs`` (a ``highspy.Highs``) is about to run: a signal stops it."""
+        self._highs = highs
+        if self.signum is not None:
+            highs.cancelSolve()
+
+    def detach(self) -> None:
+        self._highs = None
+
+
+_guard: InterruptGuard | None = None
+
+
+def active_guard() -> InterruptGuard | None:
+    """The :class:`InterruptGuard` in force, if any."""
+    return _guard
+
+
+def _quiet_interrupt(record: logging.LogRecord) -> bool:
+    """Pyomo warns about HiGHS's ``kInterrupt`` status, which we asked for."""
+    return "kInterrupt" not in record.getMessage()
 
 
 @dataclass(frozen=True)
@@ -74,6 +181,8 @@ class SolveOutcome:
     seconds: float
     log: str
     solver_version: str
+    interrupted: bool = False
+    """The run was stopped by SIGINT/SIGTERM (see :class:`InterruptGuard`)."""
 
     @property
     def has_solution(self) -> bool:
@@ -81,11 +190,23 @@ class SolveOutcome:
 
 
 class LogStream(io.TextIOBase):
-    """A text stream that keeps the HiGHS log, copies it to a file and parses progress."""
+    """A text stream that keeps the HiGHS log, copies it to a file and parses progress.
+
+    The file is a live copy for ``tail -f``: it is never opened through a symbolic link, and a
+    failure to write it (disk full) is kept in ``error`` instead of breaking the solve; the log
+    itself stays complete in memory.
+    """
 
     def __init__(self, path: Path | None, on_progress: Callable[[Progress], None] | None) -> None:
         self.buffer_ = io.StringIO()
-        self.file: TextIO | None = path.open("w", encoding="utf-8") if path else None
+        self.file: TextIO | None = None
+        self.error: OSError | None = None
+        if path:
+            flags = os.O_WRONLY | os.O_CREAT | os.O_TRUNC | os.O_NOFOLLOW | os.O_CLOEXEC
+            try:
+                self.file = os.fdopen(os.open(path, flags, 0o666), "w", encoding="utf-8")
+            except OSError as exc:
+                self.error = exc
         self.progress = Progress()
         self.on_progress = on_progress
         self._partial = ""
@@ -96,8 +217,12 @@ class LogStream(io.TextIOBase):
     def write(self, s: str) -> int:
         self.buffer_.write(s)
         if self.file:
-            self.file.write(s)
-            self.file.flush()
+            try:
+                self.file.write(s)
+                self.file.flush()
+            except OSError as exc:
+                self.error = exc
+                self._drop_file()
         self._partial += s
         *lines, self._partial = self._partial.split("\n")
         for line in lines:
@@ -107,12 +232,20 @@ class LogStream(io.TextIOBase):
 
     def flush(self) -> None:
         if self.file:
-            self.file.flush()
+            try:
+                self.file.flush()
+            except OSError as exc:
+                self.error = exc
+                self._drop_file()
+
+    def _drop_file(self) -> None:
+        file, self.file = self.file, None
+        if file is not None:
+            with contextlib.suppress(OSError):
+                file.close()
 
     def close(self) -> None:
-        if self.file:
-            self.file.close()
-            self.file = None
+        self._drop_file()
         super().close()
 
     def getvalue(self) -> str:
@@ -168,8 +301,18 @@ def _highs(start: Sequence[tuple[Any, float]] | None) -> Any:
                 sol.col_value = [by_id.get(vid, 0.0) for vid in sorted(columns, key=columns.get)]
                 sol.value_valid = True
                 self._solver_model.setSolution(sol)
-            return super()._solve()
+            guard = active_guard()
+            if guard is None:
+                return super()._solve()
+            # Pyomo sets HandleKeyboardInterrupt, which makes cancelSolve stop the run
+            guard.attach(self._solver_model)
+            try:
+                guard.check()  # a signal before HiGHS started: do not start it
+                return super()._solve()
+            finally:
+                guard.detach()
 
+    logging.getLogger("pyomo.contrib.solver.solvers.highs").addFilter(_quiet_interrupt)
     return StartedHighs()
 
 
@@ -182,8 +325,9 @@ def solve_model(
 ) -> SolveOutcome:
     """Solve ``model`` in place (values loaded when a solution exists); ``start`` pairs Pyomo
     variables with the values of a feasible solution HiGHS starts from."""
-    from pyomo.contrib.solver.common.results import SolutionStatus, TerminationCondition
-
+    guard = active_guard()
+    if guard is not None:
+        guard.check()  # interrupted before: start no new solve (e.g. of the starting heuristic)
     opt = _highs(start)
     if not opt.available():
         raise RuntimeError("HiGHS (highspy) is not available")
@@ -197,35 +341,51 @@ def solve_model(
     options: dict[str, Any] = {**settings.options, "random_seed": settings.seed}
     t0 = time.perf_counter()
     try:
-        res = opt.solve(
-            model,
-            tee=[stream],
-            time_limit=settings.time_limit,
-            rel_gap=settings.gap,
-            threads=settings.threads,
-            solver_options=options,
-            load_solutions=False,
-            raise_exception_on_nonoptimal_result=False,
-        )
-    except BaseException:
-        stream.close()
-        raise
+        with guard.deferred() if guard is not None else contextlib.nullcontext():
+            res = opt.solve(
+                model,
+                tee=[stream],
+                time_limit=settings.time_limit,
+                rel_gap=settings.gap,
+                threads=settings.threads,
+                solver_options=options,
+                load_solutions=False,
+                raise_exception_on_nonoptimal_result=False,
+            )
+            outcome = _outcome(opt, model, res, settings, stream, version)
     finally:
-        seconds = time.perf_counter() - t0
+        stream.close()
+    outcome.seconds = time.perf_counter() - t0
+    return outcome
+
+
+def _outcome(
+    opt: Any, model: Any, res: Any, settings: SolveSettings, stream: LogStream, version: str
+) -> SolveOutcome:
+    """Map Pyomo's results to a :class:`SolveOutcome` (see the module docstring)."""
+    from pyomo.contrib.solver.common.results import SolutionStatus, TerminationCondition
+
+    guard = active_guard()
+    interrupted = guard is not None and guard.signum is not None
     term = res.termination_condition
     has = res.solution_status in (SolutionStatus.optimal, SolutionStatus.feasible)
     obj = _finite(res.incumbent_objective) if has else None
     bound = _finite(res.objective_bound)
     gap = relative_gap(obj, bound)
     status: Status
+    converged = term == TerminationCondition.convergenceCriteriaSatisfied
+    termination = "interrupted" if interrupted and not converged else str(term.name)
     if has:
         res.solution_loader.load_vars()
-        converged = term == TerminationCondition.convergenceCriteriaSatisfied
         within = gap is not None and (
             gap <= settings.gap * (1 + 1e-6) + 1e-12
             or abs((bound or 0.0) - (obj or 0.0)) <= HIGHS_ABS_GAP  # HiGHS's own second criterion
         )
         status = "optimal" if converged and (within or bound is None) else "feasible"
+        worst = max_violation(opt, model)
+        if worst is not None and worst[0] > VIOLATION_TOL:
+            status, obj, gap = "error", None, None
+            termination += f"; the returned point violates {worst[1]} by {worst[0]:.3g} (relative)"
     elif term in (
         TerminationCondition.provenInfeasible,
         TerminationCondition.infeasibleOrUnbounded,
@@ -235,9 +395,77 @@ def solve_model(
         status = "error"
     else:
         status = "no_solution"
-    log = stream.getvalue()
-    stream.close()
-    return SolveOutcome(status, str(term.name), obj, bound, gap, seconds, log, version)
+    return SolveOutcome(
+        status, termination, obj, bound, gap, 0.0, stream.getvalue(), version, interrupted
+    )
+
+
+def max_violation(opt: Any, model: Any) -> tuple[float, str] | None:
+    """Largest relative violation of a row, column bound or integrality by the values now in
+    the Pyomo variables, with what it is; ``None`` if ``opt`` is not Pyomo's HiGHS interface.
+
+    Uses HiGHS's copy of the unscaled model (rows as Pyomo passed them, fixed variables folded
+    in) with the values the caller will report, so a bad solve, a loader bug or a numerically
+    broken model all show up. Vectorised: a fraction of a second for 100k rows.
+    """
+    import highspy
+    import numpy as np
+    import pyomo.environ as pyo
+
+    h = getattr(opt, "_solver_model", None)
+    columns: dict[int, int] | None = getattr(opt, "_pyomo_var_to_solver_var_map", None)
+    if h is None or not columns:
+        return None
+    lp = h.getLp()
+    x = np.array(h.getSolution().col_value, dtype=float)
+    if len(x) != lp.num_col_:
+        x = np.zeros(lp.num_col_)
+    names = [""] * lp.num_col_
+    for v in model.component_data_objects(pyo.Var):
+        j = columns.get(id(v))
+        if j is not None:
+            names[j] = v.name
+            if v.value is not None:
+                x[j] = float(v.value)
+    a = lp.a_matrix_
+    start, index = np.asarray(a.start_), np.asarray(a.index_, dtype=np.int64)
+    value = np.asarray(a.value_, dtype=float)
+    rowwise = a.format_ == highspy.MatrixFormat.kRowwise
+    outer = np.repeat(np.arange(len(start) - 1), np.diff(start))
+    rows, cols = (outer, index) if rowwise else (index, outer)
+    terms = value * x[cols]
+    activity = np.bincount(rows, weights=terms, minlength=lp.num_row_)
+    size = np.zeros(lp.num_row_)
+    np.maximum.at(size, rows, np.abs(terms))
+    candidates: list[tuple[float, str]] = []
+
+    def worst(lo: Any, hi: Any, at: Any, scale: Any, label: Callable[[int], str]) -> None:
+        lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+        if len(at) == 0:
+            return
+        excess = np.maximum(np.maximum(lo - at, at - hi), 0.0)
+        bound = np.where(at < lo, np.abs(lo), np.where(at > hi, np.abs(hi), 0.0))
+        rel = excess / np.maximum(np.maximum(1.0, np.nan_to_num(bound, posinf=0.0)), scale)
+        i = int(np.argmax(rel))
+        candidates.append((float(rel[i]), label(i)))
+
+    cons = getattr(opt, "_solver_con_to_pyomo_con_map", {})
+    worst(
+        lp.row_lower_,
+        lp.row_upper_,
+        activity,
+        size,
+        lambda i: f"row {cons[i].name}" if i in cons else f"row {i}",
+    )
+    worst(lp.col_lower_, lp.col_upper_, x, 0.0, lambda j: f"the bounds of {names[j] or j}")
+    integer = np.array(
+        [t == highspy.HighsVarType.kInteger for t in lp.integrality_], dtype=bool
+    ).nonzero()[0]
+    if len(integer):
+        off = np.abs(x[integer] - np.round(x[integer]))
+        k = int(np.argmax(off))
+        candidates.append((float(off[k]), f"the integrality of {names[integer[k]] or integer[k]}"))
+    return max(candidates, default=(0.0, "nothing"))
 
 
 def _finite(x: float | None) -> float | None:

@@ -1,0 +1,305 @@
+"""The verification engine: ``uavdsl verify``.
+
+The model only ever sees *linearised* norms (inscribed polygons and polyhedra), big-M
+disjunctions and a solver that stops at a feasibility tolerance. The verification replays the
+plain data of a :class:`~uavdsl.results.solution.Solution` against its mission with **true
+Euclidean norms**, exact geometry and the paper's discrete dynamics, so that a modelling bug (a
+wrong sign, a missing row, a polygon that is not inscribed) or an edited file shows up as a
+violation instead of hiding behind the solver's "optimal". It never touches Pyomo or the built
+model: everything is recomputed from the mission and the numbers in ``solution.json``.
+
+The engine checks the file itself (grid, times, finiteness, summary); then every active plugin
+``replay``s (fills the replay slots: wind drift, extra fuel flows, band speeds) and ``verify``s
+its own rules, skipping members that another plugin replaced — the same plugins, in the same
+order, as the build. It names no plugin.
+
+Indices follow the paper: fine step ``t ∈ 0..N`` with ``N = (n_f+1)T``, coarse index
+``k = t // (n_f+1)``; controls (``ax, ay, climb, descent``) act on ``[t, t+1)``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Any
+
+from uavdsl.mission.loader import LoadedMission, load_mission_data
+from uavdsl.results.solution import Solution, UavTrajectory
+from uavdsl.verify.context import ReplayUav, VerifyContext
+from uavdsl.verify.report import OBJECTIVE_TOL, TIME_TOL, VerifyReport, Violation
+
+if TYPE_CHECKING:
+    from uavdsl.build.registry import Registry
+
+#: Fine-step series of every trajectory, in the order of ``solution.json``.
+FINE_SERIES = ("t", "x", "y", "z", "vx", "vy", "climb", "descent", "ax", "ay", "fuel", "speed")
+#: HiGHS also stops when the absolute gap falls below this (its ``mip_abs_gap``).
+ABS_GAP = 1e-6
+
+
+def verify_solution(
+    sol: Solution, mission: LoadedMission | None = None, registry: Registry | None = None
+) -> VerifyReport:
+    """Replay ``sol`` against ``mission`` (default: the mission embedded in the solution).
+
+    Raises :class:`~uavdsl.mission.problems.MissionError` when the embedded mission does not
+    load any more (e.g. a plugin it used is not installed).
+    """
+    from uavdsl.build.registry import discover, replacements
+
+    registry = registry or discover()
+    loaded = mission if mission is not None else load_mission_data(sol.mission, registry=registry)
+    plugins = registry.ordered(loaded.active)
+    replaced = replacements(plugins, registry)
+    for p in plugins:
+        for member, reason in p.unused_members(loaded.configs[p.name]).items():
+            replaced.setdefault(f"{p.name}.{member}", f"{p.name}: {reason}")
+    report = VerifyReport()
+    uavs = _check_format(sol, loaded, report)
+    ctx = VerifyContext(loaded, sol, {u.id: u for u in uavs}, replaced, report)
+    if uavs:
+        for p in plugins:
+            p.replay(ctx, loaded.configs[p.name])
+        for p in plugins:
+            report.violations += p.verify(ctx, loaded.configs[p.name])
+    report.violations += _check_summary(ctx, plugins)
+    return report
+
+
+# --- the file itself -------------------------------------------------------------------------
+
+
+def _fail(report: VerifyReport, uav: str | None, hours: float | None, msg: str) -> None:
+    report.violations.append(Violation("format", uav, hours, msg, 1.0))
+
+
+def _check_format(sol: Solution, mission: LoadedMission, report: VerifyReport) -> list[ReplayUav]:
+    """Grid, times, UAV ids, types, series lengths, finite numbers, bands, airborne flags.
+
+    A trajectory that does not fit is not replayed: a NaN compares false with every limit, so a
+    check on it would pass silently.
+    """
+    grid, tg = mission.grid, sol.time_grid
+    report.checks["format"] = 1
+    if (tg.steps, tg.fine_steps) != (grid.steps, grid.fine_steps) or not (
+        math.isfinite(tg.dt) and math.isclose(tg.dt, grid.dt, rel_tol=1e-12)
+    ):
+        _fail(
+            report,
+            None,
+            None,
+            f"time grid T={tg.steps}, dt={tg.dt:g} h, n_f={tg.fine_steps} differs from the "
+            f"mission's T={grid.steps}, dt={grid.dt:g} h, n_f={grid.fine_steps}",
+        )
+        return []
+    for name, values, expected in (
+        ("time_grid.t", tg.t, [grid.time(t) for t in grid.T_f]),
+        ("time_grid.coarse_t", tg.coarse_t, [grid.coarse_time(k) for k in grid.K]),
+        ("time_grid.dt_fine", [tg.dt_fine], [grid.dt_fine]),
+    ):
+        bad = _time_mismatch(values, expected)
+        if bad is not None:
+            _fail(report, None, None, f"{name}: {bad}")
+    if sol.status in ("optimal", "feasible") and not sol.uavs:
+        _fail(report, None, None, f"status {sol.status} but no trajectories to verify")
+    if not sol.uavs:
+        if sol.status not in ("optimal", "feasible"):
+            _fail(report, None, None, f"no trajectories to verify (status {sol.status})")
+        return []
+    if sol.status not in ("optimal", "feasible"):
+        _fail(report, None, None, f"status {sol.status} but the file holds trajectories")
+    out: list[ReplayUav] = []
+    seen: set[str] = set()
+    for traj in sol.uavs:
+        report.checks["format"] += 1
+        u = _check_trajectory(traj, mission, seen, report)
+        if u is not None:
+            out.append(u)
+    for uid in mission.uavs:
+        if uid not in seen:
+            _fail(report, uid, None, "UAV of the mission has no trajectory")
+    return out
+
+
+def _time_mismatch(values: list[float], expected: list[float]) -> str | None:
+    if len(values) != len(expected):
+        return f"{len(values)} entries, the mission's grid has {len(expected)}"
+    for i, (v, e) in enumerate(zip(values, expected, strict=True)):
+        if not (math.isfinite(v) and abs(v - e) <= TIME_TOL * max(1.0, abs(e))):
+            return f"entry {i} is {v!r} h, the mission's grid has {e:.9g} h"
+    return None
+
+
+def _check_trajectory(
+    traj: UavTrajectory, mission: LoadedMission, seen: set[str], report: VerifyReport
+) -> ReplayUav | None:
+    grid = mission.grid
+    params = mission.uavs.get(traj.id)
+    if params is None:
+        _fail(report, traj.id, None, "UAV is not part of the mission")
+        return None
+    if traj.id in seen:
+        _fail(report, traj.id, None, "UAV appears twice in the solution")
+        return None
+    seen.add(traj.id)
+    if traj.type != params.type_name:
+        _fail(report, traj.id, None, f"type {traj.type!r} differs from {params.type_name!r}")
+        return None
+    n_fine, n_coarse = grid.n_fine + 1, grid.steps + 1
+    bad = [
+        f"{name} has {len(getattr(traj, name))}"
+        for name in FINE_SERIES
+        if len(getattr(traj, name)) != n_fine
+    ] + [
+        f"{name} has {len(getattr(traj, name))}"
+        for name in ("airborne", "band")
+        if len(getattr(traj, name)) != n_coarse
+    ]
+    if bad:
+        _fail(
+            report,
+            traj.id,
+            None,
+            f"series lengths do not fit the grid ({n_fine} fine, {n_coarse} coarse steps): "
+            + ", ".join(bad),
+        )
+        return None
+    ok = True
+    for name in FINE_SERIES:
+        for t, value in enumerate(getattr(traj, name)):
+            if not math.isfinite(value):
+                _fail(report, traj.id, grid.time(t), f"{name} is {value!r}, not a finite number")
+                ok = False
+                break
+    for name, values in traj.series.items():
+        bad_t = next((i for i, v in enumerate(values) if not _finite_or_text(v)), None)
+        if bad_t is not None:
+            _fail(
+                report, traj.id, None, f"series {name}[{bad_t}] = {values[bad_t]!r} is not finite"
+            )
+            ok = False
+    for visit in traj.visits:
+        numbers = (visit.time, visit.distance, visit.score)
+        if not all(math.isfinite(x) for x in numbers):
+            _fail(report, traj.id, None, f"visit of {visit.waypoint} has a non-finite number")
+            ok = False
+    mismatch = _time_mismatch(traj.t, [grid.time(t) for t in grid.T_f])
+    if mismatch is not None:
+        _fail(report, traj.id, None, f"times t: {mismatch}")
+        ok = False
+    for k, flag in enumerate(traj.airborne):
+        if flag not in (0, 1):
+            _fail(report, traj.id, grid.coarse_time(k), f"airborne flag {flag} is not 0 or 1")
+            ok = False
+    bands: list[tuple[int, int] | None] = []
+    for k, b in enumerate(traj.band):
+        if b is None:
+            bands.append(None)
+        elif b.altitude in params.band_names and b.throttle in params.throttle_names:
+            bands.append(
+                (params.band_names.index(b.altitude), params.throttle_names.index(b.throttle))
+            )
+        else:
+            bands.append(None)
+            _fail(
+                report,
+                traj.id,
+                grid.coarse_time(k),
+                f"band {b.altitude}/{b.throttle} is not a band of type {params.type_name}",
+            )
+            ok = False
+    return ReplayUav(traj, params, bands) if ok else None
+
+
+def _finite_or_text(v: Any) -> bool:
+    if isinstance(v, bool) or v is None or isinstance(v, str):
+        return True
+    if isinstance(v, int | float):
+        return math.isfinite(v)
+    return True
+
+
+# --- the summary -----------------------------------------------------------------------------
+
+
+def _check_summary(ctx: VerifyContext, plugins: list[Any]) -> list[Violation]:
+    """Objective = Σ terms (each recomputed by its plugin), the gap from objective and bound,
+    a status that the numbers support."""
+    sol, out = ctx.solution, []
+    ctx.count("summary")
+    if sol.status not in ("optimal", "feasible"):
+        return out
+    values = [sol.objective, sol.bound, sol.gap, *sol.objective_terms.values()]
+    if any(v is not None and not math.isfinite(v) for v in values):
+        return [ctx.violation("summary", None, None, "objective, bound or gap not finite", 1.0)]
+    if sol.objective is None:
+        return [ctx.violation("summary", None, None, f"status {sol.status} without objective", 1)]
+    expected = {
+        m.full_name(p.name)
+        for p in plugins
+        for m in p.objective_terms
+        if ctx.built(m.full_name(p.name))
+    }
+    for name in sorted(set(sol.objective_terms) - expected):
+        out.append(ctx.violation("summary", None, None, f"unknown objective term {name}", 1.0))
+    total = sum(sol.objective_terms.values())
+    if abs(total - sol.objective) > 1e-6 + OBJECTIVE_TOL * abs(sol.objective):
+        out.append(
+            ctx.violation(
+                "summary",
+                None,
+                None,
+                f"objective {sol.objective:.9g} is not the sum {total:.9g} of its terms",
+                abs(total - sol.objective),
+            )
+        )
+    unchecked = sorted(set(sol.objective_terms) & expected - ctx.terms_checked)
+    if unchecked:
+        ctx.skip("objective", f"not recomputed by their plugins: {', '.join(unchecked)}")
+    if sol.bound is not None:
+        if sol.bound < sol.objective - 1e-6 - OBJECTIVE_TOL * abs(sol.objective):
+            out.append(
+                ctx.violation(
+                    "summary",
+                    None,
+                    None,
+                    f"bound {sol.bound:.9g} lies below the objective {sol.objective:.9g} of a "
+                    "maximisation",
+                    sol.objective - sol.bound,
+                )
+            )
+        gap = _gap(sol.objective, sol.bound)
+        if (gap is None) != (sol.gap is None) or (
+            gap is not None and sol.gap is not None and abs(gap - sol.gap) > 1e-6 + 1e-6 * gap
+        ):
+            out.append(
+                ctx.violation(
+                    "summary",
+                    None,
+                    None,
+                    f"gap {sol.gap!r} is not |bound − objective|/|objective| = {gap!r}",
+                    abs((gap or 0.0) - (sol.gap or 0.0)),
+                )
+            )
+    if sol.status == "optimal":
+        wanted = float(sol.solver.get("gap", 1e-4) or 0.0)
+        absolute = None if sol.bound is None else abs(sol.bound - sol.objective)
+        proven = sol.gap is not None and (
+            sol.gap <= wanted * (1 + 1e-6) + 1e-12 or (absolute is not None and absolute <= ABS_GAP)
+        )
+        if not proven:
+            out.append(
+                ctx.violation(
+                    "summary",
+                    None,
+                    None,
+                    f"status optimal with gap {sol.gap!r} above the requested {wanted:g}",
+                    (sol.gap or 1.0) - wanted,
+                )
+            )
+    return out
+
+
+def _gap(objective: float, bound: float) -> float | None:
+    if abs(objective) < 1e-10:
+        return 0.0 if abs(bound - objective) < 1e-10 else None
+    return abs(bound - objective) / abs(objective)
