@@ -82,8 +82,7 @@ def test_without_the_section_the_crossing_routes_conflict(free: Solved) -> None:
     assert max(gap[0], gap[1]) < 9.26 and gap[2] < 1.0
     report = verify_solution(sol)
     assert report.ok
-    assert report.skipped["collision"] == "collision is not active"
-    assert report.checks["collision"] == 0
+    assert "collision" not in report.checks  # the inactive plugin checks nothing
     assert "collision: skipped (collision is not active)" in report.lines()
 
 

@@ -82,9 +82,11 @@ def test_speeds_and_accelerations_respect_limits_with_true_norms(flown: Solved) 
     assert max(accels) <= u.max_acceleration * (1 + 1e-9)
     airborne = [t for t in range(len(tr.t)) if tr.airborne[t // per]]
     assert airborne
-    for t in airborne:  # (2.22): the true speed lies in [θ cos(π/K), θ] of the chosen band
-        assert tr.speed[t] * math.cos(math.pi / k_dirs) - 1e-6 <= speeds[t] <= tr.speed[t] + 1e-6
-        assert tr.speed[t] >= u.min_speed - 1e-9
+    cos = math.cos(math.pi / k_dirs)
+    for t in airborne:  # (2.22): true speed in [R cos(π/K), R] ⊆ [v̲, v̄], R nearest θ
+        radius = min(max(tr.speed[t], u.min_speed / cos), u.max_speed)
+        assert radius * cos - 1e-6 <= speeds[t] <= radius + 1e-6
+        assert u.min_speed - 1e-6 <= speeds[t] <= u.max_speed + 1e-6
     assert all(speeds[t] == 0 for t in range(len(tr.t)) if not tr.airborne[t // per])
 
 

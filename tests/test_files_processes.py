@@ -172,9 +172,7 @@ def test_sigterm_during_a_forced_resolve_replaces_the_old_result(
     tmp_path: Path, tiny_result: Path
 ) -> None:
     folder = old_result(tmp_path, tiny_result, "plot.png")
-    code, stdout, stderr, _ = interrupt_after_incumbent(
-        tmp_path, signal.SIGTERM, folder, "--force"
-    )
+    code, stdout, stderr, _ = interrupt_after_incumbent(tmp_path, signal.SIGTERM, folder, "--force")
     assert code == 143, stdout + stderr
     assert_interrupted_plan(folder, stderr, "SIGTERM")  # also: the old plot.png is gone
 
@@ -291,8 +289,7 @@ def test_failed_resolve_leaves_the_old_result_intact(
 ) -> None:
     """The solver crashes after HiGHS ran (and its live log was written)."""
     import uavdsl.solve.start as start
-
-    solve_model = start.solve_model
+    from uavdsl.solve.highs import solve_model
 
     def crashing_solve(*args: Any, **kwargs: Any) -> Any:
         outcome = solve_model(*args, **kwargs)
@@ -403,9 +400,11 @@ def test_second_solve_into_a_folder_being_written_exits_2(tmp_path: Path) -> Non
 
 def test_output_folder_lock_is_exclusive_and_released(tmp_path: Path) -> None:
     target = tmp_path / "out"
-    with OutputFolder(target, force=False):
-        with pytest.raises(OutputLockedError, match="being written by another"):
-            OutputFolder(target, force=False).__enter__()
+    with (
+        OutputFolder(target, force=False),
+        pytest.raises(OutputLockedError, match="being written by another"),
+    ):
+        OutputFolder(target, force=False).__enter__()
     with OutputFolder(target, force=False) as again:
         assert again.target == target
     assert list(tmp_path.iterdir()) == []
@@ -571,16 +570,27 @@ def test_max_violation_of_a_hand_made_point() -> None:
     res = opt.solve(m, load_solutions=False)
     res.solution_loader.load_vars()
     assert (m.x.value, m.y.value) == pytest.approx((10.0, 0.0))
-    clean = max_violation(opt, m)
-    assert clean is not None and clean[0] <= 1e-12
+
+    def worst() -> tuple[float, str]:
+        found = max_violation(opt, m)
+        assert found is not None
+        return found
+
+    assert worst()[0] <= 1e-12
     m.y.set_value(1)  # row: 10 + 100 = 110 > 50, by 60 relative to its largest term 100
-    assert max_violation(opt, m) == (pytest.approx(0.6), "row c")
+    value, where = worst()
+    assert value == pytest.approx(0.6)
+    assert where == "row c"
     m.y.set_value(0)
     m.x.set_value(12.0)  # bound 10, by 2 relative to the bound
-    assert max_violation(opt, m) == (pytest.approx(0.2), "the bounds of x")
+    value, where = worst()
+    assert value == pytest.approx(0.2)
+    assert where == "the bounds of x"
     m.x.set_value(1.0)
     m.y.set_value(0.25)
-    assert max_violation(opt, m) == (pytest.approx(0.25), "the integrality of y")
+    value, where = worst()
+    assert value == pytest.approx(0.25)
+    assert where == "the integrality of y"
 
 
 # --- 6. --threads is bounded by the cores ----------------------------------------------------
@@ -590,7 +600,9 @@ def test_max_violation_of_a_hand_made_point() -> None:
 def test_threads_above_the_cores_exit_2(tmp_path: Path, extra: int) -> None:
     cores = available_cores()
     threads = cores + extra
-    result = invoke("solve", mission(tmp_path), "-o", tmp_path / "out", "-q", "--threads", threads)
+    result = invoke(
+        "solve", mission(tmp_path), "-o", tmp_path / "out", "-q", "--threads", str(threads)
+    )
     assert result.exit_code == EXIT_INVALID, result.output
     assert f"--threads must be >= 1 and <= {cores}" in result.stderr
     assert f"got {threads}" in result.stderr
@@ -651,15 +663,16 @@ def test_verify_of_a_good_solution_still_works(tiny_result: Path) -> None:
     assert result.exit_code == EXIT_OK, result.output
 
 
-def closed_stdout_run(*args: str | Path) -> subprocess.CompletedProcess[str]:
-    """Run the CLI with stdout a pipe nobody reads (``| head -1`` after head exited)."""
+def closed_pipe_run(*args: str | Path, stream: str = "stdout") -> subprocess.CompletedProcess[str]:
+    """Run the CLI with ``stream`` a pipe nobody reads (``| head -1`` after head exited)."""
     read, write = os.pipe()
     os.close(read)
+    stdout, stderr = (write, subprocess.PIPE) if stream == "stdout" else (subprocess.PIPE, write)
     try:
         return subprocess.run(
             cli_command(*args),
-            stdout=write,
-            stderr=subprocess.PIPE,
+            stdout=stdout,
+            stderr=stderr,
             text=True,
             timeout=120,
             check=False,
@@ -670,10 +683,20 @@ def closed_stdout_run(*args: str | Path) -> subprocess.CompletedProcess[str]:
 
 @pytest.mark.parametrize("command", ["plugins", "verify"])
 def test_broken_pipe_on_stdout_exits_2(tiny_result: Path, command: str) -> None:
-    proc = closed_stdout_run(command, *([tiny_result] if command == "verify" else []))
+    proc = closed_pipe_run(command, *([tiny_result] if command == "verify" else []))
     assert proc.returncode == EXIT_INVALID, proc.stderr
     assert "Exception ignored" not in proc.stderr
     no_traceback(proc.stderr)
+
+
+def test_closed_stderr_does_not_lose_the_solve(tmp_path: Path) -> None:
+    """The progress display stops (``solve … 2>&1 | head -1``); the solve and its files stay."""
+    folder = tmp_path / "out"
+    proc = closed_pipe_run("solve", mission(tmp_path, "small.yaml"), "-o", folder, stream="stderr")
+    assert proc.returncode == EXIT_OK, proc.stdout
+    assert "cli-small: optimal" in proc.stdout
+    assert {p.name for p in folder.iterdir()} == OUTPUT_FILES
+    assert read_json(folder)["status"] == "optimal"
 
 
 # --- 8. verify / plot read only regular files of bounded size --------------------------------

@@ -80,13 +80,15 @@ def test_minimum_speed_band_speeds_and_band_limits_hold_once_b_bar_is_one(slow: 
             i, j = u.band_names.index(band.altitude), u.throttle_names.index(band.throttle)
             theta = u.band_speeds[i][j]
             assert tr.speed[t] == pytest.approx(theta)  # (2.22'): θ_{u,i,j}
-            assert theta * cos - 1e-6 <= speed <= theta + 1e-6
+            radius = min(max(theta, u.min_speed / cos), u.band_max_speeds[i])
+            assert radius * cos - 1e-6 <= speed <= radius + 1e-6
+            assert u.min_speed - 1e-6 <= speed <= u.band_max_speeds[i] + 1e-6  # never stalls
             assert u.band_floors[i] - 1e-6 <= tr.z[t] <= u.band_ceilings[i] + 1e-6  # (2.23)
             if t < len(tr.t) - 1:
                 assert tr.descent[t] <= u.descent_rates[i][j] + 1e-6  # (2.25)
         elif tr.airborne[k]:
             assert band is None
-            assert speed <= u.max_speed + 1e-6  # free in [0, v̄]
+            assert speed <= u.min_speed + 1e-6  # (2.8'') without a band: at most v̲
             assert tr.z[t] <= u.band_ceilings[0] + 1e-6  # lowest band
             if t < len(tr.t) - 1:
                 assert tr.descent[t] <= max(u.descent_rates[0]) + 1e-6

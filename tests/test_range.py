@@ -162,7 +162,10 @@ def test_rows_are_pruned_only_where_they_cannot_bind() -> None:
     """A dropped row holds in the whole reach box even at the box's lowest altitude."""
     model = build_model(load_mission_text(far("operating_range: {mode: altitude}\n")))
     ctx = model.ctx
-    poly, kept = ctx.polygon, set(ctx.block("operating_range").range_altitude)
+    poly, kept = (
+        ctx.state["operating_range"].polygon,
+        set(ctx.block("operating_range").range_altitude),
+    )
     rho_alt, rho_init = range_fit(PAPER_C, PAPER_E)
     tilde = altitude_range(0.0, PAPER_A, rho_alt, rho_init, PAPER_E)
     assert kept

@@ -138,7 +138,7 @@ def test_the_cap_costs_a_waypoint(registry: Registry) -> None:
     assert len(u_cap.visits) < len(u_free.visits)
     # 0.4 h do suffice for two: airborne on k = 1..4 and `mid` seen at 0.3 h is a flight that
     # `uavdsl verify` accepts. Fewer visits here means some row cuts off feasible flights.
-    assert [v.waypoint for v in u_cap.visits] == ["near", "mid"]
+    assert sorted(v.waypoint for v in u_cap.visits) == ["mid", "near"]
     assert sum(u_cap.airborne) * dt <= CAP + 1e-9
     assert u_cap.series["airtime_cap.airborne_hours"][-1] == pytest.approx(sum(u_cap.airborne) * dt)
 

@@ -15,9 +15,10 @@ from uavdsl.mission.loader import LoadedMission, load_mission_text
 from uavdsl.pipeline import Solved, solve_text
 from uavdsl.results.solution import Solution, UavTrajectory, Visit
 from uavdsl.verify import (
-    CHECKS,
     MAX_VIOLATION_LINES,
     VerifyReport,
+    arc_depth,
+    arc_interior,
     segment_depth,
     segment_interior,
     verify_solution,
@@ -113,12 +114,11 @@ def test_optimal_solution_passes_every_check(basic: Solved) -> None:
     assert report.checks["fuel"] == 1 + n + (n + 1)  # start, balance rows, bounds
     assert report.checks["visits"] == len(traj.visits)
     assert report.checks["range"] == n + 1
-    assert set(report.checks) == set(CHECKS)
-    assert report.skipped["airspaces"] == "airspaces is not active"
+    assert report.checks["objective"] == 5  # every term of (3) recomputed
+    assert "airspaces" not in report.checks  # an inactive plugin checks nothing
     lines = report.lines()
     assert lines[-1] == f"verification passed: {sum(report.checks.values())} items checked"
     assert "motion: 20 checked, ok" in lines
-    assert "airspaces: skipped (airspaces is not active)" in lines
 
 
 def test_embedded_and_given_mission_agree(basic: Solved) -> None:
@@ -159,8 +159,8 @@ def test_overspeed_is_caught(basic: Solved) -> None:
     assert over[0].excess == pytest.approx(0.2 * vmax, rel=1e-9)
     assert over[0].t == pytest.approx(t * sol.time_grid.dt_fine)
     assert over[0].line().startswith(f"UAV-1 t={t * sol.time_grid.dt_fine:.3f} h speed: |v| = ")
-    # the band speed θ is exceeded as well: θ ≤ v̄
-    assert any("band speed" in v.message for v in report.of("speed"))
+    # the band's speed is exceeded as well: its polygon radius is at most v̄
+    assert any("speed of band" in v.message for v in report.of("band_speed"))
 
 
 def test_excess_acceleration_is_caught(basic: Solved) -> None:
@@ -172,7 +172,7 @@ def test_excess_acceleration_is_caught(basic: Solved) -> None:
     acc = report.of("acceleration")
     assert len(acc) == 1
     assert acc[0].excess == pytest.approx(amax, rel=1e-9)
-    assert "a_max" in acc[0].message
+    assert "(2.9) limit" in acc[0].message
     assert {"motion", "velocity"} <= _violated(report)  # the replay no longer matches either
 
 
@@ -213,7 +213,7 @@ def test_changed_fuel_breaks_balance(basic: Solved) -> None:
     t = _airborne_fine(sol, traj)[1]
     traj.fuel[t] -= 10.0
     report = verify_solution(sol)
-    assert _violated(report) == {"fuel"}
+    assert _violated(report) == {"fuel", "objective"}  # the fuel term is recomputed too
     assert [v.excess for v in report.of("fuel")] == pytest.approx([10.0, 10.0], abs=1e-6)
 
 
@@ -280,8 +280,9 @@ def test_altitude_band_and_ground(basic: Solved) -> None:
     traj.z[t] = params.band_ceilings[i] + 0.5
     traj.z[-1] = 0.25  # on the ground at the end
     report = verify_solution(sol)
-    excess = sorted(round(v.excess, 9) for v in report.of("altitude"))
-    assert excess == [0.25, 0.5]
+    assert [round(v.excess, 9) for v in report.of("altitude")] == [0.5]
+    (ground,) = [v for v in report.of("ground") if "z = " in v.message]
+    assert ground.excess == pytest.approx(0.25)
 
 
 def test_climb_rate_limit(basic: Solved) -> None:
@@ -293,20 +294,18 @@ def test_climb_rate_limit(basic: Solved) -> None:
     assert sorted(v.excess for v in report.of("climb")) == pytest.approx([1.0, 3.0])
 
 
-def test_drift_series_enter_the_motion(basic: Solved) -> None:
+def test_a_series_of_an_inactive_plugin_is_refused(basic: Solved) -> None:
+    """The motion replays the wind the mission defines, never a drift series of the file: a
+    made-up ``wind.drift_x`` in a calm mission is a format violation, not a gust."""
     sol, traj = _copy(basic)
     n = len(traj.t) - 1
-    t = _airborne_fine(sol, traj)[0]
     drift = [0.0] * (n + 1)
-    drift[t] = 40.0  # km/h for one fine step: the replay expects the UAV 40·Δt_f further east
+    drift[_airborne_fine(sol, traj)[0]] = 40.0
     traj.series["wind.drift_x"] = drift
     report = verify_solution(sol)
-    (bad,) = report.of("motion")
-    assert bad.t == pytest.approx((t + 1) * sol.time_grid.dt_fine)
-    assert bad.excess == pytest.approx(40.0 * sol.time_grid.dt_fine)
-    # a second series cancelling the first restores the balance: drifts are summed
-    traj.series["gust.drift_x"] = [-d for d in drift]
-    assert verify_solution(sol).ok
+    assert _violated(report) == {"format"}
+    assert "wind.drift_x" in report.of("format")[0].message
+    assert report.checks.get("motion", 0) == 0  # that UAV is not replayed
 
 
 def test_range_limit(basic: Solved) -> None:
@@ -324,7 +323,7 @@ def test_grid_mismatch_is_a_format_violation(basic: Solved) -> None:
     other = load_mission_text(BASIC.replace("steps: 10", "steps: 11"))
     report = verify_solution(basic.solution, other)
     assert _violated(report) == {"format"}
-    assert report.checks["motion"] == 0
+    assert "motion" not in report.checks
 
 
 def test_no_trajectory_fails(basic: Solved) -> None:
@@ -366,6 +365,7 @@ def test_airspace_solution_passes(airspace: Solved) -> None:
     n = sol.time_grid.steps * _per_coarse(sol)
     assert report.checks["airspaces"] == n + 1
     assert report.checks["airspace_segments"] == n
+    assert report.checks["airspace_arcs"] == n
     assert len(sol.uavs[0].visits) == 1  # it did fly round the box to the waypoint
     assert report.skipped["airspace_margin"] == "no margin configured"
 
@@ -417,7 +417,8 @@ def test_segment_through_airspace_between_samples(basic: Solved) -> None:
     t, zone = _zone_between_samples(basic.solution)
     section = f"airspaces:\n  inter_sample: true\n  zones:\n    - {zone}\n"
     report = verify_solution(basic.solution, _with_section(BASIC, section))
-    assert _violated(report) == {"airspace_segments"}  # no sample lies inside, the segment does
+    # no sample lies inside; the chord does, and so does the flown arc (a small bulge)
+    assert _violated(report) == {"airspace_segments", "airspace_arcs"}
     (seg,) = report.of("airspace_segments")
     assert seg.t == pytest.approx(t * basic.solution.time_grid.dt_fine)
     assert seg.excess == pytest.approx(1.0, abs=1e-6)  # through the centre of a 2 km box
@@ -425,8 +426,8 @@ def test_segment_through_airspace_between_samples(basic: Solved) -> None:
 
     paper = f"airspaces:\n  inter_sample: false\n  zones:\n    - {zone}\n"
     report = verify_solution(basic.solution, _with_section(BASIC, paper))
-    assert report.ok  # the paper's formulation only holds the samples
-    assert report.skipped["airspace_segments"].startswith("inter_sample is off")
+    (seg,) = report.of("airspace_segments")  # the verifier trusts no formulation
+    assert "inter_sample is off" in seg.message
 
 
 UNIT_BOX = [
@@ -476,3 +477,25 @@ def _depth(p: tuple[float, float, float]) -> float:
     from uavdsl.mission.shapes import signed_depth
 
     return signed_depth(UNIT_BOX, p)
+
+
+# --- 4. the flown arc --------------------------------------------------------------------------
+
+
+def test_arc_bulging_into_a_box_is_flagged_though_its_chord_is_outside() -> None:
+    """The parabola from (−0.5, 0.5) to (1.5, 0.5) at z = 0.5 along y = 0.5 − ... with its
+    control point at (0.5, 1.6): the chord y = 0.5... lies inside; shift it out and bulge in."""
+    p0, p2 = (-0.5, 1.2, 0.5), (1.5, 1.2, 0.5)  # chord at y = 1.2: outside the unit box
+    assert segment_interior(UNIT_BOX, p0, p2) is None
+    p1 = (0.5, 0.2, 0.5)  # velocity pointing into the box: the arc dips to y = 0.7 at s = 1/2
+    interval = arc_interior(UNIT_BOX, p0, p1, p2)
+    assert interval is not None
+    lo, hi = interval
+    # y(s) = 1.2 − 2 s (1 − s) → y < 1 for s(1−s) > 0.1, x(s) = −0.5 + 2 s in (0, 1) for s in (¼, ¾)
+    inner = (1 - math.sqrt(1 - 0.4)) / 2
+    assert lo == pytest.approx(max(0.25, inner))
+    assert hi == pytest.approx(min(0.75, 1 - inner))
+    assert arc_depth(UNIT_BOX, p0, p1, p2, interval) == pytest.approx(0.3, abs=1e-3)
+    # the same arc bulging away, and a straight "arc" (control point on the chord), stay out
+    assert arc_interior(UNIT_BOX, p0, (0.5, 2.2, 0.5), p2) is None
+    assert arc_interior(UNIT_BOX, p0, (0.5, 1.2, 0.5), p2) is None

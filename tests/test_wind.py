@@ -75,14 +75,15 @@ def ground_track_residual(
 def zone_blend(
     tr: UavTrajectory, grid: TimeGrid, zones: dict[str, tuple[float, float]]
 ) -> list[tuple[float, float]]:
-    """(2.34) from the solution's zone flags: Σ_p (1−μ) w_p ω_p(⌊t⌋) + μ w_p ω_p(⌈t⌉)."""
+    """(2.34) from the solution's zone flags: Σ_p (1−μ) w_p ω_p(⌊t⌋) + μ w_p ω_p(⌈t⌉) b(⌊t⌋)
+    (the next step's wind only while airborne: nothing drifts on the ground)."""
     out = []
     for t in range(grid.n_fine):
         k, mu = grid.coarse(t), grid.mu(t)
         wx = wy = 0.0
         for zid, (ax, ay) in zones.items():
             flags = tr.series[f"wind.zone_{zid}"]
-            share = (1 - mu) * flags[k] + (mu * flags[k + 1] if mu > 0 else 0.0)
+            share = (1 - mu) * flags[k] + (mu * flags[k + 1] * tr.airborne[k] if mu > 0 else 0.0)
             wx, wy = wx + share * ax, wy + share * ay
         out.append((wx, wy))
     return out
@@ -203,8 +204,7 @@ def test_no_wind_on_the_ground() -> None:
     for k in grounded:
         assert flags[k] == 0
         for t in grid.fine_in(k):
-            take_off_roll = k < grid.steps and tr.airborne[k + 1] == 1 and grid.mu(t) > 0
-            if t < grid.n_fine and not take_off_roll:
+            if t < grid.n_fine:
                 assert drift[t] == (0.0, 0.0), t
     first = tr.airborne.index(1)  # up to the start of the take-off roll it stays put
     for t in range(grid.fine_of(first)):
@@ -250,7 +250,7 @@ def test_band_wind_blows_only_in_its_altitude_band() -> None:
     expected = []
     for t in range(grid.n_fine):
         k, mu = grid.coarse(t), grid.mu(t)
-        share = (1 - mu) * in_band[k] + (mu * in_band[k + 1] if mu > 0 else 0.0)
+        share = (1 - mu) * in_band[k] + (mu * in_band[k + 1] * tr.airborne[k] if mu > 0 else 0.0)
         expected.append((100 * share, 0.0))
     assert series_drift(tr)[:-1] == [pytest.approx(w, abs=1e-6) for w in expected]
     assert ground_track_residual(tr, grid, expected) < 1e-5
@@ -332,3 +332,46 @@ def test_wind_band_and_list_errors() -> None:
     assert found == [("wind.bands[0]", "floor must lie below ceiling")]
     found = problems(east(wind="  uniform: [1 m, 0]\n"))
     assert found[0][0].startswith("wind.uniform"), found
+
+
+GROUNDED = """
+name: grounded-wind
+time: {steps: 10, dt: 0.1, fine_steps: 4}
+area: {min: [0, 0, 0], max: [300, 150, 14]}
+uavs:
+  - {id: UAV-1, type: heron-tp, start: [20, 75, 0]}
+waypoints:
+  - {id: W, position: [70, 75, 0], window: [0.5, 0.6]}
+"""
+#: A strong wind over the whole area, from the ground up: as a zone, as an altitude band.
+EVERYWHERE = {
+    "zone": "  zones:\n    - {id: all, box: {min: [0, 0, 0], max: [300, 150, 14]}, wind: [100, 0]}\n",
+    "band": "  bands:\n    - {floor: 0, ceiling: 14, wind: [100, 0]}\n",
+}
+
+
+@pytest.mark.parametrize("kind", sorted(EVERYWHERE))
+def test_a_grounded_uav_never_drifts_at_four_fine_steps(kind: str) -> None:
+    """n_f = 4 and a 100 km/h wind everywhere: the UAV waits on the ground for W's window and
+    lands again early. On every grounded coarse step it stays exactly where it stands and its
+    drift is 0 — the paper's μ-blend (12)/(2.34) would slide it by μ·w per fine step (0.4,
+    0.8, 1.2, 1.6 km) towards the next step's wind before take-off."""
+    mission, sol = solve(GROUNDED + "wind:\n" + EVERYWHERE[kind])
+    tr, grid = sol.uavs[0], mission.grid
+    assert visited(sol) == ["W"]
+    ones = [k for k in grid.K if tr.airborne[k] == 1]
+    assert ones[0] >= 2 and ones[-1] < grid.steps  # waits, and lands before the horizon
+    drift = series_drift(tr)
+    for k in grid.K:
+        if tr.airborne[k] == 1:
+            continue
+        for t in grid.fine_in(k):
+            assert (tr.x[t], tr.y[t], tr.z[t]) == (
+                pytest.approx(20.0, abs=TOL),
+                pytest.approx(75.0, abs=TOL),
+                pytest.approx(0.0, abs=TOL),
+            ), t
+            if t < grid.n_fine:
+                assert drift[t] == (0.0, 0.0), t
+    # airborne the wind does act, blended by μ towards the next step
+    assert any(abs(w[0] - 100.0) < 1e-6 for w in drift)

@@ -27,11 +27,17 @@ import sys
 from collections.abc import Callable
 from enum import StrEnum
 from pathlib import Path
-from typing import Annotated, Any, TypeVar
+from typing import TYPE_CHECKING, Annotated, Any, TypeVar
 
 import typer
 from rich.console import Console
 from rich.table import Table
+
+if TYPE_CHECKING:  # the commands import lazily: `uavdsl --help` stays fast
+    from uavdsl.build.builder import BuiltModel
+    from uavdsl.results.files import OutputFolder
+    from uavdsl.results.solution import Solution
+    from uavdsl.solve.highs import InterruptGuard, SolveSettings
 
 EXIT_OK = 0
 EXIT_INTERNAL = 1
@@ -421,7 +427,13 @@ def solve(
     raise typer.Exit(STATUS_EXIT[solution.status])
 
 
-def _solve_into(target: Any, built: Any, settings: Any, guard: Any, quiet: bool) -> Any:
+def _solve_into(
+    target: OutputFolder,
+    built: BuiltModel,
+    settings: SolveSettings,
+    guard: InterruptGuard,
+    quiet: bool,
+) -> Solution:
     """Solve with the live log in the staging folder, write and commit the result, print the
     summary; after SIGINT/SIGTERM keep the incumbent (exit 128 + signal) or write nothing."""
     from uavdsl.results.extract import extract_solution

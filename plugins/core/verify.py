@@ -409,6 +409,7 @@ def band_speed_check(
         if band is None or not u.airborne(g.coarse(t)):
             continue
         ctx.count("band_speed")
+        ctx.count("stall")
         i, j = band
         r = radius(i, j)
         speed = math.hypot(tr.vx[t], tr.vy[t])

@@ -117,7 +117,10 @@ class OutputFolder:
     """
 
     def __init__(self, target: Path, force: bool) -> None:
-        self.target = target
+        # "-o ." has no name to put a lock or staging folder beside: use the absolute path
+        self.target = (
+            target if target.name not in ("", ".", "..") else Path(os.path.abspath(target))
+        )
         self.force = force
         self.staging: Path | None = None
         self._lock_fd: int | None = None

@@ -43,8 +43,12 @@ HIGHS_ABS_GAP = 1e-6
 VIOLATION_TOL = 1e-5
 
 
-class Interrupted(Exception):
-    """SIGINT or SIGTERM arrived (``signum``); the CLI exits with 128 + ``signum``."""
+class Interrupted(BaseException):
+    """SIGINT or SIGTERM arrived (``signum``); the CLI exits with 128 + ``signum``.
+
+    A ``BaseException`` like ``KeyboardInterrupt``, so no ``except Exception`` on the way (in a
+    plugin, Pyomo, pydantic) turns it into some other error.
+    """
 
     def __init__(self, signum: int) -> None:
         super().__init__(signal.Signals(signum).name)

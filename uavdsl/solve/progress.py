@@ -2,10 +2,13 @@
 
 Pyomo captures file descriptors 1 and 2 while HiGHS runs (its log goes to ``solver.log``), so
 the display writes to a duplicate of the original stderr descriptor taken before the solve.
+If that stream goes away (``uavdsl solve … 2>&1 | head -1``), the display stops and the solve
+goes on: progress is never worth a result.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 import time
@@ -73,7 +76,16 @@ class ProgressDisplay:
             self._last_incumbent = p.incumbent
             self._last_print = now
             if self._stream is not None:
-                print(self._render(p).plain, file=self._stream)
+                try:
+                    print(self._render(p).plain, file=self._stream)
+                except OSError:  # a closed pipe: no more progress, the solve goes on
+                    self._close_stream()
+
+    def _close_stream(self) -> None:
+        stream, self._stream = self._stream, None
+        if stream is not None:
+            with contextlib.suppress(OSError):
+                stream.close()
 
     def __exit__(
         self,
@@ -82,6 +94,6 @@ class ProgressDisplay:
         tb: TracebackType | None,
     ) -> None:
         if self._live is not None:
-            self._live.stop()
-        if self._stream is not None:
-            self._stream.close()
+            with contextlib.suppress(OSError):
+                self._live.stop()
+        self._close_stream()

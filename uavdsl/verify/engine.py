@@ -171,6 +171,11 @@ def _check_trajectory(
                 ok = False
                 break
     for name, values in traj.series.items():
+        owner = name.split(".", 1)[0]
+        if owner not in mission.active or "." not in name:
+            _fail(report, traj.id, None, f"series {name} belongs to no active plugin")
+            ok = False
+            continue
         bad_t = next((i for i, v in enumerate(values) if not _finite_or_text(v)), None)
         if bad_t is not None:
             _fail(
