@@ -201,7 +201,9 @@ def test_absurd_magnitudes(tmp_path: Path, text: str, needle: str, path: str, me
 
 def test_horizon_stays_bounded(tmp_path: Path) -> None:
     text = BASE.replace("steps: 10, dt: 0.1", "steps: 2000, dt: 6")
-    expect(tmp_path, text, "time", "time", "the horizon steps × dt = 1.2e+04 h must be at most 1e+04 h")
+    expect(
+        tmp_path, text, "time", "time", "the horizon steps × dt = 1.2e+04 h must be at most 1e+04 h"
+    )
 
 
 def test_acceleration_from_thrust_and_mass_stays_bounded(tmp_path: Path) -> None:
@@ -293,14 +295,14 @@ def monster(extra: str = "") -> str:
 def test_monster_is_refused_fast(tmp_path: Path) -> None:
     text = monster()
     unguarded = load_mission_text(monster("solver: {max_model: {memory: null}}\n"))
-    start = time.perf_counter()
+    start = time.process_time()  # CPU time: other test workers do not count
     est = estimate_size(unguarded)
-    assert time.perf_counter() - start < 0.5  # the guard itself; parsing 30 kB takes longer
+    assert time.process_time() - start < 0.5  # the guard itself; parsing 30 kB takes longer
     assert est.rows > 1e9 and est.memory_gb > 1e4
-    start = time.perf_counter()
+    start = time.process_time()
     with pytest.raises(MissionError) as exc:
         load_mission_text(text, "m.yaml")
-    assert time.perf_counter() - start < 3
+    assert time.process_time() - start < 2
     (problem,) = [p for p in exc.value.problems if p.is_error]
     assert problem.path == ("solver", "max_model")
     assert re.fullmatch(
@@ -458,7 +460,7 @@ def test_threads_beyond_the_cores(tmp_path: Path, monkeypatch: pytest.MonkeyPatc
         ),
         pytest.param(
             "presolve: maybe",
-            "HiGHS refuses 'maybe' for option 'presolve' (Presolve: \"off\", \"choose\" or \"on\")",
+            'HiGHS refuses \'maybe\' for option \'presolve\' (Presolve: "off", "choose" or "on")',
             id="string-value",
         ),
         pytest.param(

@@ -8,6 +8,8 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from uavdsl.mission.units import Quantity
 
+# Each quantity type also bounds the magnitude after conversion (units.LIMITS, e.g. at most
+# 1e5 km or 1e4 km/h), so a plugin section using these types refuses absurd values too.
 if TYPE_CHECKING:  # to the type checker these are floats; at run time they convert units
     Km: TypeAlias = float
     Hours: TypeAlias = float

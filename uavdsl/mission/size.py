@@ -5,10 +5,10 @@ UAVs and 500 waypoints validate in a second, then take hours and terabytes to bu
 estimate counts the rows, columns, binaries and nonzeros of the built-in plugins' families per
 UAV from the time grid, the fleet's bands, the polygons (``linearization``), the waypoints'
 windows and the airspaces and wind zones, with the reach of every UAV (its top speed from start
-and end) for the pruning of visits, airspaces and zones. It does no per-fine-step work, so it
-takes milliseconds for any mission. Calibrated on ``uavdsl build --stats`` of the shipped
-missions (within a factor of 2 of the built rows, columns and binaries, see
-docs/mission-language.md); sections of third-party plugins are not counted.
+and end) for the pruning of visits, airspaces and zones. It does no per-fine-step work: a
+millisecond for the shipped missions, 0.2 s for the monster above. Calibrated on ``uavdsl build
+--stats`` of the shipped missions (within a factor of 2 of the built rows, columns and binaries,
+see docs/mission-language.md); sections of third-party plugins are not counted.
 
 Memory: the process needs about 100 MB, building about 1 KB per row (Pyomo objects) and
 building plus a short solve about 1.2 KB per nonzero more (expressions, HiGHS's copy,
