@@ -87,7 +87,7 @@ def test_every_sect2_equation_has_a_status(pages: dict[str, str]) -> None:
         for line in sect2.splitlines()
         if line.startswith("| (")
     }
-    assert status["(2.15')"] == "`airspaces.sides`"
+    assert status["(2.15')"] == "`airspaces.sides`, `airspaces.arc_sides`"
     assert status["(2.15)"].startswith("superseded by (2.15')")
     assert status["(2.17)"] == "`collision.safety`"
     assert status["(1)"].startswith("`uavdsl.timegrid.TimeGrid.floor`")

@@ -334,7 +334,7 @@ def test_build_stats_lists_every_family_with_rows(wall_stats: Result) -> None:
         (c[0], c[1]): c for c in built if not c[1].startswith("objective.") and c[2] != "slot"
     }
     assert {f for p, f in families if p == "core"} == CORE_FAMILIES
-    assert {f for p, f in families if p == "airspaces"} == {"sides", "outside"}
+    assert {f for p, f in families if p == "airspaces"} == {"sides", "arc_sides", "outside"}
     assert {f for p, f in families if p == "operating_range"} == {"range_limit"}
     for (plugin, family), cells in families.items():
         assert int(cells[3]) > 0, (plugin, family)  # rows

@@ -345,7 +345,8 @@ waypoints:
 """
 #: A strong wind over the whole area, from the ground up: as a zone, as an altitude band.
 EVERYWHERE = {
-    "zone": "  zones:\n    - {id: all, box: {min: [0, 0, 0], max: [300, 150, 14]}, wind: [100, 0]}\n",
+    "zone": "  zones:\n    - {id: all, box: {min: [0, 0, 0], max: [300, 150, 14]}, "
+    "wind: [100, 0]}\n",
     "band": "  bands:\n    - {floor: 0, ceiling: 14, wind: [100, 0]}\n",
 }
 

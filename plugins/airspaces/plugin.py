@@ -301,7 +301,7 @@ class AirspacesPlugin(Plugin):
 
         m.sides = pyo.Constraint(list(rows), rule=rule, doc="(2.15') outside the chosen half-space")
 
-    @family("(2.15') arcs")
+    @family("(2.15')")
     def arc_sides(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
         """c_{q,i} · P_t ≥ c^{rhs}_{q,i} − M(1 − side): the control point of the arc t → t+1.
 

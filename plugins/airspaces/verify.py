@@ -11,11 +11,13 @@ says so.
 
 from __future__ import annotations
 
-from uavdsl.mission.shapes import halfspaces_per_step, signed_depth
+from uavdsl.mission.shapes import HalfSpace3, halfspaces_per_step, signed_depth
 from uavdsl.verify.context import ReplayUav, VerifyContext
 from uavdsl.verify.geometry import arc_depth, arc_interior, segment_depth, segment_interior
 from uavdsl.verify.report import DISTANCE_TOL, Violation, fmt_pt, fmt_v
 from uavdsl_plugins.airspaces.plugin import AirspacesConfig, margin_for
+
+Steps = list[list[HalfSpace3] | None]
 
 
 def verify(ctx: VerifyContext, cfg: AirspacesConfig) -> list[Violation]:
@@ -33,7 +35,9 @@ def verify(ctx: VerifyContext, cfg: AirspacesConfig) -> list[Violation]:
     return out
 
 
-def _points(ctx: VerifyContext, u: ReplayUav, qid: str, steps: list, pad: float) -> list[Violation]:
+def _points(
+    ctx: VerifyContext, u: ReplayUav, qid: str, steps: Steps, pad: float
+) -> list[Violation]:
     out = []
     for t in range(ctx.grid.n_fine + 1):
         hs = steps[ctx.grid.coarse(t)]
@@ -68,7 +72,7 @@ def control_point(ctx: VerifyContext, u: ReplayUav, t: int) -> tuple[float, floa
     )
 
 
-def _paths(ctx: VerifyContext, u: ReplayUav, qid: str, steps: list, note: str) -> list[Violation]:
+def _paths(ctx: VerifyContext, u: ReplayUav, qid: str, steps: Steps, note: str) -> list[Violation]:
     g, out = ctx.grid, []
     for t in range(g.n_fine):
         hs = steps[g.coarse(t)]

@@ -527,8 +527,8 @@ class WindPlugin(Plugin):
             doc="omega_{u,p}(k+1) b_u(k): the next step's zone wind, only while airborne on k",
         )
         resolved = {"band": block.carry_band, "zone": block.carry_zone}
-        for key, terms in st.drift.items():
-            st.drift[key] = [
+        for ut, terms in st.drift.items():
+            st.drift[ut] = [
                 (w, resolved[v[0]][v[1]] if isinstance(v, tuple) else v) for w, v in terms
             ]
         vmax = st.max_wind

@@ -70,7 +70,7 @@ def verify(ctx: VerifyContext, cfg: WindConfig) -> list[Violation]:
 
 
 def _check_reported_drift(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:
-    g, out = ctx.grid, []
+    g, out = ctx.grid, list[Violation]()
     series = [u.traj.series.get("wind.drift_x"), u.traj.series.get("wind.drift_y")]
     if series[0] is None and series[1] is None:
         ctx.skip("wind_drift", "the solution reports no drift series")

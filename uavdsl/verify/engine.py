@@ -229,7 +229,7 @@ def _finite_or_text(v: Any) -> bool:
 def _check_summary(ctx: VerifyContext, plugins: list[Any]) -> list[Violation]:
     """Objective = Σ terms (each recomputed by its plugin), the gap from objective and bound,
     a status that the numbers support."""
-    sol, out = ctx.solution, []
+    sol, out = ctx.solution, list[Violation]()
     ctx.count("summary")
     if sol.status not in ("optimal", "feasible"):
         return out
