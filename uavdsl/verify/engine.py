@@ -68,8 +68,10 @@ def verify_solution(
 # --- the file itself -------------------------------------------------------------------------
 
 
-def _fail(report: VerifyReport, uav: str | None, hours: float | None, msg: str) -> None:
-    report.violations.append(Violation("format", uav, hours, msg, 1.0))
+def _fail(
+    report: VerifyReport, uav: str | None, hours: float | None, msg: str, excess: float = 1.0
+) -> None:
+    report.violations.append(Violation("format", uav, hours, msg, excess))
 
 
 def _check_format(sol: Solution, mission: LoadedMission, report: VerifyReport) -> list[ReplayUav]:
@@ -98,7 +100,7 @@ def _check_format(sol: Solution, mission: LoadedMission, report: VerifyReport) -
     ):
         bad = _time_mismatch(values, expected)
         if bad is not None:
-            _fail(report, None, None, f"{name}: {bad}")
+            _fail(report, None, bad[1], f"{name}: {bad[0]}", bad[2])
     if sol.status in ("optimal", "feasible") and not sol.uavs:
         _fail(report, None, None, f"status {sol.status} but no trajectories to verify")
     if not sol.uavs:
@@ -120,12 +122,17 @@ def _check_format(sol: Solution, mission: LoadedMission, report: VerifyReport) -
     return out
 
 
-def _time_mismatch(values: list[float], expected: list[float]) -> str | None:
+def _time_mismatch(
+    values: list[float], expected: list[float]
+) -> tuple[str, float | None, float] | None:
+    """(message, time in hours, amount) of the first entry off the grid, ``None`` if none."""
     if len(values) != len(expected):
-        return f"{len(values)} entries, the mission's grid has {len(expected)}"
+        n = len(expected)
+        return f"{len(values)} entries, the mission's grid has {n}", None, abs(len(values) - n)
     for i, (v, e) in enumerate(zip(values, expected, strict=True)):
         if not (math.isfinite(v) and abs(v - e) <= TIME_TOL * max(1.0, abs(e))):
-            return f"entry {i} is {v!r} h, the mission's grid has {e:.9g} h"
+            off = abs(v - e) if math.isfinite(v) else 1.0
+            return f"entry {i} is {v!r} h, the mission's grid has {e:.9g} h", e, off
     return None
 
 
@@ -189,7 +196,7 @@ def _check_trajectory(
             ok = False
     mismatch = _time_mismatch(traj.t, [grid.time(t) for t in grid.T_f])
     if mismatch is not None:
-        _fail(report, traj.id, None, f"times t: {mismatch}")
+        _fail(report, traj.id, mismatch[1], f"times t: {mismatch[0]}", mismatch[2])
         ok = False
     for k, flag in enumerate(traj.airborne):
         if flag not in (0, 1):
