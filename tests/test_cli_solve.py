@@ -536,8 +536,10 @@ def test_short_time_limit_gives_feasible_or_no_solution(tmp_path: Path) -> None:
     assert sol["model_size"]["binaries"] > 1000
     if sol["status"] == "feasible":
         assert result.exit_code == EXIT_FEASIBLE
-        assert sol["bound"] is not None and sol["gap"] is not None
-        assert sol["gap"] > sol["solver"]["gap"]
+        # the start's incumbent may come before HiGHS has any bound: then there is no gap
+        assert (sol["bound"] is None) == (sol["gap"] is None)
+        if sol["gap"] is not None:
+            assert sol["gap"] > sol["solver"]["gap"]
     else:
         assert result.exit_code == EXIT_NO_SOLUTION
         assert sol["uavs"] == []

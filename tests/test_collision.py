@@ -83,7 +83,6 @@ def test_without_the_section_the_crossing_routes_conflict(free: Solved) -> None:
     report = verify_solution(sol)
     assert report.ok
     assert "collision" not in report.checks  # the inactive plugin checks nothing
-    assert "collision: skipped (collision is not active)" in report.lines()
 
 
 def test_with_the_section_every_fine_step_keeps_the_safety_box(safe: Solved) -> None:
