@@ -164,7 +164,11 @@ def test_endpoint_checks_look_at_the_step_they_are_on() -> None:
     )
     airborne = over.replace("start: [20, 50, 0]", "start: [20, 50, 1]")
     load_mission_text(airborne.replace("EXTRA", ", active: [0.3, 0.8]"))
-    load_mission_text(over.replace("EXTRA", ", active: [0, 0.3]"))
+    waits = load_mission_text(over.replace("EXTRA", ", active: [0, 0.3]"))
+    (warned,) = waits.warnings  # covered on the first step: it cannot take off at once
+    assert format_path(warned.path) == "uavs[0].start"
+    assert "airspace wall covers the ground start" in warned.message
+    assert "cannot take off before t = 0.3 h" in warned.message
     for text, where in (
         (airborne.replace("EXTRA", ", active: [0, 0.3]"), "inside"),
         (over.replace("EXTRA", ""), "right under"),

@@ -402,3 +402,25 @@ def test_plugins_lists_the_builtin_plugins_with_their_equations() -> None:
     for name in ("core", "operating_range", "airspaces"):
         assert rows[name][3] == "-"  # requires nothing
         assert rows[name][5].startswith(f"uavdsl_plugins.{name}:")
+
+
+def test_rounding_noise_never_becomes_a_coefficient(tmp_path: Path) -> None:
+    """Winds given as {speed, from_deg} at 270° and 180° have a cos 90° = 6e-17 component; it is
+    0 in the model, not a coefficient of 1e-15 in the LP file."""
+    mission = tmp_path / "w.yaml"
+    mission.write_text(
+        "name: noise\ntime: {steps: 6, dt: 0.1, fine_steps: 1}\n"
+        "area: {min: [0, 0, 0], max: [200, 200, 14]}\n"
+        "uavs:\n  - {id: U, type: heron-tp, start: [20, 20, 0]}\n"
+        "waypoints:\n  - {id: A, position: [60, 20, 0]}\n"
+        "wind:\n  uniform: {speed: 50, from_deg: 270}\n"
+        "  zones:\n    - {id: z, box: {min: [0, 0, 0], max: [100, 100, 5]}, "
+        "wind: {speed: 30, from_deg: 180}}\n",
+        encoding="utf-8",
+    )
+    out = tmp_path / "w.lp"
+    result = CliRunner().invoke(app, ["export", str(mission), "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    coefficients = [float(c) for c in re.findall(r"[-+]\s?([0-9.]+e-[0-9]+)\s", out.read_text())]
+    assert coefficients  # the objective's small weights are written in this form
+    assert min(coefficients) > 1e-9

@@ -171,9 +171,13 @@ Vec = tuple[float, float]
 
 
 def _vector(w: Any) -> Vec:
+    """The wind as ``(wx, wy)`` km/h; components that are rounding noise of the trigonometry
+    (``cos 90°`` = 6e-17) are 0, so they never reach the model as coefficients."""
     if isinstance(w, WindFrom):
         rad = math.radians(w.from_deg)
-        return (-w.speed * math.sin(rad), -w.speed * math.cos(rad))
+        x, y = -w.speed * math.sin(rad), -w.speed * math.cos(rad)
+        noise = 1e-12 * w.speed
+        return (0.0 if abs(x) <= noise else x, 0.0 if abs(y) <= noise else y)
     return (float(w[0]), float(w[1]))
 
 

@@ -36,9 +36,17 @@ def polygon_directions(k: int, offset: float = 0.0) -> tuple[tuple[float, float]
     if k < 3:
         raise ValueError("a polygon needs at least 3 directions")
     return tuple(
-        (math.cos(offset + 2 * math.pi * i / k), math.sin(offset + 2 * math.pi * i / k))
+        (
+            _exact(math.cos(offset + 2 * math.pi * i / k)),
+            _exact(math.sin(offset + 2 * math.pi * i / k)),
+        )
         for i in range(k)
     )
+
+
+def _exact(c: float) -> float:
+    """0 for the rounding noise of the trigonometry (``cos 90°`` = 6e-17): never a coefficient."""
+    return 0.0 if abs(c) < 1e-12 else c
 
 
 def sphere_directions(k: int) -> tuple[tuple[float, float, float], ...]:
@@ -58,7 +66,9 @@ def sphere_directions(k: int) -> tuple[tuple[float, float, float], ...]:
         off = math.pi / n if i % 2 else 0.0
         for x, y in polygon_directions(n, off):
             for sign in (1.0, -1.0):
-                dirs.append((x * math.cos(lat), y * math.cos(lat), sign * math.sin(lat)))
+                dirs.append(
+                    (_exact(x * math.cos(lat)), _exact(y * math.cos(lat)), sign * math.sin(lat))
+                )
     dirs += [(0.0, 0.0, 1.0), (0.0, 0.0, -1.0)]
     return tuple(dirs)
 
