@@ -5,7 +5,15 @@ import random
 
 import pytest
 
-from uavdsl.linear import NormPolytope, box_max_dot, box_min_dot, inscribed_factor
+from uavdsl.linear import (
+    NormPolytope,
+    boundary_radius,
+    box_max_dot,
+    box_min_dot,
+    directions_for,
+    inscribed_factor,
+    polygon_for_loss,
+)
 
 
 @pytest.mark.parametrize("k", [3, 4, 8, 12, 16, 32])
@@ -78,3 +86,39 @@ def test_ge_big_m_makes_the_row_vacuous() -> None:
 def test_box_dot_bounds() -> None:
     assert box_min_dot((1, -2), (0, 0), (1, 1)) == -2
     assert box_max_dot((1, -2), (0, 0), (1, 1)) == 1
+
+
+@pytest.mark.parametrize(
+    "k",
+    [
+        8,
+        10,
+        12,
+        16,
+        pytest.param(20, marks=pytest.mark.slow),
+        pytest.param(24, marks=pytest.mark.slow),
+    ],
+)
+def test_tabulated_sphere_factors_are_the_exact_ones(k: int) -> None:
+    """The table behind ``sphere_directions: auto`` equals the exact vertex enumeration."""
+    from uavdsl.linear.norms import SPHERE_FACTORS, sphere_directions
+
+    assert SPHERE_FACTORS[k] == pytest.approx(inscribed_factor(sphere_directions(k)), abs=1e-12)
+    assert NormPolytope.polyhedron(k).inner_factor == SPHERE_FACTORS[k]
+
+
+def test_boundary_radius_keeps_the_interval_and_says_when_it_cannot() -> None:
+    c = math.cos(math.pi / 8)
+    assert boundary_radius(130, 130, 232, c) == pytest.approx(130 / c)  # outward: never stalls
+    assert boundary_radius(232, 130, 232, c) == 232  # the fastest stays at v̄
+    assert boundary_radius(180, 130, 232, c) == 180  # in between: θ itself
+    with pytest.raises(ValueError):
+        boundary_radius(200, 200, 210, c)  # 200/c = 216.5 > 210
+    assert directions_for(200, 210) == 11
+    assert 200 / math.cos(math.pi / 11) <= 210 < 200 / math.cos(math.pi / 10)
+
+
+def test_polygon_for_loss_gives_the_fewest_multiple_of_eight() -> None:
+    k = polygon_for_loss(185.0, 0.25)
+    assert k % 8 == 0 and 185 * (1 - math.cos(math.pi / k)) <= 0.25
+    assert 185 * (1 - math.cos(math.pi / (k - 8))) > 0.25

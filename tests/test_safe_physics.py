@@ -273,8 +273,10 @@ def test_a_waypoint_just_inside_range_plus_radius_is_visitable() -> None:
     the speed's K = 8 only 170.9 + 9.0 km were reachable."""
     mission = load_mission_text(FAR.replace("WX", f"{20 + 194}"))
     derived = derived_parameters(mission)["UAV-1"]
-    assert derived["operating_range"]["range_guaranteed"] >= 185 - 0.25
-    assert derived["core"]["sensor_radius_guaranteed_km"] >= 10 - 0.5
+    lost_range = 185 - derived["operating_range"]["range_guaranteed"]
+    lost_radius = 10 - derived["core"]["sensor_radius_guaranteed_km"]
+    assert 0 <= lost_range <= 0.1 and 0 <= lost_radius <= 0.85
+    assert lost_range + lost_radius < 1.0
     solved = _ok(solve_loaded(mission))
     assert [v.waypoint for v in solved.solution.uavs[0].visits] == ["EDGE"]
     # and the true geometry still rules: 196 km (ϱ + δ + 1 km) is out of reach

@@ -31,6 +31,7 @@ import pyomo.environ as pyo
 from uavdsl.build.context import BuildContext, Envelope
 from uavdsl.build.plugin import BuildError, Plugin, family, objective_term
 from uavdsl.linear import NormPolytope, boundary_radius, box_max_dot, selector, sphere_for_loss
+from uavdsl.linear.norms import VISIT_LOSS_KM
 from uavdsl.mission.fleet import UavParams
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem
@@ -57,10 +58,6 @@ class CoreIndex:
 def core_index(ctx: BuildContext) -> CoreIndex:
     idx: CoreIndex = ctx.state["core"]
     return idx
-
-
-#: ``sphere_directions: auto`` gives away at most this much of the largest sensor radius (km).
-VISIT_LOSS_KM = 0.5
 
 
 def visit_polyhedron(mission: LoadedMission) -> NormPolytope:

@@ -25,6 +25,7 @@ from pydantic import Field
 from uavdsl.build.context import BuildContext
 from uavdsl.build.plugin import Plugin, family
 from uavdsl.linear import NormPolytope, box_max_dot, polygon_for_loss
+from uavdsl.linear.norms import RANGE_LOSS_KM
 from uavdsl.mission.base import Km, PerUav, Section, per_uav
 from uavdsl.mission.fleet import UavParams, given_endpoints
 from uavdsl.mission.loader import LoadedMission
@@ -159,10 +160,6 @@ def range_at(cfg: OperatingRangeConfig, uav_id: str, type_name: str, z: float) -
 def top_altitude(mission: LoadedMission, u: UavParams) -> float:
     """The highest altitude the UAV can fly at: its service ceiling or the area's top."""
     return min(u.max_altitude, mission.spec.area.max[2])
-
-
-#: ``range_directions: auto`` gives away at most this much of the largest range (km).
-RANGE_LOSS_KM = 0.25
 
 
 def range_polygon(mission: LoadedMission, cfg: OperatingRangeConfig) -> NormPolytope:

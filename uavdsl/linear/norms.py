@@ -126,8 +126,25 @@ def directions_for(lo: float, hi: float) -> int:
     return max(3, math.ceil(math.pi / math.acos(lo / hi) - 1e-12))
 
 
+#: ``range_directions: auto`` gives away at most this much of the largest range (km), and
+#: ``sphere_directions: auto`` at most ``VISIT_LOSS_KM`` of the largest sensor radius: together
+#: less than 1 km, so a waypoint within ``ϱ + δ − 1 km`` of the ground station stays visitable.
+RANGE_LOSS_KM = 0.1
+VISIT_LOSS_KM = 0.85
+
+#: Inscribed factors of :func:`sphere_directions` (exact, by :func:`inscribed_factor`; tabulated
+#: because the enumeration takes seconds for 24 and 32; tests/test_linear.py recomputes them).
+SPHERE_FACTORS = {
+    8: 0.8968088177445295,
+    10: 0.9210638920510997,
+    12: 0.9463986930531347,
+    16: 0.9686310123638459,
+    20: 0.9786123667909662,
+    24: 0.9836456629125921,
+    32: 0.9913966604740118,
+}
 #: Equatorial direction counts ``sphere_directions: auto`` chooses from.
-SPHERE_CHOICES = (8, 10, 12, 16, 20, 24, 32)
+SPHERE_CHOICES = tuple(SPHERE_FACTORS)
 
 
 def polygon_for_loss(radius: float, loss: float, step: int = 8, most: int = 1024) -> int:
@@ -143,7 +160,7 @@ def sphere_for_loss(radius: float, loss: float) -> int:
     """The fewest equatorial directions (of :data:`SPHERE_CHOICES`) whose inscribed polyhedron
     gives away at most ``loss`` of ``radius``; the finest choice when none does."""
     for k in SPHERE_CHOICES:
-        if radius * (1 - NormPolytope.polyhedron(k).inner_factor) <= loss:
+        if radius * (1 - SPHERE_FACTORS[k]) <= loss:
             return k
     return SPHERE_CHOICES[-1]
 
@@ -154,6 +171,8 @@ class NormPolytope:
 
     directions: tuple[tuple[float, ...], ...]
     inscribed: bool = True
+    known_factor: float | None = None
+    """The exact inscribed factor when it is known in advance (tabulated polyhedra)."""
 
     @classmethod
     def polygon(cls, k: int, inscribed: bool = True) -> NormPolytope:
@@ -163,7 +182,7 @@ class NormPolytope:
     @classmethod
     def polyhedron(cls, k: int, inscribed: bool = True) -> NormPolytope:
         """Polyhedron with ``k`` equatorial directions for the 3-D norm ``‖(x, y, z)‖``."""
-        return cls(sphere_directions(k), inscribed)
+        return cls(sphere_directions(k), inscribed, SPHERE_FACTORS.get(k))
 
     @property
     def size(self) -> int:
@@ -177,6 +196,8 @@ class NormPolytope:
     @cached_property
     def inner_factor(self) -> float:
         """``cos`` of the covering radius: the inscribed polytope's inradius per unit ``R``."""
+        if self.known_factor is not None:
+            return self.known_factor
         return inscribed_factor(self.directions)
 
     @property

@@ -265,10 +265,11 @@ class Linearization(Section):
     airborne fine step) or ``log`` (⌈log₂K⌉, Gray-coded)."""
     range_directions: int | Literal["auto"] = Field(default="auto")
     """Directions of the range polygon of (2.3)/(2.3') (rows only, no binaries), 3–1024;
-    ``auto``: the fewest multiple of 8 that gives away at most 0.25 km of the largest range."""
+    ``auto``: the fewest multiple of 8 that gives away at most 0.1 km of the largest range."""
     sphere_directions: int | Literal["auto"] = Field(default="auto")
     """Equatorial directions of the 3-D polyhedron of the visit distance (2.13) (rows only),
-    4–32; ``auto``: the fewest that give away at most 0.5 km of the largest sensor radius."""
+    4–32; ``auto``: the fewest that give away at most 0.85 km of the largest sensor radius
+    (with the range's 0.1 km: a waypoint within ``ϱ + δ − 1 km`` stays visitable)."""
 
     @field_validator("range_directions", "sphere_directions")
     @classmethod

@@ -22,7 +22,13 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from uavdsl.linear.norms import sphere_directions
+from uavdsl.linear.norms import (
+    RANGE_LOSS_KM,
+    VISIT_LOSS_KM,
+    polygon_for_loss,
+    sphere_directions,
+    sphere_for_loss,
+)
 from uavdsl.linear.selector import bits, unused_codes
 from uavdsl.mission.base import per_uav
 from uavdsl.mission.problems import Problem, error
@@ -37,11 +43,7 @@ if TYPE_CHECKING:
 BASE_BYTES = 100e6
 ROW_BYTES = 1_000
 NONZERO_BYTES = 1_200
-#: ``1 − inner factor`` of the visit polyhedron per choice of ``sphere_directions: auto``
-#: (:func:`uavdsl.linear.sphere_for_loss`), tabulated: computing it takes seconds for 32.
-SPHERE_LOSS = {8: 0.1032, 10: 0.0789, 12: 0.0536, 16: 0.0314, 20: 0.0214, 24: 0.0164, 32: 0.0086}
 #: What ``auto`` direction counts may give away (km): of a sensor radius, of a range.
-VISIT_LOSS_KM, RANGE_LOSS_KM = 0.5, 0.25
 
 
 @dataclass(frozen=True)
@@ -193,22 +195,17 @@ def _sphere(mission: LoadedMission) -> int:
         (_radius(w.radius, u) for w in mission.spec.waypoints for u in mission.uavs.values()),
         default=0.0,
     )
-    fits = [k for k, loss in SPHERE_LOSS.items() if largest * loss <= VISIT_LOSS_KM]
-    return min(fits, default=max(SPHERE_LOSS))
+    return sphere_for_loss(largest, VISIT_LOSS_KM)
 
 
 def _range_polygon(mission: LoadedMission, reach: float) -> int:
     """Directions of the range polygon: as given (the speed polygon's where the mission language
     has no separate count), or as ``auto`` picks them: the fewest multiple of 8 that gives away
-    at most 0.25 km of the range."""
-    lin = mission.spec.linearization
-    given = getattr(lin, "range_directions", lin.directions)
+    at most ``RANGE_LOSS_KM`` of the range."""
+    given = mission.spec.linearization.range_directions
     if isinstance(given, int):
         return given
-    if not math.isfinite(reach) or reach <= RANGE_LOSS_KM:
-        return 8
-    need = math.pi / math.acos(1 - RANGE_LOSS_KM / reach)
-    return min(1024, 8 * math.ceil(need / 8 - 1e-12))
+    return polygon_for_loss(reach, RANGE_LOSS_KM) if math.isfinite(reach) else 8
 
 
 def _radius(radius: Any, u: UavParams) -> float:
