@@ -12,7 +12,7 @@
 #   WP-2 lies 350 km from the Heron's station: a Heron could fly there, but would need more
 #        altitude than its 10 km sensor radius allows, so the Hunter (150 km away) must go.
 # Reduced from altitude-range.yaml: a 0.2 h grid (T = 16, 3.2 h) and no fuel-dependent speed
-# caps (phi_acc: 0); the fuel-dependent ceiling stays. Solves to optimality in about 6 s.
+# caps (phi_acc: 0); the fuel-dependent ceiling stays. Solves to optimality in about 10 s.
 name: altitude-range-small
 description: The altitude-range mission on a 0.2 h grid (T = 16), mass speed caps off.
 

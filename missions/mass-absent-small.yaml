@@ -6,7 +6,7 @@
 # zone (prism to 6 km) and a restricted box; the plugin stays on with the paper's "absence"
 # settings φ^fuel = 0, φ^acc = 0, φ^{alt,2} = 1 (free take-off fuel, objective (3')).
 #
-# Solves to optimality (gap 1e-4) in about 6 s with HiGHS on 2 cores.
+# Solves to optimality (gap 1e-4) in about 15 s with HiGHS on 2 cores.
 name: mass-absent-small
 description: The reduced mass-dynamics mission without mass dependencies.
 

@@ -7,7 +7,7 @@
 # φ^{alt,1} = 0.05, φ^{alt,2} = 0.5, φ^acc by eq. (4)). Compared with mass-absent-small.yaml
 # the Heron, slowed by the speed caps (2.28), reaches WP-2 one step later and lands later.
 #
-# Solves to optimality (gap 1e-4) in about 25 s with HiGHS on 2 cores.
+# Solves to optimality (gap 1e-4) in about 40 s with HiGHS on 2 cores.
 name: mass-dynamics-small
 description: Reduced mass-dynamics mission (T = 12, n_f = 1, four waypoints, two airspaces).
 

@@ -9,7 +9,7 @@
 # samples (`inter_sample: true`, the default). The model decides who visits which waypoint,
 # when, and along which trajectory; not every waypoint fits into the 1.4 h horizon.
 #
-# Solves to optimality (gap 1e-4) in roughly half a minute with HiGHS on 2 cores.
+# Solves to optimality (gap 1e-4) in about 35 s with HiGHS on 2 cores.
 name: two-types-airspace
 description: Heron TP and RQ-5A Hunter share eight waypoints around a restricted area.
 

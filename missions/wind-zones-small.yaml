@@ -7,7 +7,7 @@
 # land with less fuel burned than in calm air (tests/test_paper_missions.py compares both).
 # WP-2 lies too far for a round trip in 1.2 h in calm air (validate warns) and stays unvisited.
 #
-# Solves to optimality (gap 1e-4) in about 10 s with HiGHS on 2 cores.
+# Solves to optimality (gap 1e-4) in about 20 s with HiGHS on 2 cores.
 name: wind-zones-small
 description: Reduced wind-zone mission (T = 12, n_f = 1, four waypoints, Table 9 zones).
 
