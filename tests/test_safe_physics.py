@@ -282,3 +282,25 @@ def test_a_waypoint_just_inside_range_plus_radius_is_visitable() -> None:
     # and the true geometry still rules: 196 km (ϱ + δ + 1 km) is out of reach
     beyond = solve_loaded(load_mission_text(FAR.replace("WX", f"{20 + 196}"))).solution
     assert beyond.uavs[0].visits == []
+
+
+def test_the_plot_draws_the_flown_arcs_through_the_fine_points() -> None:
+    """The plotted track is the flown parabola: it passes every fine point (so the plan and the
+    picture agree) and, between them, bends where the chord would not."""
+    from uavdsl.results.plot import flown_track
+
+    solved = _ok(solve_text(CORNER))
+    tr, dt = solved.solution.uavs[0], solved.mission.grid.dt_fine
+    xs, ys = flown_track(tr, dt, samples=4)
+    assert len(xs) == 4 * (len(tr.t) - 1) + 1
+    for t in range(len(tr.t)):
+        assert (xs[4 * t], ys[4 * t]) == (
+            pytest.approx(tr.x[t], abs=1e-6),
+            pytest.approx(tr.y[t], abs=1e-6),
+        )
+    off_chord = max(
+        abs(xs[4 * t + 2] - (tr.x[t] + tr.x[t + 1]) / 2)
+        + abs(ys[4 * t + 2] - (tr.y[t] + tr.y[t + 1]) / 2)
+        for t in range(len(tr.t) - 1)
+    )
+    assert off_chord > 0.1  # km: somewhere it turns

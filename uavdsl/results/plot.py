@@ -36,8 +36,10 @@ def plot_solution(sol: Solution, path: Path) -> Path:
         ax_map.plot(x, y, "s", color="tab:green" if wid in visited else "tab:red", ms=7)
         ax_map.annotate(wid, (x, y), textcoords="offset points", xytext=(5, 5), fontsize=8)
     for u in sol.uavs:
-        (line,) = ax_map.plot(u.x, u.y, ".-", lw=1.2, ms=3, label=f"{u.id} ({u.type})")
+        xs, ys = flown_track(u, sol.time_grid.dt_fine)
+        (line,) = ax_map.plot(xs, ys, "-", lw=1.2, label=f"{u.id} ({u.type})")
         c = line.get_color()
+        ax_map.plot(u.x, u.y, ".", color=c, ms=3)  # the fine points
         for v in u.visits:
             t = v.step * (sol.time_grid.fine_steps + 1)
             ax_map.plot(u.x[t], u.y[t], "o", mfc="none", mec=c, ms=10)
@@ -68,6 +70,29 @@ def plot_solution(sol: Solution, path: Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     write_bytes_atomic(path, buf.getvalue())  # temp file + rename; never through a link
     return path
+
+
+def flown_track(u: Any, dt: float, samples: int = 8) -> tuple[list[float], list[float]]:
+    """The ground track as flown: between fine points the parabola ``r_t + (v_t + w̃_t) τ +
+    a_t τ²/2`` (the wind drift from the plan's drift series), not the chord."""
+    n = len(u.t)
+
+    def drift(axis: str) -> list[float]:
+        total = [0.0] * n
+        for name, values in u.series.items():
+            if name.endswith(f"drift_{axis}"):
+                for t, w in enumerate(values[:n]):
+                    total[t] += float(w or 0.0)
+        return total
+
+    wx, wy = drift("x"), drift("y")
+    xs, ys = [u.x[0]], [u.y[0]]
+    for t in range(n - 1):
+        for i in range(1, samples + 1):
+            tau = dt * i / samples
+            xs.append(u.x[t] + (u.vx[t] + wx[t]) * tau + u.ax[t] * tau * tau / 2)
+            ys.append(u.y[t] + (u.vy[t] + wy[t]) * tau + u.ay[t] * tau * tau / 2)
+    return xs, ys
 
 
 def _airspaces(ax: Any, mission: dict[str, Any]) -> None:
