@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from uavdsl.build.registry import builtin_registry
+from uavdsl.contract.registry import builtin_registry
 from uavdsl.mission.loader import load_mission
 from uavdsl.pipeline import solve_loaded
 from uavdsl.verify import verify_solution

@@ -11,9 +11,9 @@ import pyomo.environ as pyo
 import pytest
 from typer.testing import CliRunner
 
-from uavdsl.build.plugin import Plugin, family
-from uavdsl.build.registry import Registry, discover
 from uavdsl.cli import app
+from uavdsl.contract.plugin import Plugin, family
+from uavdsl.contract.registry import Registry, discover
 from uavdsl.docsgen import (
     SECT2_EQUATIONS,
     equation_labels,

@@ -20,10 +20,10 @@ import pytest
 import yaml
 from typer.testing import CliRunner, Result
 
-from uavdsl.build.builder import build_model
-from uavdsl.build.registry import discover
-from uavdsl.build.stats import family_stats
+from uavdsl.assembly.builder import build_model
+from uavdsl.assembly.stats import family_stats
 from uavdsl.cli import EXIT_INVALID, EXIT_OK, app
+from uavdsl.contract.registry import discover
 from uavdsl.mission.loader import load_mission
 
 DATA = Path(__file__).parent / "data" / "cli"

@@ -205,7 +205,7 @@ def test_sigint_before_an_incumbent_writes_nothing(
 def test_sigint_during_the_build_exits_130_without_output(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    import uavdsl.build.builder as builder
+    import uavdsl.assembly.builder as builder
 
     build = builder.build_model
 

@@ -6,8 +6,8 @@ import math
 
 import pytest
 
-from uavdsl.build.builder import build_model
-from uavdsl.build.stats import family_stats
+from uavdsl.assembly.builder import build_model
+from uavdsl.assembly.stats import family_stats
 from uavdsl.mission.loader import load_mission_text
 from uavdsl.pipeline import Solved, solve_text
 from uavdsl_plugins.flight_dynamics.plugin import FlightDynamicsConfig, min_speed_steps

@@ -21,7 +21,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner, Result
 
-from uavdsl.build.builder import build_model
+from uavdsl.assembly.builder import build_model
 from uavdsl.cli import app
 from uavdsl.mission import loader
 from uavdsl.mission.loader import load_mission, load_mission_data, load_mission_text

@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from uavdsl.build.builder import build_model
+from uavdsl.assembly.builder import build_model
 from uavdsl.mission.loader import load_mission_text
 from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import Solved, solve_text

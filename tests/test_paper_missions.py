@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from uavdsl.build.builder import build_model
+from uavdsl.assembly.builder import build_model
 from uavdsl.mission.loader import load_mission, load_mission_text
 from uavdsl.pipeline import Solved, settings_for, solve_loaded
 from uavdsl.results.extract import model_size

@@ -8,12 +8,12 @@ import pyomo.environ as pyo
 import pytest
 from typer.testing import CliRunner
 
-from uavdsl.build.builder import build_model
-from uavdsl.build.context import BuildContext
-from uavdsl.build.plugin import Plugin, family, objective_term
-from uavdsl.build.registry import PluginError, discover
-from uavdsl.build.stats import family_stats
+from uavdsl.assembly.builder import build_model
+from uavdsl.assembly.context import BuildContext
+from uavdsl.assembly.stats import family_stats
 from uavdsl.cli import app
+from uavdsl.contract.plugin import Plugin, family, objective_term
+from uavdsl.contract.registry import PluginError, discover
 from uavdsl.mission.base import Section
 from uavdsl.mission.loader import load_mission_text
 from uavdsl.mission.problems import MissionError

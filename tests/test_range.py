@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from uavdsl.build.builder import build_model
+from uavdsl.assembly.builder import build_model
 from uavdsl.derive import derived_parameters
 from uavdsl.mission.loader import LoadedMission, load_mission_text
 from uavdsl.mission.problems import MissionError, Problem

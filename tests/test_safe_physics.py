@@ -14,7 +14,7 @@ import math
 import pytest
 from pyomo.repn import generate_standard_repn
 
-from uavdsl.build.builder import build_model
+from uavdsl.assembly.builder import build_model
 from uavdsl.derive import derived_parameters
 from uavdsl.mission.loader import load_mission_text
 from uavdsl.mission.problems import MissionError, format_path

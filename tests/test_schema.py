@@ -8,7 +8,7 @@ from pathlib import Path
 import jsonschema
 import pytest
 
-from uavdsl.build.registry import builtin_registry
+from uavdsl.contract.registry import builtin_registry
 from uavdsl.mission.source import read_yaml
 from uavdsl.schema import schema_texts
 

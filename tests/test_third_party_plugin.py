@@ -18,9 +18,9 @@ from pathlib import Path
 
 import pytest
 
-from uavdsl.build.builder import build_model
-from uavdsl.build.plugin import Plugin
-from uavdsl.build.registry import Registry, discover
+from uavdsl.assembly.builder import build_model
+from uavdsl.contract.plugin import Plugin
+from uavdsl.contract.registry import Registry, discover
 from uavdsl.derive import derived_parameters
 from uavdsl.mission.loader import LoadedMission, load_mission_text
 from uavdsl.mission.problems import MissionError, format_path

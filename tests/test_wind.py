@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import pytest
 
-from uavdsl.build.builder import build_model
+from uavdsl.assembly.builder import build_model
 from uavdsl.mission.loader import LoadedMission, load_mission_text
 from uavdsl.mission.problems import MissionError, format_path
 from uavdsl.pipeline import settings_for, solve_loaded

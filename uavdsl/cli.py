@@ -34,7 +34,7 @@ from rich.console import Console
 from rich.table import Table
 
 if TYPE_CHECKING:  # the commands import lazily: `uavdsl --help` stays fast
-    from uavdsl.build.builder import BuiltModel
+    from uavdsl.assembly.builder import BuiltModel
     from uavdsl.results.files import OutputFolder
     from uavdsl.results.solution import Solution
     from uavdsl.solve.highs import InterruptGuard, SolveSettings
@@ -108,8 +108,8 @@ def handled(fn: F) -> F:
 
     @functools.wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
-        from uavdsl.build.plugin import BuildError
-        from uavdsl.build.registry import PluginError
+        from uavdsl.contract.plugin import BuildError
+        from uavdsl.contract.registry import PluginError
         from uavdsl.mission.problems import MissionError
         from uavdsl.results.files import FilesError
         from uavdsl.solve.highs import Interrupted
@@ -196,7 +196,7 @@ def schema(
 @handled
 def plugins() -> None:
     """List the registered plugins: YAML section, paper equations, dependencies, replacements."""
-    from uavdsl.build.registry import discover
+    from uavdsl.contract.registry import discover
 
     reg = discover()
     table = Table(title="uavdsl plugins")
@@ -233,7 +233,7 @@ def build(
     disable: DisableOpt = None,
 ) -> None:
     """Build the model and report its size and build time."""
-    from uavdsl.build.builder import build_model
+    from uavdsl.assembly.builder import build_model
     from uavdsl.results.extract import model_size
 
     loaded = _load(mission, disable)
@@ -251,7 +251,7 @@ def build(
 
 
 def _print_stats(built: Any) -> None:
-    from uavdsl.build.stats import family_stats, variable_stats
+    from uavdsl.assembly.stats import family_stats, variable_stats
 
     t = Table(title="constraint families")
     for col in ("plugin", "family", "paper", "rows", "nonzeros", "seconds", "status"):
@@ -312,7 +312,7 @@ def export(
     disable: DisableOpt = None,
 ) -> None:
     """Write the model as LP or MPS with readable names (for HiGHS, SCIP, Gurobi, CPLEX)."""
-    from uavdsl.build.builder import build_model
+    from uavdsl.assembly.builder import build_model
     from uavdsl.results.files import OutputExistsError, cannot_write, refuse_symlink
     from uavdsl.solve.export import write_model
 
@@ -393,7 +393,7 @@ def solve(
     The result is staged in a hidden folder next to the target and moved into place only when
     complete; SIGINT/SIGTERM stop HiGHS and keep its best plan (exit 130/143).
     """
-    from uavdsl.build.builder import build_model
+    from uavdsl.assembly.builder import build_model
     from uavdsl.pipeline import settings_for
     from uavdsl.results.files import OutputFolder, default_output_dir
     from uavdsl.solve.highs import InterruptGuard

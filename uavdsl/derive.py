@@ -5,8 +5,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from uavdsl.build.builder import build_model
-from uavdsl.build.registry import Registry
+from uavdsl.assembly.builder import build_model
+from uavdsl.contract.registry import Registry
 from uavdsl.mission.loader import LoadedMission
 
 

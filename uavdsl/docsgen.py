@@ -23,9 +23,9 @@ from typing import Any
 import jinja2
 import yaml
 
-from uavdsl.build.builder import BuiltModel, build_model
-from uavdsl.build.plugin import BuildError, Plugin
-from uavdsl.build.registry import PluginError, Registry, discover
+from uavdsl.assembly.builder import BuiltModel, build_model
+from uavdsl.contract.plugin import BuildError, Plugin
+from uavdsl.contract.registry import PluginError, Registry, discover
 from uavdsl.mission.loader import load_mission_text
 from uavdsl.mission.problems import MissionError
 

@@ -6,8 +6,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from uavdsl.build.builder import BuiltModel, build_model
-from uavdsl.build.registry import Registry, discover
+from uavdsl.assembly.builder import BuiltModel, build_model
+from uavdsl.contract.registry import Registry, discover
 from uavdsl.mission.loader import LoadedMission, load_mission, load_mission_text
 from uavdsl.results.extract import extract_solution
 from uavdsl.results.solution import Solution

@@ -10,7 +10,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from uavdsl.build.registry import Registry, discover
+from uavdsl.contract.registry import Registry, discover
 from uavdsl.mission.loader import mission_model
 from uavdsl.results.solution import Solution
 

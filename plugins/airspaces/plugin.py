@@ -41,8 +41,8 @@ from typing import Any, Literal
 import pyomo.environ as pyo
 from pydantic import Field
 
-from uavdsl.build.context import BuildContext
-from uavdsl.build.plugin import BuildError, Plugin, family
+from uavdsl.assembly.context import BuildContext
+from uavdsl.contract.plugin import BuildError, Plugin, family
 from uavdsl.linear import box_max_dot, box_min_dot
 from uavdsl.mission.base import Km, Section
 from uavdsl.mission.fleet import given_endpoints

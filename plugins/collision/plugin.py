@@ -47,8 +47,8 @@ from typing import Annotated, Any
 import pyomo.environ as pyo
 from pydantic import Field
 
-from uavdsl.build.context import Box, BuildContext
-from uavdsl.build.plugin import Plugin, family
+from uavdsl.assembly.context import Box, BuildContext
+from uavdsl.contract.plugin import Plugin, family
 from uavdsl.mission.base import Km, Section
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.model import Identifier

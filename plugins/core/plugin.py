@@ -28,8 +28,8 @@ from typing import Any
 
 import pyomo.environ as pyo
 
-from uavdsl.build.context import BuildContext, Envelope
-from uavdsl.build.plugin import BuildError, Plugin, family, objective_term
+from uavdsl.assembly.context import BuildContext, Envelope
+from uavdsl.contract.plugin import BuildError, Plugin, family, objective_term
 from uavdsl.linear import NormPolytope, boundary_radius, box_max_dot, selector, sphere_for_loss
 from uavdsl.linear.norms import VISIT_LOSS_KM
 from uavdsl.mission.fleet import UavParams

@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from uavdsl.build.context import Box, Envelope
+from uavdsl.assembly.context import Box, Envelope
 from uavdsl.mission.fleet import UavParams
 from uavdsl.timegrid import TimeGrid
 

@@ -31,8 +31,8 @@ from typing import Any, ClassVar
 import pyomo.environ as pyo
 from pydantic import Field
 
-from uavdsl.build.context import BuildContext
-from uavdsl.build.plugin import Plugin, family
+from uavdsl.assembly.context import BuildContext
+from uavdsl.contract.plugin import Plugin, family
 from uavdsl.linear import boundary_radius, directions_for
 from uavdsl.mission.base import FuelFlow, Section
 from uavdsl.mission.fleet import UavParams

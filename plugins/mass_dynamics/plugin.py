@@ -27,8 +27,8 @@ from typing import Any, ClassVar, Literal
 
 import pyomo.environ as pyo
 
-from uavdsl.build.context import BuildContext
-from uavdsl.build.plugin import Plugin, family, objective_term
+from uavdsl.assembly.context import BuildContext
+from uavdsl.contract.plugin import Plugin, family, objective_term
 from uavdsl.mission.base import PerUav, Section, per_uav
 from uavdsl.mission.fleet import UavParams, acceleration_from_thrust
 from uavdsl.mission.loader import LoadedMission

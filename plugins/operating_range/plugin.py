@@ -22,8 +22,8 @@ from typing import Annotated, Any, Literal
 import pyomo.environ as pyo
 from pydantic import Field
 
-from uavdsl.build.context import BuildContext
-from uavdsl.build.plugin import Plugin, family
+from uavdsl.assembly.context import BuildContext
+from uavdsl.contract.plugin import Plugin, family
 from uavdsl.linear import NormPolytope, box_max_dot, polygon_for_loss
 from uavdsl.linear.norms import RANGE_LOSS_KM
 from uavdsl.mission.base import Km, PerUav, Section, per_uav

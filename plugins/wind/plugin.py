@@ -41,8 +41,8 @@ from typing import Annotated, Any
 import pyomo.environ as pyo
 from pydantic import Discriminator, Field, Tag, model_validator
 
-from uavdsl.build.context import BuildContext
-from uavdsl.build.plugin import Plugin, family
+from uavdsl.assembly.context import BuildContext
+from uavdsl.contract.plugin import Plugin, family
 from uavdsl.linear import box_max_dot, box_min_dot
 from uavdsl.mission.base import Km, Section, Speed
 from uavdsl.mission.fleet import UavParams

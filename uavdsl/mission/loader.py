@@ -34,7 +34,7 @@ from uavdsl.mission.source import SourceMap, YamlDocument, parse_document, read_
 from uavdsl.timegrid import TimeGrid
 
 if TYPE_CHECKING:
-    from uavdsl.build.registry import Registry
+    from uavdsl.contract.registry import Registry
 
 
 @dataclass(frozen=True)
@@ -81,7 +81,7 @@ def mission_model(registry: Registry) -> type[CoreMission]:
         if plugin.name == "core" or plugin.Config is None:
             continue
         if plugin.name in CoreMission.model_fields:
-            from uavdsl.build.registry import PluginError
+            from uavdsl.contract.registry import PluginError
 
             raise PluginError(f"plugin {plugin.name!r} would shadow the core section of that name")
         fields[plugin.name] = (
@@ -132,7 +132,7 @@ def load_mission_data(
     disabled: list[str] = []
     if "active_plugins" in data:
         if registry is None:
-            from uavdsl.build.registry import discover
+            from uavdsl.contract.registry import discover
 
             registry = discover()
         was_on = set(data["active_plugins"])
@@ -144,7 +144,7 @@ def _load(
     doc: YamlDocument, registry: Registry | None, disabled: Sequence[str], to_solve: bool
 ) -> LoadedMission:
     if registry is None:
-        from uavdsl.build.registry import discover
+        from uavdsl.contract.registry import discover
 
         registry = discover()
     model = mission_model(registry)
@@ -242,7 +242,7 @@ def objective_weight_problems(mission: LoadedMission, registry: Registry) -> lis
     Each active plugin reports the largest penalty and reward of its terms; terms another
     plugin replaces (e.g. the fuel term of (3) by that of (3')) do not count.
     """
-    from uavdsl.build.registry import PluginError, replacements
+    from uavdsl.contract.registry import PluginError, replacements
 
     if not mission.spec.waypoints:
         return []

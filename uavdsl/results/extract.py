@@ -9,7 +9,7 @@ from typing import Any
 import pyomo.environ as pyo
 
 from uavdsl import __version__
-from uavdsl.build.builder import BuiltModel
+from uavdsl.assembly.builder import BuiltModel
 from uavdsl.results.solution import Band, Solution, TimeGridData, UavTrajectory, Visit
 from uavdsl.solve.highs import SolveOutcome, SolveSettings
 

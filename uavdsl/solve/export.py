@@ -23,7 +23,7 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from uavdsl.build.builder import BuiltModel
+from uavdsl.assembly.builder import BuiltModel
 
 
 class ExportTargetError(OSError):

@@ -23,7 +23,7 @@ from typing import Any
 
 import pyomo.environ as pyo
 
-from uavdsl.build.builder import BuiltModel
+from uavdsl.assembly.builder import BuiltModel
 from uavdsl.solve.highs import Progress, SolveOutcome, SolveSettings, solve_model
 from uavdsl.solve.routes import PLANNING_SPEED_SHARE, PlanningUav, Route, plan_routes
 from uavdsl.timegrid import TimeGrid

@@ -1,6 +1,6 @@
 """What the verification's phases share: the mission, the solution, replay slots, the report.
 
-Like the build's :class:`~uavdsl.build.context.BuildContext`, plugins first ``replay`` — fill the
+Like the build's :class:`~uavdsl.assembly.context.BuildContext`, plugins first ``replay`` — fill the
 slots other plugins' checks read, recomputed from the mission (the wind drift ``w̃_u(t)``, extra
 fuel flows, the band speeds) — and then ``verify`` their own rules. Checks never read a number
 that the solution reports about itself (its drift series, its speed series) as an input: they

@@ -28,7 +28,7 @@ from uavdsl.verify.context import ReplayUav, VerifyContext
 from uavdsl.verify.report import OBJECTIVE_TOL, TIME_TOL, VerifyReport, Violation
 
 if TYPE_CHECKING:
-    from uavdsl.build.registry import Registry
+    from uavdsl.contract.registry import Registry
 
 #: Fine-step series of every trajectory, in the order of ``solution.json``.
 FINE_SERIES = ("t", "x", "y", "z", "vx", "vy", "climb", "descent", "ax", "ay", "fuel", "speed")
@@ -44,7 +44,7 @@ def verify_solution(
     Raises :class:`~uavdsl.mission.problems.MissionError` when the embedded mission does not
     load any more (e.g. a plugin it used is not installed).
     """
-    from uavdsl.build.registry import discover, replacements
+    from uavdsl.contract.registry import discover, replacements
 
     registry = registry or discover()
     loaded = mission if mission is not None else load_mission_data(sol.mission, registry=registry)

@@ -35,8 +35,8 @@ from typing import Annotated, Any
 import pyomo.environ as pyo
 from pydantic import Field
 
-from uavdsl.build.context import BuildContext
-from uavdsl.build.plugin import Plugin, family
+from uavdsl.assembly.context import BuildContext
+from uavdsl.contract.plugin import Plugin, family
 from uavdsl.mission.base import Hours, PerUav, Section, per_uav
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem, error, warning

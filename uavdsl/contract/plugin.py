@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING, Any, ClassVar, TypeVar
 from pydantic import BaseModel
 
 if TYPE_CHECKING:
-    from uavdsl.build.context import BuildContext
+    from uavdsl.assembly.context import BuildContext
     from uavdsl.mission.fleet import UavParams
     from uavdsl.mission.loader import LoadedMission
     from uavdsl.mission.problems import Problem

@@ -8,9 +8,9 @@ from typing import Any
 
 import pyomo.environ as pyo
 
-from uavdsl.build.context import BuildContext
-from uavdsl.build.plugin import Member, Plugin
-from uavdsl.build.registry import PluginError, Registry, discover, replacements
+from uavdsl.assembly.context import BuildContext
+from uavdsl.contract.plugin import Member, Plugin
+from uavdsl.contract.registry import PluginError, Registry, discover, replacements
 from uavdsl.mission.loader import LoadedMission
 
 

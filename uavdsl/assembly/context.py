@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any
 from uavdsl.linear import NormPolytope
 
 if TYPE_CHECKING:
-    from uavdsl.build.registry import Registry
+    from uavdsl.contract.registry import Registry
     from uavdsl.mission.fleet import UavParams
     from uavdsl.mission.loader import LoadedMission
     from uavdsl.timegrid import TimeGrid

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import pyomo.environ as pyo
 from pyomo.core.expr.visitor import identify_variables
 
-from uavdsl.build.builder import BuiltModel
+from uavdsl.assembly.builder import BuiltModel
 
 
 @dataclass

@@ -10,7 +10,7 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from importlib.metadata import entry_points
 
-from uavdsl.build.plugin import Plugin
+from uavdsl.contract.plugin import Plugin
 
 GROUP = "uavdsl.plugins"
 
