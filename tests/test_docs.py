@@ -212,10 +212,9 @@ class _MassConfig(Section):
 class _MassPlugin(Plugin):
     name = "test_mass"
     Config = _MassConfig
-    replaces = {"core.fuel_balance": "(2.20i)–(2.20iv)"}  # noqa: RUF012
     summary = "test plugin"
 
-    @family("(2.20i)–(2.20iv)")
+    @family("(2.20i)–(2.20iv)", replaces="core.fuel_balance")
     def fuel_balance_mass(self, ctx: Any, m: Any, cfg: Any) -> None:
         """Fuel balance that depends on the fuel on board."""
         core = ctx.block("core")
@@ -251,7 +250,7 @@ def test_replaced_members_and_unbuildable_sections() -> None:
     table = member_rows(reg)
     rows = {r.full_name: r for r in table.rows}
     balance = rows["core.fuel_balance"]
-    assert balance.replaced_by == ["replaced by test_mass: (2.20i)–(2.20iv)"]
+    assert balance.replaced_by == ["replaced by test_mass: (2.20i)–(2.20iv) fuel_balance_mass"]
     assert [c.name for c in balance.components] == ["m.core.fuel_balance"]  # from a second build
     assert [c.name for c in rows["test_mass.fuel_balance_mass"].components] == [
         "m.test_mass.fuel_balance_mass"
@@ -267,7 +266,7 @@ def test_replaced_members_and_unbuildable_sections() -> None:
     assert status["(2.20)"] == "`core.fuel_balance` (replaced when `test_mass` is active)"
 
     pages = render_pages(reg)
-    assert "replaced by test_mass: (2.20i)–(2.20iv)" in pages["equations.md"]
+    assert "replaced by test_mass: (2.20i)–(2.20iv) fuel_balance_mass" in pages["equations.md"]
     reference = pages["mission-reference.md"]
     assert "\n## `test_needs` (plugin)" in reference
     assert "`test_needs: {}`" not in reference  # its section needs `level`

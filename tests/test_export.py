@@ -328,8 +328,8 @@ def wall_stats(tmp_path_factory: pytest.TempPathFactory) -> Result:
 
 def test_build_stats_lists_every_family_with_rows(wall_stats: Result) -> None:
     rows = table_rows(wall_stats.stdout, "constraint families")
-    built = [c for c in rows if c[6] == "built"]  # range_altitude (2.3') is off in mode constant
-    assert any(c[1] == "range_altitude" and c[6].startswith("not built") for c in rows)
+    built = [c for c in rows if c[6] == "built" and c[3] != "0"]  # (2.3') has no rows here
+    assert any(c[1] == "range_altitude" and c[3] == "0" for c in rows)  # mode constant
     families = {
         (c[0], c[1]): c for c in built if not c[1].startswith("objective.") and c[2] != "slot"
     }

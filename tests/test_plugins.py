@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any, ClassVar
+from typing import Any
 
 import pyomo.environ as pyo
 import pytest
@@ -41,10 +41,8 @@ class NoFuel(Plugin):
 
     name = "nofuel"
     Config = NoFuelConfig
-    replaces: ClassVar[dict[str, str]] = {"core.fuel_balance": "constant fuel"}
-    removes: ClassVar[tuple[str, ...]] = ("core.objective.fuel",)
 
-    @family("test")
+    @family("constant fuel", replaces=("core.fuel_balance", "core.objective.fuel"))
     def constant(self, ctx: BuildContext, m: Any, cfg: NoFuelConfig) -> None:
         """g(t+1) = g(t)."""
         core = ctx.block("core")
@@ -58,14 +56,20 @@ class NoFuel(Plugin):
 class AlsoFuel(Plugin):
     name = "alsofuel"
     Config = NoFuelConfig
-    replaces: ClassVar[dict[str, str]] = {"core.fuel_balance": "something else"}
+
+    @family("something else", replaces="core.fuel_balance")
+    def other(self, ctx: BuildContext, m: Any, cfg: NoFuelConfig) -> None:
+        """Builds nothing."""
 
 
 class BuildsOnNoFuel(Plugin):
     name = "onnofuel"
     Config = NoFuelConfig
     requires = ("nofuel",)
-    replaces: ClassVar[dict[str, str]] = {"core.fuel_balance": "the dependent's version"}
+
+    @family("the dependent's version", replaces="core.fuel_balance")
+    def mine(self, ctx: BuildContext, m: Any, cfg: NoFuelConfig) -> None:
+        """Builds nothing."""
 
 
 class SlowDown(Plugin):
@@ -111,7 +115,7 @@ def test_replaced_family_is_not_built_and_stats_say_who_replaced_it() -> None:
     assert not hasattr(built.model.core, "fuel_balance")
     assert hasattr(built.model.nofuel, "constant")
     stats = {f"{f.plugin}.{f.family}": f for f in family_stats(built)}
-    assert stats["core.fuel_balance"].replaced_by == "nofuel: constant fuel"
+    assert stats["core.fuel_balance"].replaced_by == "nofuel: constant fuel constant"
     assert stats["core.fuel_balance"].rows == 0
     assert stats["nofuel.constant"].rows == 2 * 8
     assert "core.objective.fuel" not in built.objective_terms
@@ -129,7 +133,7 @@ def test_two_plugins_replacing_one_family_is_an_error_unless_one_requires_the_ot
     assert chained.active == ("core", "nofuel", "onnofuel", "operating_range")  # required: on
     built = build_model(chained, reg)
     record = next(r for r in built.records if r.full_name == "core.fuel_balance")
-    assert record.replaced_by == "onnofuel: the dependent's version"
+    assert record.replaced_by == "onnofuel: the dependent's version mine"
 
 
 def test_speed_cap_slot_and_objective_term_of_a_plugin() -> None:

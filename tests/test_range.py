@@ -153,8 +153,7 @@ def test_one_range_family_is_built_per_mode(section: str, built: str, unused: st
     model = build_model(load_mission_text(far(f"operating_range: {section}\n" if section else "")))
     records = {r.member.name: r for r in model.records if r.plugin == "operating_range"}
     assert records[built].replaced_by is None and records[built].components == [built]
-    assert records[unused].replaced_by is not None
-    assert records[unused].replaced_by.startswith("operating_range: mode ")
+    assert records[unused].components == []  # the other mode's family builds nothing
     assert not hasattr(model.ctx.block("operating_range"), unused)
 
 

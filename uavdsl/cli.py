@@ -108,8 +108,7 @@ def handled(fn: F) -> F:
 
     @functools.wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
-        from uavdsl.contract.plugin import BuildError
-        from uavdsl.contract.registry import PluginError
+        from uavdsl.contract.plugin import BuildError, PluginCrash, PluginError
         from uavdsl.mission.problems import MissionError
         from uavdsl.results.files import FilesError
         from uavdsl.solve.highs import Interrupted
@@ -125,6 +124,15 @@ def handled(fn: F) -> F:
         except (PluginError, BuildError, FilesError) as exc:
             err.print(f"error: {exc}", markup=False, soft_wrap=True)
             raise typer.Exit(EXIT_INVALID) from None
+        except PluginCrash as exc:
+            if os.environ.get("UAVDSL_DEBUG"):
+                raise
+            err.print(
+                f"internal error: {exc}\n(a bug in that plugin; UAVDSL_DEBUG=1 shows the traceback)",
+                markup=False,
+                soft_wrap=True,
+            )
+            raise typer.Exit(EXIT_INTERNAL) from None
         except Interrupted as exc:
             err.print(f"interrupted by {exc}: no result written", markup=False)
             raise typer.Exit(128 + exc.signum) from None
@@ -200,15 +208,13 @@ def plugins() -> None:
 
     reg = discover()
     table = Table(title="uavdsl plugins")
-    for col in ("plugin", "YAML section", "equations", "requires", "replaces / removes", "origin"):
+    for col in ("plugin", "YAML section", "equations", "requires", "replaces", "origin"):
         table.add_column(col, no_wrap=col in ("plugin", "origin"))
     for p in reg:
         section = "(always)" if p.name == "core" else (p.name if p.Config else "-")
         if p.default_active and p.name != "core":
             section += " (default on)"
-        changes = [f"{t} → {what}" for t, what in p.replaces.items()] + [
-            f"{t} removed" for t in p.removes
-        ]
+        changes = [f"{t} → {what}" for t, what in p.replacements().items()]
         table.add_row(
             p.name,
             section,

@@ -349,10 +349,8 @@ def _replacements(registry: Registry) -> dict[str, list[tuple[str, str]]]:
     """Target full name → ``(plugin, text)`` for every registered plugin that replaces it."""
     out: dict[str, list[tuple[str, str]]] = {}
     for p in registry:
-        for target, what in p.replaces.items():
+        for target, what in p.replacements().items():
             out.setdefault(target, []).append((p.name, f"replaced by {p.name}: {what}"))
-        for target in p.removes:
-            out.setdefault(target, []).append((p.name, f"removed by {p.name}"))
     return out
 
 

@@ -55,7 +55,6 @@ from uavdsl.mission.model import Identifier
 from uavdsl.mission.problems import Problem, error, warning
 from uavdsl.verify.context import VerifyContext
 from uavdsl.verify.report import Violation
-from uavdsl_plugins.core.plugin import core_index
 
 #: ICAO radar separation minimum, 5 NM = 9.26 km horizontally (the paper's Sect. 4 value), and
 #: ICAO's 1000 ft = 0.3048 km vertical separation minimum (reduced vertical separation, RVSM).
@@ -171,7 +170,7 @@ class CollisionPlugin(Plugin):
         eps = (float(cfg.safety[0]), float(cfg.safety[1]), float(cfg.safety[2]))
         index = _Index(eps)
         ctx.state[self.name] = index
-        flyable = core_index(ctx).flyable
+        flyable = ctx.index.flyable
         grid, dt = ctx.grid, ctx.grid.dt_fine
         binaries: dict[str, list[tuple[str, str, str, int]]] = {"above": [], "below": []}
         for u, v in pair_list(cfg, list(ctx.uavs)):

@@ -22,13 +22,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
 from functools import cache
 from typing import Any
 
 import pyomo.environ as pyo
 
-from uavdsl.assembly.context import BuildContext, Envelope
+from uavdsl.assembly.context import BuildContext, CoreIndex, Envelope
 from uavdsl.contract.plugin import BuildError, Plugin, family, objective_term
 from uavdsl.linear import NormPolytope, boundary_radius, box_max_dot, selector, sphere_for_loss
 from uavdsl.linear.norms import VISIT_LOSS_KM
@@ -39,25 +38,6 @@ from uavdsl.verify.context import VerifyContext
 from uavdsl.verify.report import Violation
 from uavdsl_plugins.core.checks import check_core
 from uavdsl_plugins.core.reach import box_distance, reach_boxes
-
-
-@dataclass(frozen=True)
-class CoreIndex:
-    """The core's sparse index lists, shared with other plugins via :func:`core_index`."""
-
-    flyable: dict[str, set[int]]
-    """Coarse indices ``k`` on which each UAV may be airborne."""
-    fly_t: list[tuple[str, int]]
-    """``(u, t)`` with ``⟦t⟧`` flyable: where speed, heading and band rows exist."""
-    visits: list[tuple[str, str, int]]
-    """``(u, w, k)`` of the visit binaries."""
-    move_t: list[tuple[str, int]]
-    """``(u, t ∈ T_f⁻)`` where the acceleration may be non-zero (airborne or take-off roll)."""
-
-
-def core_index(ctx: BuildContext) -> CoreIndex:
-    idx: CoreIndex = ctx.state["core"]
-    return idx
 
 
 def visit_polyhedron(mission: LoadedMission) -> NormPolytope:
@@ -212,7 +192,7 @@ class CorePlugin(Plugin):
                 m.ax[uid, t].fix(0)
                 m.ay[uid, t].fix(0)
         visits = visit_index(ctx)
-        ctx.state["core"] = CoreIndex(flyable, fly_t, visits, move_t)
+        ctx.core_index = CoreIndex(flyable, fly_t, visits, move_t)
         pk = ctx.polygon.size
         if ctx.mission.spec.linearization.heading_encoding == "log":
             m.heading = pyo.Var(
@@ -280,7 +260,7 @@ class CorePlugin(Plugin):
         g = ctx.grid
         hmax = {u: ctx.envelopes[u].hi[2] for u in ctx.uavs}
         m.altitude_limits_lo = pyo.Constraint(
-            core_index(ctx).fly_t,
+            ctx.index.fly_t,
             rule=lambda _m, u, t: ctx.uavs[u].min_altitude * m.b[u, g.coarse(t)] <= m.z[u, t],
             doc="(2.4) minimum altitude while airborne",
         )
@@ -340,7 +320,7 @@ class CorePlugin(Plugin):
             m,
             "speed_limits",
             (m.vx, m.vy),
-            core_index(ctx).fly_t,
+            ctx.index.fly_t,
             lambda u, t: ctx.uavs[u].max_speed * m.b[u, g.coarse(t)],
             "(2.8) maximum speed while airborne",
         )
@@ -353,7 +333,7 @@ class CorePlugin(Plugin):
             m,
             "acceleration_limits",
             (m.ax, m.ay),
-            core_index(ctx).move_t,
+            ctx.index.move_t,
             lambda u, t: ctx.uavs[u].max_acceleration * self.accel_gate(ctx, m, u, t),
             "(2.9) maximum acceleration (airborne or take-off roll)",
         )
@@ -392,7 +372,7 @@ class CorePlugin(Plugin):
         wps = {w.id: (i, w) for i, w in enumerate(ctx.mission.spec.waypoints)}
         rows: list[tuple[str, str, int, int]] = []
         big_m: dict[tuple[str, str, int, int], float] = {}
-        for u, w, k in core_index(ctx).visits:
+        for u, w, k in ctx.index.visits:
             i, wp = wps[w]
             t = g.fine_of(k)
             lo, hi = ctx.reach[u][t]
@@ -434,7 +414,7 @@ class CorePlugin(Plugin):
     def visit_once(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
         """Every waypoint is visited at most once."""
         by_w: dict[str, list[tuple[str, str, int]]] = {}
-        for key in core_index(ctx).visits:
+        for key in ctx.index.visits:
             by_w.setdefault(key[1], []).append(key)
         m.visit_once = pyo.Constraint(
             sorted(by_w),
@@ -457,7 +437,7 @@ class CorePlugin(Plugin):
         g = ctx.grid
         needs: dict[tuple[str, str, int], list[int]] = {}
         wps = {wp.id: (i, wp) for i, wp in enumerate(ctx.mission.spec.waypoints)}
-        for u, w, k in core_index(ctx).visits:
+        for u, w, k in ctx.index.visits:
             p = ctx.uavs[u]
             i, wp = wps[w]
             speed = ctx.envelopes[u].max_ground_speed
@@ -554,12 +534,8 @@ class CorePlugin(Plugin):
                 ctx, m, u, g.coarse(t), lambda i, j: p.band_ceilings[i]
             )
 
-        m.altitude_bands_lo = pyo.Constraint(
-            core_index(ctx).fly_t, rule=lo, doc="(2.23) band floor"
-        )
-        m.altitude_bands_hi = pyo.Constraint(
-            core_index(ctx).fly_t, rule=hi, doc="(2.23) band ceiling"
-        )
+        m.altitude_bands_lo = pyo.Constraint(ctx.index.fly_t, rule=lo, doc="(2.23) band floor")
+        m.altitude_bands_hi = pyo.Constraint(ctx.index.fly_t, rule=hi, doc="(2.23) band ceiling")
 
     @family("slot", name="extra_caps")
     def extra_caps(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
@@ -587,7 +563,7 @@ class CorePlugin(Plugin):
     def score(self, ctx: BuildContext, m: Any, cfg: Any) -> Any:
         """Σ S_w d_{u,w}(t): score of the visited waypoints."""
         score = {w.id: w.score for w in ctx.mission.spec.waypoints}
-        return sum(score[w] * m.d[u, w, k] for (u, w, k) in core_index(ctx).visits)
+        return sum(score[w] * m.d[u, w, k] for (u, w, k) in ctx.index.visits)
 
     @objective_term("(3)")
     def airtime(self, ctx: BuildContext, m: Any, cfg: Any) -> Any:
@@ -618,7 +594,7 @@ class CorePlugin(Plugin):
         """−1/|T_f| Σ ‖v_u(t)‖/M_vel, with ‖v‖ the speed of (2.22)."""
         g, w = ctx.grid, ctx.mission.spec.objective
         n = len(g.T_f)
-        return -sum(m.speed[u, t] / (n * w.M_vel) for u, t in core_index(ctx).fly_t)
+        return -sum(m.speed[u, t] / (n * w.M_vel) for u, t in ctx.index.fly_t)
 
     # --- verification ------------------------------------------------------------------------
     def replay(self, vctx: VerifyContext, cfg: Any) -> None:
@@ -674,7 +650,7 @@ def speed_equality(
     over the core's ``heading`` binaries.
     """
     core, poly = ctx.block("core"), ctx.polygon
-    fly_t = core_index(ctx).fly_t
+    fly_t = ctx.index.fly_t
     rows = [(u, t, e) for u, t in fly_t for e in range(poly.size)]
     vx, vy = core.vx, core.vy
     block.add_component(

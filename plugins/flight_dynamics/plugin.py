@@ -26,7 +26,7 @@ The plugin redefines the core's speed expression ``core.speed`` as ``Σ θ_{u,i,
 from __future__ import annotations
 
 import math
-from typing import Any, ClassVar
+from typing import Any
 
 import pyomo.environ as pyo
 from pydantic import Field
@@ -41,7 +41,7 @@ from uavdsl.mission.problems import Problem, error, warning
 from uavdsl.timegrid import TimeGrid
 from uavdsl.verify.context import VerifyContext
 from uavdsl.verify.report import Violation
-from uavdsl_plugins.core.plugin import CorePlugin, core_index, norm_cap, speed_equality
+from uavdsl_plugins.core.plugin import CorePlugin, norm_cap, speed_equality
 
 #: BADA's reduction from take-off to cruise thrust, C_Tcr = 0.95 (Sect. 2.1, (2.9')).
 CRUISE_THRUST = 0.95
@@ -86,14 +86,6 @@ class FlightDynamicsPlugin(Plugin):
     name = "flight_dynamics"
     Config = FlightDynamicsConfig
     summary = "minimum-velocity indicator and altitude/throttle-band limits of Sect. 2.1"
-    replaces: ClassVar[dict[str, str]] = {
-        "core.altitude_limits": "(2.4')",
-        "core.speed_limits": "(2.8'')",
-        "core.acceleration_limits": "(2.9')",
-        "core.band_choice": "(2.21')",
-        "core.speed_definition": "(2.22')",
-        "core.altitude_bands": "(2.23) relaxed by (b − b̄)",
-    }
 
     def check(self, mission: LoadedMission, cfg: FlightDynamicsConfig) -> list[Problem]:
         out: list[Problem] = []
@@ -147,7 +139,7 @@ class FlightDynamicsPlugin(Plugin):
             flow = phase_fuel_flow(u, cfg)
             if flow <= 0:
                 continue
-            for k in sorted(core_index(ctx).flyable[uid]):
+            for k in sorted(ctx.index.flyable[uid]):
                 ctx.slots.add_burn(uid, k, flow * (core.b[uid, k] - block.b_bar[uid, k]), flow)
 
     def declare(self, ctx: BuildContext, block: Any, cfg: FlightDynamicsConfig) -> None:
@@ -155,7 +147,7 @@ class FlightDynamicsPlugin(Plugin):
         uk = [(u, k) for u in ctx.uavs for k in grid.K]
         block.b_bar = pyo.Var(uk, bounds=(0, 1), doc="airborne at minimum speed b̄_u(t)")
         for u, k in uk:
-            if k not in core_index(ctx).flyable[u]:
+            if k not in ctx.index.flyable[u]:
                 block.b_bar[u, k].fix(0)
         for u, t in core.speed:  # (2.22'): the speed of the band depends on the altitude too
             theta = ctx.uavs[u].band_speeds
@@ -176,7 +168,7 @@ class FlightDynamicsPlugin(Plugin):
         windows: dict[tuple[str, int], list[int]] = {}
         for uid, u in ctx.uavs.items():
             steps = min_speed_steps(u, grid, cfg)
-            for k in sorted(core_index(ctx).flyable[uid]):
+            for k in sorted(ctx.index.flyable[uid]):
                 lo, hi = k - steps, k + steps
                 if (lo < 0 and u.start[2] < u.min_altitude) or (
                     hi > grid.steps and u.end[2] < u.min_altitude
@@ -192,19 +184,19 @@ class FlightDynamicsPlugin(Plugin):
             doc="(2.24) minimum speed once airborne for t̄ steps on both sides",
         )
         m.min_speed_indicator_le = pyo.Constraint(
-            [(u, k) for u in ctx.uavs for k in sorted(core_index(ctx).flyable[u])],
+            [(u, k) for u in ctx.uavs for k in sorted(ctx.index.flyable[u])],
             rule=lambda _m, u, k: m.b_bar[u, k] <= core.b[u, k],
             doc="(2.24) minimum speed only while airborne",
         )
 
     # --- replacements of core families ---------------------------------------------------
-    @family("(2.4')")
+    @family("(2.4')", replaces="core.altitude_limits")
     def altitude_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """h̲_u b̄(⟦t⟧) ≤ r^z ≤ h̄_u b(⟦t⟧): the minimum altitude only at minimum speed."""
         core, g = ctx.block("core"), ctx.grid
         hmax = {u: ctx.envelopes[u].hi[2] for u in ctx.uavs}
         m.altitude_limits_lo = pyo.Constraint(
-            core_index(ctx).fly_t,
+            ctx.index.fly_t,
             rule=lambda _m, u, t: (
                 ctx.uavs[u].min_altitude * m.b_bar[u, g.coarse(t)] <= core.z[u, t]
             ),
@@ -216,7 +208,7 @@ class FlightDynamicsPlugin(Plugin):
             doc="(2.4') maximum altitude while airborne, 0 on the ground",
         )
 
-    @family("(2.8'')")
+    @family("(2.8'')", replaces="core.speed_limits")
     def speed_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """‖v‖ ≤ v̲ b + Σ_i (v̄_{u,i} − v̲) σ_i: band maximum speeds, v̲ in the phases."""
         core, g = ctx.block("core"), ctx.grid
@@ -233,12 +225,12 @@ class FlightDynamicsPlugin(Plugin):
             m,
             "speed_limits",
             (core.vx, core.vy),
-            core_index(ctx).fly_t,
+            ctx.index.fly_t,
             cap,
             "(2.8'') maximum speed of the altitude band (v_min in take-off/landing phases)",
         )
 
-    @family("(2.9')")
+    @family("(2.9')", replaces="core.acceleration_limits")
     def acceleration_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """‖a‖ ≤ ā_u (gate(t) − (1 − C_Tcr) b̄(⟦t⟧)): cruise thrust once at minimum speed."""
         core, g = ctx.block("core"), ctx.grid
@@ -253,12 +245,12 @@ class FlightDynamicsPlugin(Plugin):
             m,
             "acceleration_limits",
             (core.ax, core.ay),
-            core_index(ctx).move_t,
+            ctx.index.move_t,
             cap,
             "(2.9') take-off thrust, cruise thrust (0.95) at minimum speed",
         )
 
-    @family("(2.21')")
+    @family("(2.21')", replaces="core.band_choice")
     def band_choice(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """Σ s_{u,i,j} = b̄_u: a band (and its fuel flow) only at minimum speed."""
         core = ctx.block("core")
@@ -270,7 +262,7 @@ class FlightDynamicsPlugin(Plugin):
             doc="(2.21') one band at minimum speed",
         )
 
-    @family("(2.22')")
+    @family("(2.22')", replaces="core.speed_definition")
     def speed_definition(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """‖v‖ = θ_{u,i,j} of the band at minimum speed (polygon radius R_{u,i,j}: true speed in
         [v̲_u, v̄_{u,i}]); in [0, v̲_u] while b − b̄ = 1 (take-off and landing phases)."""
@@ -296,7 +288,7 @@ class FlightDynamicsPlugin(Plugin):
             on=lambda u, t: m.b_bar[u, g.coarse(t)],
         )
 
-    @family("(2.23)")
+    @family("(2.23) relaxed by (b − b̄)", replaces="core.altitude_bands")
     def altitude_bands(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """H_{i−1} ≤ z ≤ H_i of the band; within the lowest band while b − b̄ = 1."""
         core, g = ctx.block("core"), ctx.grid
@@ -313,11 +305,9 @@ class FlightDynamicsPlugin(Plugin):
             bands = CorePlugin.band_sum(ctx, core, u, k, lambda i, j: p.band_ceilings[i])
             return core.z[u, t] <= bands + p.band_ceilings[0] * (core.b[u, k] - m.b_bar[u, k])
 
-        m.altitude_bands_lo = pyo.Constraint(
-            core_index(ctx).fly_t, rule=lo, doc="(2.23) band floor"
-        )
+        m.altitude_bands_lo = pyo.Constraint(ctx.index.fly_t, rule=lo, doc="(2.23) band floor")
         m.altitude_bands_hi = pyo.Constraint(
-            core_index(ctx).fly_t, rule=hi, doc="(2.23) band ceiling (lowest band while b − b̄ = 1)"
+            ctx.index.fly_t, rule=hi, doc="(2.23) band ceiling (lowest band while b − b̄ = 1)"
         )
 
     # --- new families --------------------------------------------------------------------
@@ -328,7 +318,7 @@ class FlightDynamicsPlugin(Plugin):
         rows = []
         for u in ctx.uavs:
             for t in g.T_f_minus:
-                if g.coarse(t) in core_index(ctx).flyable[u]:
+                if g.coarse(t) in ctx.index.flyable[u]:
                     rows.append((u, t))
                 else:
                     core.descent[u, t].fix(0)  # on the ground for the whole coarse step

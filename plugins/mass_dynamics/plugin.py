@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any, ClassVar, Literal
+from typing import Any, Literal
 
 import pyomo.environ as pyo
 
@@ -35,7 +35,7 @@ from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.problems import Problem, error
 from uavdsl.verify.context import VerifyContext
 from uavdsl.verify.report import Violation
-from uavdsl_plugins.core.plugin import CorePlugin, core_index
+from uavdsl_plugins.core.plugin import CorePlugin
 from uavdsl_plugins.flight_dynamics.plugin import band_radius
 
 #: The paper's Sect. 4 defaults.
@@ -118,11 +118,6 @@ class MassDynamicsPlugin(Plugin):
     Config = MassDynamicsConfig
     requires = ("flight_dynamics",)
     summary = "fuel-dependent ceiling, speed, acceleration and fuel burn of Sect. 2.2"
-    replaces: ClassVar[dict[str, str]] = {
-        "core.fuel_balance": "(2.20i)–(2.20iv)",
-        "core.objective.fuel": "(3') take-off fuel",
-    }
-    removes: ClassVar[tuple[str, ...]] = ("core.fuel_start",)
 
     def adjust_uav(self, uav: UavParams, cfg: MassDynamicsConfig) -> UavParams:
         """``acceleration_reference: empty``: ``ā_u`` is eq. (28) with the empty mass, for every
@@ -203,7 +198,7 @@ class MassDynamicsPlugin(Plugin):
         bands; slower bands keep theirs with ``M = V̄_u − f(F) v̄_{u,i}``, the least that is valid.
         """
         core, g = ctx.block("core"), ctx.grid
-        idx = core_index(ctx)
+        idx = ctx.index
         # no mass dependence: the caps equal (2.8'') / (2.9') and are left out
         dependent = {uid for uid in ctx.uavs if mass_params(ctx, uid).phi_acc != 0}
         if not dependent:
@@ -273,7 +268,7 @@ class MassDynamicsPlugin(Plugin):
             return core.fuel[u, t] <= p.fuel_capacity - cut
 
         m.band_fuel_limit = pyo.Constraint(
-            [(u, t) for u, t in core_index(ctx).fly_t if u in limits],
+            [(u, t) for u, t in ctx.index.fly_t if u in limits],
             rule=rule,
             doc="(2.28) valid inequality: fast bands only with little fuel",
         )
@@ -282,14 +277,14 @@ class MassDynamicsPlugin(Plugin):
     def ceiling(self, ctx: BuildContext, m: Any, cfg: MassDynamicsConfig) -> None:
         """r^z(t) ≤ h̄ (1 + (1 − φ^{alt,2})(φ^{alt,1} F − g(t)) / (F (1 − φ^{alt,1})))."""
         core = ctx.block("core")
-        rows = [(u, t) for u, t in core_index(ctx).fly_t if mass_params(ctx, u).phi_alt2 < 1]
+        rows = [(u, t) for u, t in ctx.index.fly_t if mass_params(ctx, u).phi_alt2 < 1]
         m.ceiling = pyo.Constraint(
             rows,
             rule=lambda _m, u, t: core.z[u, t] <= mass_params(ctx, u).ceiling(core.fuel[u, t]),
             doc="(2.27) fuel-dependent ceiling",
         )
 
-    @family("(2.20i)–(2.20iv)")
+    @family("(2.20i)–(2.20iv)", replaces=("core.fuel_balance", "core.fuel_start"))
     def fuel_balance(self, ctx: BuildContext, m: Any, cfg: MassDynamicsConfig) -> None:
         """Airborne: g(t+1) = g(t) − Δt_f (ξ v^{z,+} + Σ η s + burn slot + φ^fuel g(t)); grounded:
         constant.
@@ -347,7 +342,7 @@ class MassDynamicsPlugin(Plugin):
             doc="(2.20iv) no consumption on the ground",
         )
 
-    @objective_term("(3')")
+    @objective_term("(3')", replaces="core.objective.fuel")
     def takeoff_fuel(self, ctx: BuildContext, m: Any, cfg: MassDynamicsConfig) -> Any:
         """−1/|U| Σ g_u(0)/(M_fuel F_u): take off with as little fuel as the mission needs."""
         core, w = ctx.block("core"), ctx.mission.spec.objective

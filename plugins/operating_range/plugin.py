@@ -187,11 +187,6 @@ class OperatingRangePlugin(Plugin):
     default_active = True
     summary = "horizontal distance to the ground station within the radio range, (2.3)/(2.3')"
 
-    def unused_members(self, cfg: OperatingRangeConfig) -> dict[str, str]:
-        if cfg.mode == "altitude":
-            return {"range_limit": "mode altitude builds (2.3') instead"}
-        return {"range_altitude": "mode constant builds (2.3) instead"}
-
     def check(self, mission: LoadedMission, cfg: OperatingRangeConfig) -> list[Problem]:
         from uavdsl_plugins.core.plugin import sensor_radius
 
@@ -319,7 +314,10 @@ class OperatingRangePlugin(Plugin):
 
     @family("(2.3)")
     def range_limit(self, ctx: BuildContext, m: Any, cfg: OperatingRangeConfig) -> None:
-        """‖r_u(t) − G_u‖₂ ≤ ϱ_u (inscribed polygon, rows only where the reach box can leave it)."""
+        """‖r_u(t) − G_u‖₂ ≤ ϱ_u (inscribed polygon, rows only where the reach box can leave it);
+        mode ``constant`` only (mode ``altitude`` builds (2.3') instead)."""
+        if cfg.mode != "constant":
+            return
         core, poly = ctx.block("core"), ctx.state[self.name].polygon
 
         def rule(_m: Any, u: str, t: int, e: int) -> Any:
@@ -333,7 +331,10 @@ class OperatingRangePlugin(Plugin):
 
     @family("(2.3')")
     def range_altitude(self, ctx: BuildContext, m: Any, cfg: OperatingRangeConfig) -> None:
-        """‖r_u(t) − G_u‖₂ ≤ ϱ^alt r^z_u(t) + ϱ̃^init (inscribed polygon, pruned like (2.3))."""
+        """‖r_u(t) − G_u‖₂ ≤ ϱ^alt r^z_u(t) + ϱ̃^init (inscribed polygon, pruned like (2.3));
+        mode ``altitude`` only."""
+        if cfg.mode != "altitude":
+            return
         st: _State = ctx.state[self.name]
         core, poly, lines = ctx.block("core"), st.polygon, st.lines
 

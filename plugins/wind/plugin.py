@@ -59,7 +59,6 @@ from uavdsl.mission.shapes import (
 from uavdsl.timegrid import TimeGrid
 from uavdsl.verify.context import VerifyContext
 from uavdsl.verify.report import Violation
-from uavdsl_plugins.core.plugin import core_index
 
 # --- the section --------------------------------------------------------------------------------
 
@@ -444,7 +443,7 @@ class WindPlugin(Plugin):
         """Zone binaries for the (u, p, k) that need them, then w̃ variables where wind can act."""
         st: _State = ctx.state[self.name]
         core, grid = ctx.block("core"), ctx.grid
-        flyable = core_index(ctx).flyable
+        flyable = ctx.index.flyable
         sides: list[tuple[str, str, int, int]] = []
         for uid in ctx.uavs:
             for pid, steps in st.zone_shapes.items():

@@ -9,8 +9,8 @@ from typing import Any
 import pyomo.environ as pyo
 
 from uavdsl.assembly.context import BuildContext
-from uavdsl.contract.plugin import Member, Plugin
-from uavdsl.contract.registry import PluginError, Registry, discover, replacements
+from uavdsl.contract.plugin import Member, Plugin, PluginError, call, call_member
+from uavdsl.contract.registry import Registry, discover, replacements
 from uavdsl.mission.loader import LoadedMission
 
 
@@ -23,8 +23,7 @@ class FamilyRecord:
     seconds: float = 0.0
     components: list[str] = field(default_factory=list)
     replaced_by: str | None = None
-    """``None`` when built; else ``"plugin: what it builds instead"``, ``"plugin: removed"`` or
-    ``"plugin: <why unused>"`` (a member its own plugin leaves out in the chosen mode)."""
+    """``None`` when built; else ``"plugin: (eq) member"``, the member that builds it instead."""
 
     @property
     def full_name(self) -> str:
@@ -55,9 +54,6 @@ def build_model(mission: LoadedMission, registry: Registry | None = None) -> Bui
     start = time.perf_counter()
     plugins = registry.ordered(mission.active)
     replaced = replacements(plugins, registry)
-    for p in plugins:
-        for unused, reason in p.unused_members(mission.configs[p.name]).items():
-            replaced.setdefault(f"{p.name}.{unused}", f"{p.name}: {reason}")
     known = {m.full_name(p.name) for p in plugins for m in p.members}
     for target in replaced:
         plugin = target.split(".", 1)[0]
@@ -72,17 +68,18 @@ def build_model(mission: LoadedMission, registry: Registry | None = None) -> Bui
         model.add_component(p.name, pyo.Block(doc=p.summary or p.name))
 
     phases: dict[str, float] = {}
+    cfg = mission.configs
 
-    def phase(name: str, fn: Any) -> None:
+    def phase(name: str, with_block: bool) -> None:
         t0 = time.perf_counter()
         for p in plugins:
-            fn(p)
+            args = (ctx, ctx.block(p.name), cfg[p.name]) if with_block else (ctx, cfg[p.name])
+            call(p, name, *args)
         phases[name] = time.perf_counter() - t0
 
-    cfg = mission.configs
-    phase("derive", lambda p: p.derive(ctx, cfg[p.name]))
-    phase("declare", lambda p: p.declare(ctx, ctx.block(p.name), cfg[p.name]))
-    phase("contribute", lambda p: p.contribute(ctx, ctx.block(p.name), cfg[p.name]))
+    phase("derive", False)
+    phase("declare", True)
+    phase("contribute", True)
 
     records: list[FamilyRecord] = []
     t_fam = time.perf_counter()
@@ -95,7 +92,7 @@ def build_model(mission: LoadedMission, registry: Registry | None = None) -> Bui
                 continue
             before = _all_names(ctx, plugins)
             t0 = time.perf_counter()
-            getattr(p, member.method)(ctx, block, cfg[p.name])
+            call_member(p, member, ctx, block, cfg[p.name])
             rec.seconds = time.perf_counter() - t0
             # own block: plain names; a slot may build into another plugin's block: "plugin.name"
             rec.components = [
@@ -114,7 +111,7 @@ def build_model(mission: LoadedMission, registry: Registry | None = None) -> Bui
             records.append(rec)
             if rec.replaced_by:
                 continue
-            expr = getattr(p, member.method)(ctx, block, cfg[p.name])
+            expr = call_member(p, member, ctx, block, cfg[p.name])
             if expr is None:
                 continue
             comp = f"objective_{member.name}"

@@ -103,6 +103,20 @@ class Slots:
         self.accel_caps.append(Cap(owner, name, equations, bounds))
 
 
+@dataclass(frozen=True)
+class CoreIndex:
+    """The core's sparse index lists (set in its ``declare``), shared with every plugin."""
+
+    flyable: dict[str, set[int]]
+    """Coarse indices ``k`` on which each UAV may be airborne."""
+    fly_t: list[tuple[str, int]]
+    """``(u, t)`` with ``⟦t⟧`` flyable: where speed, heading and band rows exist."""
+    visits: list[tuple[str, str, int]]
+    """``(u, w, k)`` of the visit binaries."""
+    move_t: list[tuple[str, int]]
+    """``(u, t ∈ T_f⁻)`` where the acceleration may be non-zero (airborne or take-off roll)."""
+
+
 @dataclass
 class BuildContext:
     """Shared state of one model build."""
@@ -115,9 +129,19 @@ class BuildContext:
     reach: dict[str, list[Box]] = field(default_factory=dict)
     """Per UAV and fine step ``t``: a box containing every position the UAV can have at ``t``."""
     state: dict[str, Any] = field(default_factory=dict)
-    """Per-plugin build state (index lists, derived constants), keyed by plugin name."""
+    """A plugin's private build state, under its own name (never read another plugin's: what
+    plugins share is a typed attribute of this context)."""
+    core_index: CoreIndex | None = None
+    """The core's sparse index lists; read them through :attr:`index`."""
     derived: dict[str, dict[str, dict[str, Any]]] = field(default_factory=dict)
     """``{plugin: {uav: {name: value}}}``: parameters derived in the build (``uavdsl derive``)."""
+
+    @property
+    def index(self) -> CoreIndex:
+        """The core's sparse index lists (from the core's ``declare`` on)."""
+        if self.core_index is None:
+            raise RuntimeError("the core's index exists only after the core's declare phase")
+        return self.core_index
 
     @property
     def grid(self) -> TimeGrid:

@@ -1,22 +1,30 @@
-"""The plugin contract.
+"""The plugin contract: what a plugin is, which hooks it may implement, what they return.
 
 A plugin is a class with a ``name`` (its YAML section and Pyomo block), a pydantic ``Config`` for
-that section, the plugins it ``requires``, and build phases that run over all active plugins in
-dependency order, one phase after the other:
+that section, the plugins it ``requires``, and hooks. Every hook is optional; each phase runs over
+all active plugins in dependency order before the next one starts:
 
-``check`` → ``derive`` → ``declare`` → ``contribute`` → constraint families → objective terms.
+* load: ``adjust_uav`` → ``check``;
+* build: ``derive`` → ``declare`` → ``contribute`` → constraint families → objective terms;
+* after a solve: ``series`` (output columns), ``derived`` (``uavdsl derive``);
+* ``uavdsl verify``: ``replay`` → ``verify``;
+* ``uavdsl plot``: ``draw``; the starting heuristic: ``planning_hints``.
 
 Constraint families and objective terms are methods marked with :func:`family` and
 :func:`objective_term`. Each has a stable full name (``core.fuel_balance``,
-``core.objective.fuel``) that another plugin may list in ``replaces`` or ``removes``; the builder
-then does not build it. Components a family creates should start with the family's name and carry
-the paper's equation number in their ``doc``.
+``core.objective.fuel``); a member that builds another plugin's member differently declares it
+(``@family("(2.22')", replaces="core.speed_definition")``), and the replaced member is not built.
+Components a family creates should start with the family's name and carry the paper's equation
+number in their ``doc``.
+
+:func:`uavdsl.contract.registry.validate` checks a plugin class against this contract when it
+registers (misspelt hooks, wrong signatures); :func:`call` checks what a hook returns.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, ClassVar, TypeVar
 
 from pydantic import BaseModel
@@ -26,10 +34,28 @@ if TYPE_CHECKING:
     from uavdsl.mission.fleet import UavParams
     from uavdsl.mission.loader import LoadedMission
     from uavdsl.mission.problems import Problem
+    from uavdsl.results.solution import Solution
     from uavdsl.verify.context import VerifyContext
     from uavdsl.verify.report import Violation
 
 F = TypeVar("F", bound=Callable[..., Any])
+
+
+class PluginError(Exception):
+    """A plugin cannot be loaded, breaks the contract, collides with another, or its
+    dependencies are unmet (a message naming the plugin; exit 2)."""
+
+
+class PluginCrash(Exception):
+    """A plugin hook raised: the message names the plugin and the hook or member (exit 1)."""
+
+    def __init__(self, plugin: str, where: str, exc: BaseException) -> None:
+        super().__init__(f"plugin {plugin!r} failed in {where}: {type(exc).__name__}: {exc}")
+        self.plugin, self.where, self.original = plugin, where, exc
+
+
+class BuildError(Exception):
+    """A mission that validated cannot be turned into a model (e.g. its end is unreachable)."""
 
 
 @dataclass(frozen=True)
@@ -41,6 +67,8 @@ class Member:
     doc: str
     method: str
     kind: str  # "family" | "objective"
+    replaces: tuple[str, ...] = ()
+    """Full names of other plugins' members this one builds instead (they are not built)."""
 
     def full_name(self, plugin: str) -> str:
         return (
@@ -50,36 +78,90 @@ class Member:
         )
 
 
-def family(eq: str, name: str | None = None) -> Callable[[F], F]:
-    """Mark ``def fam(self, ctx, block, cfg) -> None`` as the constraint family ``name``."""
+def _member(kind: str, eq: str, name: str | None, replaces: str | tuple[str, ...]) -> Any:
+    targets = (replaces,) if isinstance(replaces, str) else tuple(replaces)
 
     def mark(fn: F) -> F:
         fn.__uavdsl_member__ = Member(  # type: ignore[attr-defined]
-            name or fn.__name__, eq, _first_line(fn.__doc__), fn.__name__, "family"
+            name or fn.__name__, eq, _first_line(fn.__doc__), fn.__name__, kind, targets
         )
         return fn
 
     return mark
 
 
-def objective_term(eq: str, name: str | None = None) -> Callable[[F], F]:
-    """Mark ``def term(self, ctx, block, cfg) -> expr | None`` as an objective term (maximised)."""
+def family(
+    eq: str, name: str | None = None, replaces: str | tuple[str, ...] = ()
+) -> Callable[[F], F]:
+    """Mark ``def fam(self, ctx, block, cfg) -> None`` as the constraint family ``name``
+    (default: the method's name) implementing paper equation(s) ``eq``; ``replaces`` names the
+    members of other plugins it builds instead (``"core.speed_definition"``)."""
+    return _member("family", eq, name, replaces)  # type: ignore[no-any-return]
 
-    def mark(fn: F) -> F:
-        fn.__uavdsl_member__ = Member(  # type: ignore[attr-defined]
-            name or fn.__name__, eq, _first_line(fn.__doc__), fn.__name__, "objective"
-        )
-        return fn
 
-    return mark
+def objective_term(
+    eq: str, name: str | None = None, replaces: str | tuple[str, ...] = ()
+) -> Callable[[F], F]:
+    """Mark ``def term(self, ctx, block, cfg) -> expr | None`` as an objective term (maximised);
+    ``replaces`` as for :func:`family` (``"core.objective.fuel"``)."""
+    return _member("objective", eq, name, replaces)  # type: ignore[no-any-return]
 
 
 def _first_line(doc: str | None) -> str:
     return (doc or "").strip().splitlines()[0].strip() if doc and doc.strip() else ""
 
 
-class BuildError(Exception):
-    """A mission that validated cannot be turned into a model (e.g. its end is unreachable)."""
+# --- what hooks exchange besides the contexts ----------------------------------------------------
+
+
+@dataclass
+class PlanningHints:
+    """What a route plan for one UAV must respect (``planning_hints``); the starting heuristic
+    merges the hints of every active plugin (the larger delays, the smaller range, all regions)."""
+
+    takeoff_steps: int = 0
+    """Coarse steps after take-off before the UAV can be anywhere useful (e.g. ``t̄_u``)."""
+    landing_steps: int = 0
+    """Coarse steps before landing the UAV needs (e.g. ``t̄_u``)."""
+    speed_share: float = 1.0
+    """Share of the top speed the plan may count on (e.g. mass-dependent caps)."""
+    max_range: float | None = None
+    """Largest horizontal distance (km) from ``range_center`` the UAV may fly to."""
+    range_center: tuple[float, float] | None = None
+    forbidden: list[list[tuple[float, float]]] = field(default_factory=list)
+    """Convex footprints (x, y corners, km) a straight leg must go round."""
+
+    def merge(self, other: PlanningHints) -> PlanningHints:
+        ranges = [
+            (r, c)
+            for r, c in ((self.max_range, self.range_center), (other.max_range, other.range_center))
+            if r is not None
+        ]
+        best = min(ranges, default=(None, None), key=lambda rc: rc[0] or 0.0)
+        return PlanningHints(
+            takeoff_steps=max(self.takeoff_steps, other.takeoff_steps),
+            landing_steps=max(self.landing_steps, other.landing_steps),
+            speed_share=min(self.speed_share, other.speed_share),
+            max_range=best[0],
+            range_center=best[1],
+            forbidden=[*self.forbidden, *other.forbidden],
+        )
+
+
+@dataclass
+class Views:
+    """Where ``draw`` may draw (matplotlib ``Axes``): the top view ``map`` (x, y in km), the time
+    panels ``altitude``, ``speed``, ``fuel`` (h on the x axis), and ``view3d`` when a 3-D view
+    is drawn (else ``None``)."""
+
+    map: Any
+    altitude: Any = None
+    speed: Any = None
+    fuel: Any = None
+    view3d: Any = None
+
+
+# --- the base class ------------------------------------------------------------------------------
 
 
 class Plugin:
@@ -93,10 +175,6 @@ class Plugin:
     """Plugins that must be active too (activated automatically)."""
     default_active: ClassVar[bool] = False
     """Active even without a YAML section (``--disable NAME`` turns it off)."""
-    replaces: ClassVar[dict[str, str]] = {}
-    """Full names of other plugins' families / objective terms → what this plugin builds instead."""
-    removes: ClassVar[tuple[str, ...]] = ()
-    """Full names of other plugins' families / objective terms that are dropped."""
     summary: ClassVar[str] = ""
     """One line for ``uavdsl plugins``."""
     members: ClassVar[tuple[Member, ...]] = ()
@@ -125,11 +203,17 @@ class Plugin:
         """Paper equations implemented by this plugin, in order of its members."""
         return [m.equations for m in self.members]
 
+    @classmethod
+    def replacements(cls) -> dict[str, str]:
+        """Full names of other plugins' members → ``"(eq) member"`` of this plugin that builds
+        them instead (for ``uavdsl plugins`` and the equation table)."""
+        return {target: f"{m.equations} {m.name}" for m in cls.members for target in m.replaces}
+
     def default_config(self) -> BaseModel | None:
         """The configuration used when the plugin is active without a YAML section."""
         return self.Config() if self.Config is not None else None
 
-    # --- phases (all optional) --------------------------------------------------------------
+    # --- load ----------------------------------------------------------------------------------
     def adjust_uav(self, uav: UavParams, cfg: Any) -> UavParams:
         """The UAV's parameters as this feature sees them (at load time, before any check).
 
@@ -144,6 +228,12 @@ class Plugin:
         """Semantic checks of the section against the whole mission (after schema validation)."""
         return []
 
+    def objective_bounds(self, mission: LoadedMission, cfg: Any) -> dict[str, tuple[float, float]]:
+        """For each subordinate objective term (full name): the largest penalty and the largest
+        reward it can contribute, for the weight check (29)–(30) (score terms: leave out)."""
+        return {}
+
+    # --- build ---------------------------------------------------------------------------------
     def derive(self, ctx: BuildContext, cfg: Any) -> None:
         """Compute derived parameters; widen or narrow the UAVs' envelopes (before any variable)."""
 
@@ -153,16 +243,7 @@ class Plugin:
     def contribute(self, ctx: BuildContext, block: Any, cfg: Any) -> None:
         """Add terms to other plugins' slots (e.g. wind drift into the core's motion equation)."""
 
-    def objective_bounds(self, mission: LoadedMission, cfg: Any) -> dict[str, tuple[float, float]]:
-        """For each subordinate objective term (full name): the largest penalty and the largest
-        reward it can contribute, for the weight check (29)–(30) (score terms: leave out)."""
-        return {}
-
-    def unused_members(self, cfg: Any) -> dict[str, str]:
-        """This plugin's own members not to build under ``cfg`` (member name → reason), e.g. the
-        constant range (2.3) when the section selects the altitude-dependent mode (2.3')."""
-        return {}
-
+    # --- after a solve -------------------------------------------------------------------------
     def series(self, ctx: BuildContext, block: Any, cfg: Any) -> dict[str, dict[str, list[Any]]]:
         """Extra per-UAV output series of a solved model: ``{uav_id: {series: values}}``."""
         return {}
@@ -171,7 +252,7 @@ class Plugin:
         """Derived parameters per UAV for ``uavdsl derive``: ``{uav_id: {name: value}}``."""
         return {}
 
-    # --- verification (``uavdsl verify``), from the mission and the solution's numbers only ---
+    # --- verification (``uavdsl verify``), from the mission and the solution's numbers only -----
     def replay(self, vctx: VerifyContext, cfg: Any) -> None:
         """Recompute from the mission what other plugins' checks need, into the context's
         replay slots (e.g. the wind drift ``w̃_u(t)`` for the core's motion check); the
@@ -181,3 +262,114 @@ class Plugin:
         """Independent checks of this plugin's rules on the solution (true norms, exact
         geometry); skip the rules of members another plugin replaced (``vctx.built``)."""
         return []
+
+    # --- pictures and plans --------------------------------------------------------------------
+    def draw(self, mission: LoadedMission, solution: Solution, cfg: Any, views: Views) -> None:
+        """Draw this feature's layers (shapes, zones, limits) onto the plot's ``views``."""
+
+    def planning_hints(self, mission: LoadedMission, cfg: Any) -> dict[str, PlanningHints]:
+        """Per UAV id: what a route plan must respect because of this feature (take-off delay,
+        forbidden regions, range) — the starting heuristic knows no plugin by name."""
+        return {}
+
+
+# --- hooks: their parameters and what they must return ----------------------------------------
+
+
+def _is_list_of(kind: str) -> Callable[[Any], bool]:
+    def ok(value: Any) -> bool:
+        from uavdsl.mission.problems import Problem
+        from uavdsl.verify.report import Violation
+
+        cls = {"Problem": Problem, "Violation": Violation}[kind]
+        return isinstance(value, list) and all(isinstance(v, cls) for v in value)
+
+    return ok
+
+
+def _is_uav(value: Any) -> bool:
+    from uavdsl.mission.fleet import UavParams
+
+    return isinstance(value, UavParams)
+
+
+def _is_dict_of_dicts(value: Any) -> bool:
+    return isinstance(value, dict) and all(
+        isinstance(k, str) and isinstance(v, dict) for k, v in value.items()
+    )
+
+
+def _is_bounds(value: Any) -> bool:
+    return isinstance(value, dict) and all(
+        isinstance(k, str) and isinstance(v, tuple) and len(v) == 2 for k, v in value.items()
+    )
+
+
+def _is_hints(value: Any) -> bool:
+    return isinstance(value, dict) and all(
+        isinstance(k, str) and isinstance(v, PlanningHints) for k, v in value.items()
+    )
+
+
+@dataclass(frozen=True)
+class HookSpec:
+    """One hook of the contract: its parameters (after ``self``) and what it returns."""
+
+    params: tuple[str, ...]
+    returns: str
+    valid: Callable[[Any], bool]
+
+
+HOOKS: dict[str, HookSpec] = {
+    "adjust_uav": HookSpec(("uav", "cfg"), "UavParams", _is_uav),
+    "check": HookSpec(("mission", "cfg"), "list[Problem]", _is_list_of("Problem")),
+    "objective_bounds": HookSpec(("mission", "cfg"), "dict[str, (float, float)]", _is_bounds),
+    "derive": HookSpec(("ctx", "cfg"), "None", lambda v: v is None),
+    "declare": HookSpec(("ctx", "block", "cfg"), "None", lambda v: v is None),
+    "contribute": HookSpec(("ctx", "block", "cfg"), "None", lambda v: v is None),
+    "series": HookSpec(("ctx", "block", "cfg"), "dict[uav, dict[str, list]]", _is_dict_of_dicts),
+    "derived": HookSpec(("ctx", "cfg"), "dict[uav, dict[str, value]]", _is_dict_of_dicts),
+    "replay": HookSpec(("vctx", "cfg"), "None", lambda v: v is None),
+    "verify": HookSpec(("vctx", "cfg"), "list[Violation]", _is_list_of("Violation")),
+    "draw": HookSpec(("mission", "solution", "cfg", "views"), "None", lambda v: v is None),
+    "planning_hints": HookSpec(("mission", "cfg"), "dict[uav, PlanningHints]", _is_hints),
+}
+"""Every hook a plugin may implement."""
+
+#: Constraint families and objective terms take these parameters.
+MEMBER_PARAMS = ("ctx", "block", "cfg")
+
+
+def call(plugin: Plugin, hook: str, *args: Any) -> Any:
+    """Run ``plugin.<hook>(*args)``: a crash is reported with the plugin and the hook, and a
+    result of the wrong type is a :class:`PluginError` naming both."""
+    try:
+        value = getattr(plugin, hook)(*args)
+    except (BuildError, PluginError, PluginCrash):
+        raise
+    except Exception as exc:
+        raise PluginCrash(plugin.name, hook, exc) from exc
+    spec = HOOKS[hook]
+    if not spec.valid(value):
+        raise PluginError(
+            f"plugin {plugin.name!r}: hook {hook} must return {spec.returns}, "
+            f"returned {type(value).__name__}"
+        )
+    return value
+
+
+def call_member(plugin: Plugin, member: Member, *args: Any) -> Any:
+    """Run a family or objective term; a crash names the plugin and the member."""
+    try:
+        value = getattr(plugin, member.method)(*args)
+    except (BuildError, PluginError, PluginCrash):
+        raise
+    except Exception as exc:
+        what = "family" if member.kind == "family" else "objective term"
+        raise PluginCrash(plugin.name, f"{what} {member.full_name(plugin.name)}", exc) from exc
+    if member.kind == "family" and value is not None:
+        raise PluginError(
+            f"plugin {plugin.name!r}: family {member.full_name(plugin.name)} must return None "
+            f"(build components on its block), returned {type(value).__name__}"
+        )
+    return value

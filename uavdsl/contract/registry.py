@@ -6,17 +6,107 @@ lists its plugins, so there is one way in.
 
 from __future__ import annotations
 
+import difflib
+import inspect
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from importlib.metadata import entry_points
 
-from uavdsl.contract.plugin import Plugin
+from pydantic import BaseModel
+
+from uavdsl.contract.plugin import HOOKS, MEMBER_PARAMS, Member, Plugin, PluginError
 
 GROUP = "uavdsl.plugins"
 
+__all__ = ["GROUP", "PluginError", "Registry", "discover", "replacements", "validate"]
 
-class PluginError(Exception):
-    """A plugin cannot be loaded, collides with another, or its dependencies are unmet."""
+#: Class attributes of the contract (not hooks) that a plugin may set.
+_ATTRIBUTES = {"name", "Config", "requires", "default_active", "summary", "members"}
+#: Attributes of earlier versions of the contract, with what replaced them.
+_RETIRED = {
+    "replaces": "declare it on the member: @family(..., replaces='plugin.member')",
+    "removes": "declare it on the member that takes its place: @family(..., replaces=...)",
+    "unused_members": "build nothing in the family under that configuration instead",
+}
+
+
+def validate(cls: type[Plugin], origin: str) -> None:
+    """Check a plugin class against the contract, as it registers; a :class:`PluginError`
+    names the plugin and the method.
+
+    Public methods must be hooks, members or plainly not hook-like: one whose name is close to
+    a hook (``contibute``) is taken for a misspelt hook. Hooks and members must take the
+    contract's parameters; members' replacements must name members (``plugin.member`` or
+    ``plugin.objective.term``).
+    """
+    name = getattr(cls, "name", None)
+    if not isinstance(name, str) or not name.isidentifier():
+        raise PluginError(f"plugin {origin} has no valid `name` (a Python identifier)")
+    where = f"plugin {name!r} ({origin})"
+    config = getattr(cls, "Config", None)
+    if config is not None and not (isinstance(config, type) and issubclass(config, BaseModel)):
+        raise PluginError(f"{where}: Config must be a pydantic model class or None")
+    requires = getattr(cls, "requires", ())
+    if not isinstance(requires, tuple) or not all(isinstance(r, str) for r in requires):
+        raise PluginError(f"{where}: requires must be a tuple of plugin names")
+    members = {m.method: m for m in cls.members}
+    for klass in cls.__mro__:
+        if klass is Plugin or not issubclass(klass, Plugin):
+            continue
+        for attr, value in vars(klass).items():
+            if attr in _RETIRED:
+                raise PluginError(
+                    f"{where}: `{attr}` is no longer part of the contract; {_RETIRED[attr]}"
+                )
+            if attr.startswith("_") or attr in _ATTRIBUTES:
+                continue
+            if attr in members:
+                _check_params(where, attr, value, MEMBER_PARAMS, "member")
+                _check_targets(where, members[attr])
+            elif attr in HOOKS:
+                _check_params(where, attr, value, HOOKS[attr].params, "hook")
+            elif callable(value) or isinstance(value, staticmethod | classmethod):
+                close = difflib.get_close_matches(attr, list(HOOKS), n=1, cutoff=0.75)
+                if close:
+                    raise PluginError(
+                        f"{where}: method `{attr}` looks like the hook `{close[0]}` misspelt; "
+                        "rename it, or make it private (a leading underscore)"
+                    )
+
+
+def _check_params(where: str, attr: str, value: object, params: tuple[str, ...], kind: str) -> None:
+    if isinstance(value, staticmethod | classmethod):
+        raise PluginError(f"{where}: {kind} `{attr}` must be an instance method")
+    if not callable(value):
+        raise PluginError(f"{where}: {kind} `{attr}` is not a method")
+    try:
+        signature = inspect.signature(value)
+    except (TypeError, ValueError):
+        return
+    got = list(signature.parameters.values())[1:]  # after self
+    positional = [
+        p
+        for p in got
+        if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD) and p.default is p.empty
+    ]
+    varargs = any(p.kind is p.VAR_POSITIONAL for p in got)
+    if not varargs and len(positional) != len(params):
+        raise PluginError(
+            f"{where}: {kind} `{attr}` must take ({', '.join(params)}), "
+            f"it takes ({', '.join(p.name for p in got)})"
+        )
+
+
+def _check_targets(where: str, member: Member) -> None:
+    for target in member.replaces:
+        parts = target.split(".")
+        if not (len(parts) == 2 or (len(parts) == 3 and parts[1] == "objective")) or not all(
+            part.isidentifier() for part in parts
+        ):
+            raise PluginError(
+                f"{where}: member `{member.method}` replaces {target!r}, which is not a member "
+                "name (plugin.member or plugin.objective.term)"
+            )
 
 
 @dataclass(eq=False)  # hashed by identity: caches key on the registry
@@ -39,9 +129,8 @@ class Registry:
         return list(self.plugins)
 
     def add(self, plugin_cls: type[Plugin], origin: str) -> None:
-        name = getattr(plugin_cls, "name", None)
-        if not isinstance(name, str) or not name.isidentifier():
-            raise PluginError(f"plugin {origin} has no valid `name` (a Python identifier)")
+        validate(plugin_cls, origin)
+        name = plugin_cls.name
         if name in self.plugins:
             raise PluginError(
                 f"plugin name {name!r} is registered twice: by {self.origins[name]} and by {origin}"
@@ -130,18 +219,15 @@ def discover(extra: Iterable[type[Plugin]] = ()) -> Registry:
 
 
 def replacements(plugins: list[Plugin], registry: Registry) -> dict[str, str]:
-    """Target full name → ``"plugin: replacement"`` for every replaced or removed member.
+    """Target full name → ``"plugin: (eq) plugin.member"`` for every member that another active
+    plugin's member replaces (the target is then not built).
 
-    Two plugins touching the same member is an error unless one requires the other; then the
+    Two plugins replacing the same member is an error unless one requires the other; then the
     dependent plugin's replacement wins.
     """
     by_target: dict[str, tuple[str, str]] = {}
     for p in plugins:
-        claims = [
-            *((t, what) for t, what in p.replaces.items()),
-            *((t, "removed") for t in p.removes),
-        ]
-        for target, what in claims:
+        for target, what in p.replacements().items():
             if target in by_target:
                 other = by_target[target][0]
                 if registry.depends_on(p.name, other):

@@ -23,18 +23,17 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Optional
+from typing import Any, Optional
 
 from pydantic import BaseModel, ValidationError, create_model
 
+from uavdsl.contract.plugin import PluginError, call
+from uavdsl.contract.registry import Registry, discover, replacements
 from uavdsl.mission.fleet import UavParams, resolve_type_specs, resolve_uav
 from uavdsl.mission.model import CoreMission, SolverOptions
 from uavdsl.mission.problems import MissionError, Problem, YamlPath, error, warning
 from uavdsl.mission.source import SourceMap, YamlDocument, parse_document, read_document
 from uavdsl.timegrid import TimeGrid
-
-if TYPE_CHECKING:
-    from uavdsl.contract.registry import Registry
 
 
 @dataclass(frozen=True)
@@ -81,8 +80,6 @@ def mission_model(registry: Registry) -> type[CoreMission]:
         if plugin.name == "core" or plugin.Config is None:
             continue
         if plugin.name in CoreMission.model_fields:
-            from uavdsl.contract.registry import PluginError
-
             raise PluginError(f"plugin {plugin.name!r} would shadow the core section of that name")
         fields[plugin.name] = (
             Optional[plugin.Config],  # noqa: UP045 - create_model needs a runtime type
@@ -132,8 +129,6 @@ def load_mission_data(
     disabled: list[str] = []
     if "active_plugins" in data:
         if registry is None:
-            from uavdsl.contract.registry import discover
-
             registry = discover()
         was_on = set(data["active_plugins"])
         disabled = [p.name for p in registry if p.name != "core" and p.name not in was_on]
@@ -144,8 +139,6 @@ def _load(
     doc: YamlDocument, registry: Registry | None, disabled: Sequence[str], to_solve: bool
 ) -> LoadedMission:
     if registry is None:
-        from uavdsl.contract.registry import discover
-
         registry = discover()
     model = mission_model(registry)
     file = doc.file
@@ -186,13 +179,13 @@ def _load(
             configs[p.name] = None
     for p in registry.ordered(active):  # the parameters as the active features see them
         if configs[p.name] is not None or p.Config is None:
-            uavs = {uid: p.adjust_uav(u, configs[p.name]) for uid, u in uavs.items()}
+            uavs = {uid: call(p, "adjust_uav", u, configs[p.name]) for uid, u in uavs.items()}
     loaded = LoadedMission(file, spec, doc.source, uavs, grid, tuple(configs), configs)
     # The core's checks cope with UAVs whose type did not resolve; a plugin may assume a fleet.
     complete = not any(p.is_error for p in problems)
     for plugin in registry.ordered(active):
         if complete or plugin.name == "core":
-            problems += plugin.check(loaded, configs[plugin.name])
+            problems += call(plugin, "check", loaded, configs[plugin.name])
     if to_solve:
         problems += solver_problems(spec.solver)
     if not any(p.is_error for p in problems):
@@ -242,8 +235,6 @@ def objective_weight_problems(mission: LoadedMission, registry: Registry) -> lis
     Each active plugin reports the largest penalty and reward of its terms; terms another
     plugin replaces (e.g. the fuel term of (3) by that of (3')) do not count.
     """
-    from uavdsl.contract.registry import PluginError, replacements
-
     if not mission.spec.waypoints:
         return []
     plugins = registry.ordered(mission.active)
@@ -254,7 +245,8 @@ def objective_weight_problems(mission: LoadedMission, registry: Registry) -> lis
     penalty: dict[str, float] = {}
     reward: dict[str, float] = {}
     for p in plugins:
-        for term, (neg, pos) in p.objective_bounds(mission, mission.configs[p.name]).items():
+        bounds = call(p, "objective_bounds", mission, mission.configs[p.name])
+        for term, (neg, pos) in bounds.items():
             if term not in replaced:
                 penalty[term], reward[term] = neg, pos
     smallest = min(w.score for w in mission.spec.waypoints)

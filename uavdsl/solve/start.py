@@ -83,11 +83,10 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
     time, land as soon as the way home allows), which HiGHS completes in seconds; failing that
     the block is freed; failing that too, the route loses its last visit.
     """
-    from uavdsl_plugins.core.plugin import core_index
 
     ctx, m = built.ctx, built.model
     candidates: dict[tuple[str, str], list[int]] = {}
-    for u, w, k in core_index(ctx).visits:
+    for u, w, k in ctx.index.visits:
         candidates.setdefault((u, w), []).append(k)
     wps = ctx.mission.spec.waypoints
     positions = {w.id: (w.position[0], w.position[1]) for w in wps}

@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING, Any
 
+from uavdsl.contract.plugin import call
 from uavdsl.mission.loader import LoadedMission, load_mission_data
 from uavdsl.results.solution import Solution, UavTrajectory
 from uavdsl.verify.context import ReplayUav, VerifyContext
@@ -50,17 +51,14 @@ def verify_solution(
     loaded = mission if mission is not None else load_mission_data(sol.mission, registry=registry)
     plugins = registry.ordered(loaded.active)
     replaced = replacements(plugins, registry)
-    for p in plugins:
-        for member, reason in p.unused_members(loaded.configs[p.name]).items():
-            replaced.setdefault(f"{p.name}.{member}", f"{p.name}: {reason}")
     report = VerifyReport()
     uavs = _check_format(sol, loaded, report)
     ctx = VerifyContext(loaded, sol, {u.id: u for u in uavs}, replaced, report)
     if uavs:
         for p in plugins:
-            p.replay(ctx, loaded.configs[p.name])
+            call(p, "replay", ctx, loaded.configs[p.name])
         for p in plugins:
-            report.violations += p.verify(ctx, loaded.configs[p.name])
+            report.violations += call(p, "verify", ctx, loaded.configs[p.name])
     report.violations += _check_summary(ctx, plugins)
     return report
 
