@@ -128,7 +128,7 @@ def handled(fn: F) -> F:
             if os.environ.get("UAVDSL_DEBUG"):
                 raise
             err.print(
-                f"internal error: {exc}\n(a bug in that plugin; UAVDSL_DEBUG=1 shows the traceback)",
+                f"internal error: {exc}\n(a bug in that plugin; UAVDSL_DEBUG=1 shows it)",
                 markup=False,
                 soft_wrap=True,
             )
