@@ -129,27 +129,27 @@ def test_binaries_only_where_both_can_fly_and_boxes_overlap() -> None:
     mission, built = _built(crossing(SAFE))
     m = built.model.collision  # type: ignore[attr-defined]
     grid = mission.grid
-    ks = {idx[-1] for idx in [*m.above, *m.below]}
+    ks = {idx[2] for idx in m.apart}
     assert ks == {1, 2, 3}  # steps 0 and 4: both UAVs are on the ground
     assert set(m.separated) == {("UAV-1", "UAV-2", k) for k in (1, 2, 3)}
     # every big-M is the reach-box formula, and positive (no row that can never bind)
     reach = built.ctx.reach  # type: ignore[attr-defined]
-    rows = built.ctx.state["collision"].rows  # type: ignore[attr-defined]
-    for side, sign in (("above", 1), ("below", -1)):
-        for (u, v, axis, t), big_m in rows[side].items():
-            a = "xyz".index(axis)
-            (ulo, uhi), (vlo, vhi) = reach[u][t], reach[v][t]
-            expect = EPS[a] + (vhi[a] - ulo[a] if sign > 0 else uhi[a] - vlo[a])
-            assert big_m == pytest.approx(expect) and big_m > 0
-            assert grid.coarse(t) in (1, 2, 3)
+    rows = built.ctx.state["collision"].big_m()  # type: ignore[attr-defined]
+    assert len(rows) == len(m.safety)
+    for (u, v, k, face, t), big_m in rows.items():
+        a, sign = "xyz".index(face[0]), face[1]
+        (ulo, uhi), (vlo, vhi) = reach[u][t], reach[v][t]
+        expect = EPS[a] + (vhi[a] - ulo[a] if sign == "+" else uhi[a] - vlo[a])
+        assert big_m == pytest.approx(expect) and big_m > 0
+        assert grid.coarse(t) == k and k in (1, 2, 3)
     derived = built.ctx.derived["collision"]  # type: ignore[attr-defined]
-    n_bin = len(m.above) + len(m.below)
+    n_bin = len(m.apart)
     assert derived["UAV-1"]["UAV-2: binaries"] == derived["UAV-2"]["UAV-1: binaries"] == n_bin
     # 3 steps x 3 axes x 2 sides, less the two sides that cannot hold on step 3: near its end
     # UAV-1 is at x ≥ 72.3 and UAV-2 at x ≤ 57.7, so UAV-1 cannot be ε below UAV-2 in x (nor,
     # symmetrically, ε above it in y)
     assert n_bin == 16
-    assert ("UAV-1", "UAV-2", "x", 3) not in m.below and ("UAV-1", "UAV-2", "y", 3) not in m.above
+    assert ("UAV-1", "UAV-2", 3, "x-") not in m.apart and ("UAV-1", "UAV-2", 3, "y+") not in m.apart
     assert derived["UAV-1"]["UAV-2: fine_step_relative_km (dt_f(v+v'))"] == pytest.approx(
         2 * 232 * 0.1 / 3
     )
@@ -171,7 +171,7 @@ def test_uavs_far_apart_get_no_binaries() -> None:
     """Out and back within 0.4 h: each stays within 46.4 km of its start, 37 km apart."""
     _, built = _built(FAR)
     m = built.model.collision  # type: ignore[attr-defined]
-    assert len(m.above) + len(m.below) + len(m.separated) + len(m.safety_above) == 0
+    assert len(m.apart) + len(m.separated) + len(m.safety) == 0
     derived = built.ctx.derived["collision"]  # type: ignore[attr-defined]
     assert derived["UAV-1"]["UAV-2: binaries"] == 0
     assert "UAV-3: binaries" not in derived["UAV-1"]  # not a listed pair

@@ -26,8 +26,9 @@ whose bounding box the airspace does not reach into) get no binaries; sides that
 never be on get none; rows that hold anywhere in the box are left out; every big-M is
 ``c^{rhs} − min_{box} c·x``.
 
-Components: ``airspaces.side[u,q,i,k]``, ``airspaces.sides[u,q,i,k,t]`` (2.15') at the fine
-points, ``airspaces.arc_sides[u,q,i,k,t]`` (2.15') at the arcs' control points,
+The disjunction is the shared :class:`uavdsl.assembly.outside.OutsideOneFace`. Components:
+``airspaces.side[u,q,k,i]``, ``airspaces.sides[u,q,k,i,t]`` (2.15') at the fine points,
+``airspaces.arc_sides[u,q,k,i,t]`` (2.15') at the arcs' control points,
 ``airspaces.outside[u,q,k]`` (2.16').
 """
 
@@ -38,12 +39,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
-import pyomo.environ as pyo
 from pydantic import Field
 
 from uavdsl.assembly.context import BuildContext
+from uavdsl.assembly.outside import HeldPoint, OutsideOneFace
 from uavdsl.contract.plugin import BuildError, Plugin, family
-from uavdsl.linear import box_max_dot, box_min_dot
 from uavdsl.mission.base import Km, Section
 from uavdsl.mission.fleet import given_endpoints
 from uavdsl.mission.loader import LoadedMission
@@ -52,7 +52,6 @@ from uavdsl.mission.problems import Problem, error, warning
 from uavdsl.mission.shapes import (
     HalfSpace3,
     ShapeSpec,
-    boxes_outside,
     halfspaces_per_step,
     interior_volume,
     signed_depth,
@@ -120,12 +119,9 @@ class _Index:
     """What ``declare`` prepared for the families."""
 
     shapes: dict[str, Steps]
-    groups: list[tuple[str, str, int]] = field(default_factory=list)
-    """(u, q, k) that need a decision (2.16')."""
-    rows: dict[tuple[str, str, int, int, int], float] = field(default_factory=dict)
-    """(u, q, i, k, t) → big-M of the row (2.15')."""
-    arc_rows: dict[tuple[str, str, int, int, int], float] = field(default_factory=dict)
-    """(u, q, i, k, t) → big-M of the control-point row of the arc from fine point t to t+1."""
+    plan: OutsideOneFace = field(default_factory=OutsideOneFace)
+    """The disjunctions per (u, q, k): points (kind ``point``) and arc control points
+    (kind ``arc``) held to one face."""
 
 
 class AirspacesPlugin(Plugin):
@@ -234,72 +230,46 @@ class AirspacesPlugin(Plugin):
         return [t for t in ctx.grid.fine_in(k) if t < ctx.grid.n_fine]
 
     def declare(self, ctx: BuildContext, block: Any, cfg: AirspacesConfig) -> None:
+        """Plan one disjunction per (UAV, airspace, step) that can be inside: the fine points of
+        the step (with ``inter_sample`` also the next step's first and every arc's control
+        point) on the outer side of one face; the side binaries ``side[u, q, k, i]``."""
         index: _Index = ctx.state[self.name]
-        shapes, groups, rows = index.shapes, index.groups, index.rows
-        sides: list[tuple[str, str, int, int]] = []
         for uid, u in ctx.uavs.items():
             pad = margin_for(cfg, u.max_acceleration, ctx.grid.dt_fine)
-            for qid, steps in shapes.items():
+            for qid, steps in index.shapes.items():
                 for k in ctx.grid.K:
                     hs = steps[k]
                     if hs is None:  # the airspace does not exist on this step
                         continue
-                    pts, arcs = self._points(ctx, k, cfg), self._arcs(ctx, k, cfg)
-                    arc_boxes = {t: control_box(ctx, uid, t) for t in arcs}
-                    boxes = [ctx.reach[uid][t] for t in pts] + list(arc_boxes.values())
-                    # Outside at every point (and segment) already: nothing to decide.
-                    if boxes_outside([(n, o + pad) for n, o in hs], boxes):
-                        continue
-                    usable = [
-                        i
-                        for i, (n, o) in enumerate(hs)
-                        if all(box_max_dot(n, *b) >= o + pad for b in boxes)
+                    points = [HeldPoint(t, ctx.reach[uid][t]) for t in self._points(ctx, k, cfg)]
+                    points += [
+                        HeldPoint(t, control_box(ctx, uid, t), "arc")
+                        for t in self._arcs(ctx, k, cfg)
                     ]
-                    if not usable:
+                    padded = [(n, o + pad) for n, o in hs]
+                    if index.plan.add((uid, qid, k), padded, points) == "impossible":
                         raise BuildError(
                             f"UAV {uid} cannot keep out of airspace {qid} at t = "
                             f"{ctx.grid.coarse_time(k):g} h: every position it can reach then "
                             "lies inside"
                         )
-                    groups.append((uid, qid, k))
-                    for i in usable:
-                        n, o = hs[i]
-                        sides.append((uid, qid, i, k))
-                        for t in pts:
-                            big_m = o + pad - box_min_dot(n, *ctx.reach[uid][t])
-                            if big_m > 1e-9:
-                                rows[(uid, qid, i, k, t)] = big_m
-                        for t, box in arc_boxes.items():
-                            big_m = o + pad - box_min_dot(n, *box)
-                            if big_m > 1e-9:
-                                index.arc_rows[(uid, qid, i, k, t)] = big_m
+        rows = index.plan.big_m()
         for uid in ctx.uavs:
             ms = [v for key, v in rows.items() if key[0] == uid]
             ctx.record(self.name, uid, side_big_m_max_km=max(ms, default=0.0))
-        block.side = pyo.Var(
-            sides, domain=pyo.Binary, doc="outside airspace q via half-space i on step k"
-        )
+        index.plan.declare(block, "side", "outside airspace q via half-space i on step k")
 
     @family("(2.15')")
     def sides(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
         """c_{q,i} · r_u(t) ≥ c^{rhs}_{q,i} − M(1 − side) on the fine points of step k (+ next)."""
-        index: _Index = ctx.state[self.name]
-        shapes, rows = index.shapes, index.rows
         core = ctx.block("core")
-
-        def rule(_m: Any, u: str, q: str, i: int, k: int, t: int) -> Any:
-            hs = shapes[q][k]
-            assert hs is not None
-            n, o = hs[i]
-            pad = margin_for(cfg, ctx.uavs[u].max_acceleration, ctx.grid.dt_fine)
-            lhs = sum(
-                c * v
-                for c, v in zip(n, (core.x[u, t], core.y[u, t], core.z[u, t]), strict=True)
-                if abs(c) > 1e-12
-            )
-            return lhs >= o + pad - rows[(u, q, i, k, t)] * (1 - m.side[u, q, i, k])
-
-        m.sides = pyo.Constraint(list(rows), rule=rule, doc="(2.15') outside the chosen half-space")
+        ctx.state[self.name].plan.build_rows(
+            m,
+            "sides",
+            m.side,
+            lambda key, t: (core.x[key[0], t], core.y[key[0], t], core.z[key[0], t]),
+            "(2.15') outside the chosen half-space",
+        )
 
     @family("(2.15')")
     def arc_sides(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
@@ -309,40 +279,32 @@ class AirspacesPlugin(Plugin):
         both ends of the arc held by (2.15'), its control triangle — and the arc in it — lies on
         the outer side of the chosen half-space.
         """
-        index: _Index = ctx.state[self.name]
-        shapes, rows = index.shapes, index.arc_rows
         core, half = ctx.block("core"), ctx.grid.dt_fine / 2
         drift = ctx.slots.drift
 
-        def rule(_m: Any, u: str, q: str, i: int, k: int, t: int) -> Any:
-            hs = shapes[q][k]
-            assert hs is not None
-            n, o = hs[i]
-            pad = margin_for(cfg, ctx.uavs[u].max_acceleration, ctx.grid.dt_fine)
+        def control(key: tuple[Any, ...], t: Any) -> tuple[Any, Any, Any]:
+            u = key[0]
             wind = [sum(term[a] for term in drift.get((u, t), ())) for a in (0, 1)]
-            point = (
+            return (
                 core.x[u, t] + half * (core.vx[u, t] + wind[0]),
                 core.y[u, t] + half * (core.vy[u, t] + wind[1]),
                 (core.z[u, t] + core.z[u, t + 1]) / 2,
             )
-            lhs = sum(c * v for c, v in zip(n, point, strict=True) if abs(c) > 1e-12)
-            return lhs >= o + pad - rows[(u, q, i, k, t)] * (1 - m.side[u, q, i, k])
 
-        m.arc_sides = pyo.Constraint(
-            list(rows), rule=rule, doc="(2.15') the flown arc's control point outside as well"
+        ctx.state[self.name].plan.build_rows(
+            m,
+            "arc_sides",
+            m.side,
+            control,
+            "(2.15') the flown arc's control point outside as well",
+            kind="arc",
         )
 
     @family("(2.16')")
     def outside(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
         """Σ_i side_{u,q,i}(k) ≥ 1: outside at least one half-space of every airspace."""
-        groups = ctx.state[self.name].groups
-        by_group: dict[tuple[str, str, int], list[int]] = {}
-        for u, q, i, k in m.side:
-            by_group.setdefault((u, q, k), []).append(i)
-        m.outside = pyo.Constraint(
-            groups,
-            rule=lambda _m, u, q, k: sum(m.side[u, q, i, k] for i in by_group[(u, q, k)]) >= 1,
-            doc="(2.16') outside every airspace",
+        ctx.state[self.name].plan.build_cover(
+            m, "outside", m.side, lambda key: 1, "(2.16') outside every airspace"
         )
 
     # --- verification ------------------------------------------------------------------------

@@ -1,30 +1,30 @@
 """Plugin ``collision``: safety distances between UAVs while both are airborne, (2.17)–(2.18).
 
 Two UAVs ``u < u'`` (in mission order) are *separated* at a fine point when, on at least one
-axis ``a``, ``|r^a_u(t) − r^a_{u'}(t)| ≥ ε^a``: the paper's safety box ``ε = (ε^x, ε^y, ε^z)``.
-The paper's binaries ``ē, e̲`` of (2.17) are 1 when a side is *relaxed*; this plugin uses their
-complements, which read better and give the same LP relaxation:
+axis ``a``, ``|r^a_u(t) − r^a_{u'}(t)| ≥ ε^a``: the relative position ``Δ = r_u − r_{u'}`` lies
+outside the paper's safety box ``{|Δ_a| < ε^a}`` — the shared disjunction
+:class:`uavdsl.assembly.outside.OutsideOneFace` with the box's six faces. The paper's binaries
+``ē, e̲`` of (2.17) are 1 when a side is *relaxed*; this plugin uses their complements, which
+read better and give the same LP relaxation:
 
-* ``above[u,u',a,k] = 1 − ē^a_{u,u'}(k)``: ``r^a_u(t) ≥ r^a_{u'}(t) + ε^a`` for the fine ``t``
-  with ``⟦t⟧ = k`` (row ``safety_above[u,u',a,t]``, (2.17) left);
-* ``below[u,u',a,k] = 1 − e̲^a_{u,u'}(k)``: ``r^a_u(t) ≤ r^a_{u'}(t) − ε^a``
-  (row ``safety_below[u,u',a,t]``, (2.17) right);
-* (2.18) ``Σ e̲ + Σ ē ≤ 7 − b_u(k) − b_{u'}(k)`` becomes ``Σ above + Σ below ≥ b_u(k) +
-  b_{u'}(k) − 1`` (row ``separated[u,u',k]``): one side must hold when both are airborne, none
-  when either is on the ground.
+* ``apart[u,u',k,"x+"] = 1 − ē^x_{u,u'}(k)``: ``r^x_u(t) − r^x_{u'}(t) ≥ ε^x`` for the fine ``t``
+  with ``⟦t⟧ = k``; ``apart[u,u',k,"x-"] = 1 − e̲^x_{u,u'}(k)``: ``r^x_{u'}(t) − r^x_u(t) ≥ ε^x``
+  (rows ``safety[u,u',k,face,t]``, (2.17)); likewise for y and z;
+* (2.18) ``Σ e̲ + Σ ē ≤ 7 − b_u(k) − b_{u'}(k)`` becomes ``Σ apart ≥ b_u(k) + b_{u'}(k) − 1``
+  (row ``separated[u,u',k]``): one face must hold when both are airborne, none when either is on
+  the ground.
 
-Big-M per row from the two reach boxes at ``t`` (lower corners ``lo``, upper ``hi``):
-``above``: ``M = ε^a − (lo^a_u − hi^a_{u'})``; ``below``: ``M = ε^a + hi^a_u − lo^a_{u'}`` — the
-least ``M`` that makes the row vacuous anywhere in the boxes.
+Big-M per row from the two reach boxes at ``t``: the relative position lies in ``[lo_u − hi_{u'},
+hi_u − lo_{u'}]``, so ``x+`` gets ``M = ε^x − (lo^x_u − hi^x_{u'})`` and ``x-`` ``M = ε^x + hi^x_u −
+lo^x_{u'}`` — the least ``M`` that makes the row vacuous anywhere in the boxes.
 
 Index pruning: only coarse steps on which both UAVs may be airborne (the core's flyable steps);
-fine points whose boxes are already ``ε`` apart on some axis get no rows (every row there would
-have ``M ≤ 0`` on that side: it can never bind); a (pair, step) whose fine points are all apart
-gets no binaries at all; a side that cannot hold at some remaining fine point (``hi^a_u −
-lo^a_{u'} < ε^a`` for ``above``) gets no binary. With no usable side left the row reads
-``b_u(k) + b_{u'}(k) ≤ 1``. Dropping the rows of already-separated points admits slightly more
-than the paper's formulation (the side is only held where the boxes do not decide), but every
-admitted trajectory still keeps the safety box at every fine point.
+fine points whose boxes are already ``ε`` apart on some axis get no rows; a (pair, step) whose
+fine points are all apart gets no binaries at all; a face that cannot hold at some remaining fine
+point gets no binary. With no usable face left the row reads ``b_u(k) + b_{u'}(k) ≤ 1``.
+Dropping the rows of already-separated points admits slightly more than the paper's formulation
+(the face is only held where the boxes do not decide), but every admitted trajectory still keeps
+the safety box at every fine point.
 
 **Between samples** (like ``inter_sample`` of ``airspaces``, but not enforced): separation holds
 at the fine points only. Per fine step the relative position moves by at most
@@ -34,20 +34,19 @@ condition (15) for two equal UAVs. Even below that bound the box may be clipped 
 by at most ``D/2`` (recorded as ``inter_sample_depth_bound_km``): the intermediate position is
 within ``D/2`` of a sample, which is outside the box.
 
-Components: ``collision.above``, ``collision.below`` (binaries), ``collision.safety_above``,
-``collision.safety_below`` (2.17), ``collision.separated`` (2.18).
+Components: ``collision.apart`` (binaries), ``collision.safety`` (2.17), ``collision.separated``
+(2.18).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from itertools import combinations
 from typing import Annotated, Any
 
-import pyomo.environ as pyo
 from pydantic import Field
 
 from uavdsl.assembly.context import Box, BuildContext
+from uavdsl.assembly.outside import HeldPoint, OutsideOneFace
 from uavdsl.contract.plugin import Plugin, family
 from uavdsl.mission.base import Km, Section
 from uavdsl.mission.loader import LoadedMission
@@ -84,22 +83,29 @@ def pair_list(cfg: CollisionConfig, order: list[str]) -> list[tuple[str, str]]:
     return sorted(((a, b) for a, b in out), key=lambda p: (rank[p[0]], rank[p[1]]))
 
 
-def apart(bu: Box, bv: Box, eps: tuple[float, ...]) -> bool:
-    """True when every point of box ``bu`` is ``ε`` apart from every point of ``bv`` on an axis."""
-    return any(bu[0][a] - bv[1][a] >= eps[a] or bv[0][a] - bu[1][a] >= eps[a] for a in range(3))
+#: The faces of the safety box around the other UAV, as half-spaces of the relative position
+#: ``Δ = r_u − r_{u'}`` (``±Δ_a ≤ ε_a`` inside) and their labels: ``x+`` is "u at least ε^x east of
+#: u'" (the paper's ``1 − ē^x``), ``x-`` "at least ε^x west" (``1 − e̲^x``).
+FACES = tuple((axis, sign) for axis in AXES for sign in ("+", "-"))
 
 
-@dataclass
-class _Index:
-    """What ``declare`` prepared for the families."""
+def safety_box(eps: tuple[float, float, float]) -> list[tuple[tuple[float, float, float], float]]:
+    """The safety box ``{Δ : |Δ_a| ≤ ε_a}`` as half-spaces in the order of :data:`FACES`."""
+    out = []
+    for axis, sign in FACES:
+        a = AXES.index(axis)
+        n = [0.0, 0.0, 0.0]
+        n[a] = 1.0 if sign == "+" else -1.0
+        out.append(((n[0], n[1], n[2]), eps[a]))
+    return out
 
-    eps: tuple[float, float, float]
-    groups: dict[tuple[str, str, int], list[tuple[str, str]]] = field(default_factory=dict)
-    """(u, u', k) → usable sides (axis name, ``above`` | ``below``) of (2.18)."""
-    rows: dict[str, dict[tuple[str, str, str, int], float]] = field(
-        default_factory=lambda: {"above": {}, "below": {}}
-    )
-    """side → (u, u', axis, t) → big-M of the (2.17) row."""
+
+def relative_box(bu: Box, bv: Box) -> Box:
+    """A box holding ``r_u − r_{u'}`` when ``r_u ∈ bu`` and ``r_{u'} ∈ bv``."""
+    (ulo, uhi), (vlo, vhi) = bu, bv
+    lo = (ulo[0] - vhi[0], ulo[1] - vhi[1], ulo[2] - vhi[2])
+    hi = (uhi[0] - vlo[0], uhi[1] - vlo[1], uhi[2] - vlo[2])
+    return (lo, hi)
 
 
 class CollisionPlugin(Plugin):
@@ -167,92 +173,66 @@ class CollisionPlugin(Plugin):
         return out
 
     def declare(self, ctx: BuildContext, block: Any, cfg: CollisionConfig) -> None:
+        """One disjunction per pair and coarse step both may fly: the relative position outside
+        the safety box by one face, at every fine point of the step whose boxes overlap."""
         eps = (float(cfg.safety[0]), float(cfg.safety[1]), float(cfg.safety[2]))
-        index = _Index(eps)
-        ctx.state[self.name] = index
+        plan = OutsideOneFace(drop_outside_points=True)
+        ctx.state[self.name] = plan
         flyable = ctx.index.flyable
         grid, dt = ctx.grid, ctx.grid.dt_fine
-        binaries: dict[str, list[tuple[str, str, str, int]]] = {"above": [], "below": []}
+        box = safety_box(eps)
+        labels = [f"{axis}{sign}" for axis, sign in FACES]
         for u, v in pair_list(cfg, list(ctx.uavs)):
-            n_bin = n_rows = 0
-            big_m = 0.0
             for k in sorted(flyable[u] & flyable[v]):
-                boxes = {t: (ctx.reach[u][t], ctx.reach[v][t]) for t in grid.fine_in(k)}
-                pts = [t for t, (bu, bv) in boxes.items() if not apart(bu, bv, eps)]
-                if not pts:
-                    continue
-                sides: list[tuple[str, str]] = []
-                for a, axis in enumerate(AXES):
-                    # above: r_u − r_{u'} ≥ ε must be possible at every remaining point, etc.
-                    if all(boxes[t][0][1][a] - boxes[t][1][0][a] >= eps[a] for t in pts):
-                        sides.append((axis, "above"))
-                    if all(boxes[t][1][1][a] - boxes[t][0][0][a] >= eps[a] for t in pts):
-                        sides.append((axis, "below"))
-                index.groups[(u, v, k)] = sides
-                for axis, side in sides:
-                    a = AXES.index(axis)
-                    binaries[side].append((u, v, axis, k))
-                    for t in pts:
-                        (ulo, uhi), (vlo, vhi) = boxes[t]
-                        bigm = eps[a] + (vhi[a] - ulo[a] if side == "above" else uhi[a] - vlo[a])
-                        index.rows[side][(u, v, axis, t)] = bigm
-                        big_m = max(big_m, bigm)
-                        n_rows += 1
-                n_bin += len(sides)
+                points = [
+                    HeldPoint(t, relative_box(ctx.reach[u][t], ctx.reach[v][t]))
+                    for t in grid.fine_in(k)
+                ]
+                plan.add((u, v, k), box, points, labels)
+            n_bin = sum(1 for key in plan.binary_index() if key[:2] == (u, v))
+            rows = [m for key, m in plan.big_m().items() if key[:2] == (u, v)]
             gu, gv = ctx.envelopes[u].max_ground_speed, ctx.envelopes[v].max_ground_speed
             values = {
                 "binaries": n_bin,
-                "rows_2_17": n_rows,
-                "max_big_m_km": big_m,
+                "rows_2_17": len(rows),
+                "max_big_m_km": max(rows, default=0.0),
                 "fine_step_relative_km (dt_f(v+v'))": dt * (gu + gv),
                 "inter_sample_depth_bound_km": dt * (gu + gv) / 2,
             }
             for me, other in ((u, v), (v, u)):
                 ctx.record(self.name, me, safety_km=list(eps))
                 ctx.record(self.name, me, **{f"{other}: {k}": x for k, x in values.items()})
-        block.above = pyo.Var(
-            binaries["above"], domain=pyo.Binary, doc="(2.17) 1 - ē: r_u ≥ r_u' + ε on this axis"
-        )
-        block.below = pyo.Var(
-            binaries["below"], domain=pyo.Binary, doc="(2.17) 1 - e̲: r_u ≤ r_u' - ε on this axis"
-        )
+        plan.declare(block, "apart", "(2.17) 1 - ē / 1 - e̲: u at least ε from u' on this face")
 
     @family("(2.17)")
     def safety(self, ctx: BuildContext, m: Any, cfg: CollisionConfig) -> None:
-        """r_u ≥ r_u' + ε − M(1 − above), r_u ≤ r_u' − ε + M(1 − below) at the fine points."""
-        index: _Index = ctx.state[self.name]
-        core, grid = ctx.block("core"), ctx.grid
-        pos = dict(zip(AXES, (core.x, core.y, core.z), strict=True))
-        eps = dict(zip(AXES, index.eps, strict=True))
-        rows = index.rows
+        """±(r_u − r_u')_a ≥ ε_a − M(1 − apart) at the fine points: the chosen face holds."""
+        core = ctx.block("core")
 
-        def above(_m: Any, u: str, v: str, axis: str, t: int) -> Any:
-            relax = rows["above"][(u, v, axis, t)] * (1 - m.above[u, v, axis, grid.coarse(t)])
-            return pos[axis][u, t] >= pos[axis][v, t] + eps[axis] - relax
+        def relative(key: tuple[Any, ...], t: Any) -> tuple[Any, Any, Any]:
+            u, v = key[0], key[1]
+            return (
+                core.x[u, t] - core.x[v, t],
+                core.y[u, t] - core.y[v, t],
+                core.z[u, t] - core.z[v, t],
+            )
 
-        def below(_m: Any, u: str, v: str, axis: str, t: int) -> Any:
-            relax = rows["below"][(u, v, axis, t)] * (1 - m.below[u, v, axis, grid.coarse(t)])
-            return pos[axis][u, t] <= pos[axis][v, t] - eps[axis] + relax
-
-        m.safety_above = pyo.Constraint(
-            list(rows["above"]), rule=above, doc="(2.17) u at least ε above u' on this axis"
-        )
-        m.safety_below = pyo.Constraint(
-            list(rows["below"]), rule=below, doc="(2.17) u at least ε below u' on this axis"
+        plan: OutsideOneFace = ctx.state[self.name]
+        plan.build_rows(
+            m, "safety", m.apart, relative, "(2.17) u at least ε from u' beyond the chosen face"
         )
 
     @family("(2.18)")
     def separated(self, ctx: BuildContext, m: Any, cfg: CollisionConfig) -> None:
-        """Σ above + Σ below ≥ b_u(k) + b_u'(k) − 1: one side holds while both are airborne."""
-        groups = ctx.state[self.name].groups
+        """Σ apart ≥ b_u(k) + b_u'(k) − 1: one face holds while both are airborne."""
         core = ctx.block("core")
-
-        def rule(_m: Any, u: str, v: str, k: int) -> Any:
-            chosen = sum(getattr(m, side)[u, v, axis, k] for axis, side in groups[(u, v, k)])
-            return chosen >= core.b[u, k] + core.b[v, k] - 1
-
-        m.separated = pyo.Constraint(
-            list(groups), rule=rule, doc="(2.18) separated on one side while both are airborne"
+        plan: OutsideOneFace = ctx.state[self.name]
+        plan.build_cover(
+            m,
+            "separated",
+            m.apart,
+            lambda key: core.b[key[0], key[2]] + core.b[key[1], key[2]] - 1,
+            "(2.18) separated on one side while both are airborne",
         )
 
     # --- verification ------------------------------------------------------------------------

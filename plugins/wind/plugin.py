@@ -24,7 +24,8 @@ parked on the ground inside a zone (no wind by (2.33)) stays feasible, and (2.33
 shared face takes at most one zone's wind.
 
 Components: ``drift_x, drift_y[u,t]`` (w̃, km/h) with ``drift[u,t,axis]`` defining them;
-zone binaries ``inside[u,p,i,k]`` (``w_{u,p,i}``) and ``omega[u,p,k]`` (``ω_{u,p}``), rows
+zone binaries ``outside[u,p,k,i]`` (``1 − w_{u,p,i}``: the shared disjunction
+:class:`uavdsl.assembly.outside.OutsideOneFace`) and ``omega[u,p,k]`` (``ω_{u,p}``), rows
 ``zone_sides`` (2.30), ``zone_inside`` (correction), ``zone_outside`` (2.31), ``zone_all_sides``
 (2.32), ``zone_airborne`` (2.33). (u, p, k) on which the zone does not exist, the UAV cannot be
 airborne, or whose reach boxes lie outside the zone get no variables (``ω ≡ 0``).
@@ -42,8 +43,9 @@ import pyomo.environ as pyo
 from pydantic import Discriminator, Field, Tag, model_validator
 
 from uavdsl.assembly.context import BuildContext
+from uavdsl.assembly.outside import HeldPoint, OutsideOneFace
 from uavdsl.contract.plugin import Plugin, family
-from uavdsl.linear import box_max_dot, box_min_dot
+from uavdsl.linear import box_max_dot
 from uavdsl.mission.base import Km, Section, Speed
 from uavdsl.mission.fleet import UavParams
 from uavdsl.mission.loader import LoadedMission
@@ -52,7 +54,6 @@ from uavdsl.mission.problems import Problem, error, warning
 from uavdsl.mission.shapes import (
     HalfSpace3,
     ShapeSpec,
-    boxes_outside,
     halfspaces_per_step,
     interior_volume,
 )
@@ -267,10 +268,9 @@ class _State:
     """Per UAV: the strongest wind it can meet (km/h), a bound of w̃."""
     groups: list[tuple[str, str, int]] = field(default_factory=list)
     """(u, p, k) with a variable ``ω_{u,p}(k)``."""
-    sides: dict[tuple[str, str, int], list[int]] = field(default_factory=dict)
-    """Per group: the half-spaces ``i`` the UAV can be outside of at every fine point of k."""
-    side_rows: dict[tuple[str, str, int, int, int], float] = field(default_factory=dict)
-    """(u, p, i, k, t) → big-M of (2.30)."""
+    outside: OutsideOneFace = field(default_factory=OutsideOneFace)
+    """(2.30)–(2.31) as the shared disjunction: on (u, p, k) with ω = 0 the fine points lie
+    outside one face of the zone."""
     inside_rows: dict[tuple[str, str, int, int, int], float] = field(default_factory=dict)
     """(u, p, i, k, t) → big-M of the correction ``ω = 1 ⇒ inside``."""
     drift: dict[tuple[str, int], list[tuple[Vec, Any]]] = field(default_factory=dict)
@@ -444,7 +444,6 @@ class WindPlugin(Plugin):
         st: _State = ctx.state[self.name]
         core, grid = ctx.block("core"), ctx.grid
         flyable = ctx.index.flyable
-        sides: list[tuple[str, str, int, int]] = []
         for uid in ctx.uavs:
             for pid, steps in st.zone_shapes.items():
                 for k in grid.K:
@@ -452,29 +451,17 @@ class WindPlugin(Plugin):
                     if hs is None or k not in flyable[uid]:  # no zone / grounded: ω ≡ 0
                         continue
                     pts = list(grid.fine_in(k))
-                    boxes = [ctx.reach[uid][t] for t in pts]
-                    if boxes_outside(hs, boxes):  # never inside on this step: ω ≡ 0
-                        continue
+                    held = [HeldPoint(t, ctx.reach[uid][t]) for t in pts]
+                    if st.outside.add((uid, pid, k), hs, held) == "outside":
+                        continue  # never inside on this step: ω ≡ 0
                     st.groups.append((uid, pid, k))
-                    usable = [
-                        i
-                        for i, (n, o) in enumerate(hs)
-                        if all(box_max_dot(n, *b) >= o for b in boxes)
-                    ]
-                    st.sides[(uid, pid, k)] = usable
                     for i, (n, o) in enumerate(hs):
-                        if i in usable:
-                            sides.append((uid, pid, i, k))
                         for t in pts:
-                            lo, hi = ctx.reach[uid][t]
-                            big_m = o - box_min_dot(n, lo, hi)
-                            if i in usable and big_m > 1e-9:
-                                st.side_rows[(uid, pid, i, k, t)] = big_m
-                            big_m = box_max_dot(n, lo, hi) - o
+                            big_m = box_max_dot(n, *ctx.reach[uid][t]) - o
                             if big_m > 1e-9:
                                 st.inside_rows[(uid, pid, i, k, t)] = big_m
-        block.inside = pyo.Var(
-            sides, domain=pyo.Binary, doc="(2.30) w_{u,p,i}: inside zone p regarding half-space i"
+        st.outside.declare(
+            block, "outside", "(2.30) 1 - w_{u,p,i}: outside zone p beyond half-space i"
         )
         block.omega = pyo.Var(st.groups, domain=pyo.Binary, doc="(2.31) ω_{u,p}: inside zone p")
 
@@ -598,16 +585,17 @@ class WindPlugin(Plugin):
 
     @family("(13), (2.30)")
     def zone_sides(self, ctx: BuildContext, m: Any, cfg: WindConfig) -> None:
-        """n_{p,i}(⌊t⌋)·r_u(t) ≥ n^{rhs}_{p,i}(⌊t⌋) − M w_{u,p,i}(⌊t⌋): w = 0 ⇒ outside side i."""
-        st: _State = ctx.state[self.name]
-        rows = st.side_rows
+        """n_{p,i}(⌊t⌋)·r_u(t) ≥ n^{rhs}_{p,i}(⌊t⌋) − M(1 − outside_{u,p,i}): outside side i.
 
-        def rule(_m: Any, u: str, p: str, i: int, k: int, t: int) -> Any:
-            n, o = _plane(st, p, i, k)
-            return _dot(ctx, n, u, t) >= o - rows[(u, p, i, k, t)] * m.inside[u, p, i, k]
-
-        m.zone_sides = pyo.Constraint(
-            list(rows), rule=rule, doc="(2.30) outside half-space i of zone p unless w_{u,p,i} = 1"
+        ``outside = 1 − w_{u,p,i}`` of the paper (whose ``w = 1`` means "inside regarding i").
+        """
+        core = ctx.block("core")
+        ctx.state[self.name].outside.build_rows(
+            m,
+            "zone_sides",
+            m.outside,
+            lambda key, t: (core.x[key[0], t], core.y[key[0], t], core.z[key[0], t]),
+            "(2.30) outside half-space i of zone p when outside_{u,p,i} = 1",
         )
 
     @family("extension (not in the paper)")
@@ -628,39 +616,38 @@ class WindPlugin(Plugin):
 
     @family("(2.31)")
     def zone_outside(self, ctx: BuildContext, m: Any, cfg: WindConfig) -> None:
-        """Σ_i w_{u,p,i} ≤ N_p − 1 + ω_{u,p} + (1 − b_u): airborne with ω = 0 ⇒ outside a side.
+        """Σ_i outside_{u,p,i} ≥ b_u − ω_{u,p}: airborne with ω = 0 ⇒ outside a side.
 
-        The sum and ``N_p`` run over the half-spaces the UAV can be outside of at every fine point
-        of step k (the others have no binary: they cannot be the way out). ``+ (1 − b_u)`` is not
-        in the paper: on the ground ω = 0 by (2.33), and a parked UAV may be inside a zone.
+        The paper's ``Σ_i w_{u,p,i} ≤ N_p − 1 + ω_{u,p}`` with ``w = 1 − outside``; the sum runs
+        over the half-spaces the UAV can be outside of at every fine point of step k (the others
+        have no binary: they cannot be the way out). ``b_u`` instead of 1 is not in the paper: on
+        the ground ω = 0 by (2.33), and a parked UAV may be inside a zone.
         """
-        st: _State = ctx.state[self.name]
         core = ctx.block("core")
-
-        def rule(_m: Any, u: str, p: str, k: int) -> Any:
-            usable = st.sides[(u, p, k)]
-            total = sum(m.inside[u, p, i, k] for i in usable)
-            return total <= len(usable) + m.omega[u, p, k] - core.b[u, k]
-
-        m.zone_outside = pyo.Constraint(
-            st.groups, rule=rule, doc="(2.31) not inside every half-space unless omega (airborne)"
+        ctx.state[self.name].outside.build_cover(
+            m,
+            "zone_outside",
+            m.outside,
+            lambda key: core.b[key[0], key[2]] - m.omega[key],
+            "(2.31) not inside every half-space unless omega (airborne)",
         )
 
     @family("(2.32)")
     def zone_all_sides(self, ctx: BuildContext, m: Any, cfg: WindConfig) -> None:
-        """Σ_i w_{u,p,i}(k) ≥ N_p ω_{u,p}(k): inside the zone ⇒ inside every half-space.
+        """Σ_i outside_{u,p,i}(k) ≤ N_p (1 − ω_{u,p}(k)): inside the zone ⇒ no face chosen.
 
-        Only ties the binaries (``zone_inside`` puts the UAV inside when ω = 1); ``N_p`` as in
-        (2.31).
+        The paper's ``Σ_i w ≥ N_p ω``. Only ties the binaries (``zone_inside`` puts the UAV
+        inside when ω = 1); ``N_p`` as in (2.31).
         """
-        st: _State = ctx.state[self.name]
+        plan: OutsideOneFace = ctx.state[self.name].outside
+
+        def rule(_m: Any, u: str, p: str, k: int) -> Any:
+            d = plan.decisions[(u, p, k)]
+            chosen = sum(m.outside[u, p, k, d.labels[i]] for i in d.sides)
+            return chosen <= len(d.sides) * (1 - m.omega[u, p, k])
+
         m.zone_all_sides = pyo.Constraint(
-            [g for g in st.groups if st.sides[g]],
-            rule=lambda _m, u, p, k: (
-                sum(m.inside[u, p, i, k] for i in st.sides[(u, p, k)])
-                >= len(st.sides[(u, p, k)]) * m.omega[u, p, k]
-            ),
-            doc="(2.32) omega = 1 sets every half-space binary",
+            list(plan.decisions), rule=rule, doc="(2.32) omega = 1 chooses no half-space"
         )
 
     @family("(2.33)")
