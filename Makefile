@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-dev
 
-.PHONY: demo test test-fast lint format docs schema install clean
+.PHONY: demo test test-fast lint format docs schema snapshots install clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -45,6 +45,10 @@ docs: $(STAMP)
 	$(BIN)/uavdsl docs
 schema: $(STAMP)
 	$(BIN)/uavdsl schema
+
+## snapshots: rewrite the formulation snapshots tests/snapshots/<mission>/*.lp (review the diff)
+snapshots: $(STAMP)
+	$(BIN)/python -m uavdsl.snapshot tests/snapshots
 
 clean:
 	rm -rf $(VENV) build out .pytest_cache .mypy_cache .ruff_cache

@@ -82,7 +82,7 @@ class OutsideOneFace:
         """Plan one group; returns ``"outside"`` (nothing to decide), ``"decide"`` or
         ``"impossible"``. ``labels`` name the faces in the binaries' index (default 0, 1, …)."""
         hs = list(halfspaces)
-        names = list(labels) if labels is not None else list(range(len(hs)))
+        names: list[Hashable] = list(labels) if labels is not None else list(range(len(hs)))
         if self.drop_outside_points:
             points = [
                 p for p in points if not any(box_min_dot(n, *p.box) >= o for n, o in hs)

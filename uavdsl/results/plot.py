@@ -1,38 +1,87 @@
-"""Plots of a solution: ground track with waypoints and airspaces, altitude, speed and fuel.
+"""Plots of a solution: ground track with waypoints, altitude, speed and fuel, and every active
+plugin's layers (airspaces, wind zones, …) through its ``draw`` hook.
 
-Needs the optional dependency matplotlib (``pip install uavdsl[plot]``).
+The core's own layers (flown tracks, fine points, waypoints, visits, the profiles) are drawn here;
+plugins get the axes as :class:`uavdsl.contract.plugin.Views`, so this module names no plugin.
+Needs the optional dependency matplotlib (``pip install uavdsl[plot]``). The figure is a bare
+``matplotlib.figure.Figure`` (not pyplot's): no backend is selected or changed, and nothing is
+shown or kept open behind the caller's back.
 """
 
 from __future__ import annotations
 
 import io
 import math
+from collections.abc import Iterable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from uavdsl.results.files import write_bytes_atomic
 from uavdsl.results.solution import Solution
 
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
-def plot_solution(sol: Solution, path: Path) -> Path:
+    from uavdsl.contract.plugin import Views
+    from uavdsl.contract.registry import Registry
+    from uavdsl.mission.shapes import ShapeSpec
+
+
+def plot_solution(sol: Solution, path: Path, registry: Registry | None = None) -> Path:
     """Write a PNG with the ground track (left) and altitude / speed / fuel profiles (right)."""
-    import matplotlib
+    fig = solution_figure(sol, registry=registry)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_bytes_atomic(path, buf.getvalue())  # temp file + rename; never through a link
+    return path
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
-    fig = plt.figure(figsize=(13, 7))
-    grid = fig.add_gridspec(3, 2, width_ratios=(1.3, 1))
-    ax_map = fig.add_subplot(grid[:, 0])
-    ax_alt = fig.add_subplot(grid[0, 1])
-    ax_spd = fig.add_subplot(grid[1, 1], sharex=ax_alt)
-    ax_fuel = fig.add_subplot(grid[2, 1], sharex=ax_alt)
+def solution_figure(sol: Solution, ax: Any = None, registry: Registry | None = None) -> Figure:
+    """The plot as a figure: with ``ax`` (a matplotlib ``Axes``) only the top view, drawn into
+    it (its figure is returned); else a new figure with the top view and the three profiles.
 
-    _airspaces(ax_map, sol.mission)
-    wps = {w["id"]: w for w in sol.mission.get("waypoints", [])}
+    The mission embedded in the solution is loaded with ``registry`` (default: the installed
+    plugins) and every active plugin's ``draw`` hook runs in build order after the core's
+    layers, so the tracks keep their colours whatever the plugins draw.
+    """
+    from matplotlib.figure import Figure
+
+    from uavdsl.contract.plugin import Views, call
+    from uavdsl.contract.registry import discover
+    from uavdsl.mission.loader import load_mission_data
+
+    if ax is None:
+        fig = Figure(figsize=(13, 7))
+        grid = fig.add_gridspec(3, 2, width_ratios=(1.3, 1))
+        ax_alt = fig.add_subplot(grid[0, 1])
+        views = Views(
+            map=fig.add_subplot(grid[:, 0]),
+            altitude=ax_alt,
+            speed=fig.add_subplot(grid[1, 1], sharex=ax_alt),
+            fuel=fig.add_subplot(grid[2, 1], sharex=ax_alt),
+        )
+    else:
+        views = Views(map=ax)
+        fig = ax.figure
+    registry = registry or discover()
+    mission = load_mission_data(sol.mission, registry=registry)
+    _core_layers(sol, views)
+    for plugin in registry.ordered(mission.active):
+        call(plugin, "draw", mission, sol, mission.configs[plugin.name], views)
+    _labels(sol, views)
+    if ax is None:
+        fig.tight_layout()
+    return fig
+
+
+def _core_layers(sol: Solution, views: Views) -> None:
+    """Waypoints (green: visited, red: not), flown tracks with their fine points, visit rings,
+    and the altitude / speed / fuel profiles on the panels that exist."""
+    ax_map = views.map
     visited = sol.visited()
-    for wid, w in wps.items():
-        x, y = w["position"][0], w["position"][1]
+    for w in sol.mission.get("waypoints", []):
+        wid, x, y = w["id"], w["position"][0], w["position"][1]
         ax_map.plot(x, y, "s", color="tab:green" if wid in visited else "tab:red", ms=7)
         ax_map.annotate(wid, (x, y), textcoords="offset points", xytext=(5, 5), fontsize=8)
     for u in sol.uavs:
@@ -43,10 +92,19 @@ def plot_solution(sol: Solution, path: Path) -> Path:
         for v in u.visits:
             t = v.step * (sol.time_grid.fine_steps + 1)
             ax_map.plot(u.x[t], u.y[t], "o", mfc="none", mec=c, ms=10)
-        ax_alt.plot(u.t, u.z, color=c, label=u.id)
-        ax_spd.plot(u.t, [math.hypot(a, b) for a, b in zip(u.vx, u.vy, strict=True)], color=c)
-        ax_spd.plot(u.t, u.speed, color=c, ls=":", lw=0.8)
-        ax_fuel.plot(u.t, u.fuel, color=c)
+        if views.altitude is not None:
+            views.altitude.plot(u.t, u.z, color=c, label=u.id)
+        if views.speed is not None:
+            speeds = [math.hypot(a, b) for a, b in zip(u.vx, u.vy, strict=True)]
+            views.speed.plot(u.t, speeds, color=c)
+            views.speed.plot(u.t, u.speed, color=c, ls=":", lw=0.8)
+        if views.fuel is not None:
+            views.fuel.plot(u.t, u.fuel, color=c)
+
+
+def _labels(sol: Solution, views: Views) -> None:
+    """Axis labels, legend and title, after every layer (so plugins' labelled layers show)."""
+    ax_map = views.map
     ax_map.set_aspect("equal", adjustable="datalim")
     ax_map.set_xlabel("x (km)")
     ax_map.set_ylabel("y (km)")
@@ -57,19 +115,17 @@ def plot_solution(sol: Solution, path: Path) -> Path:
         else sol.mission_name
     )
     ax_map.set_title(title)
-    ax_alt.set_ylabel("altitude (km)")
-    ax_spd.set_ylabel("|v| (km/h)\n(dotted: band θ)")
-    ax_fuel.set_ylabel("fuel (kg)")
-    ax_fuel.set_xlabel("time (h)")
-    for ax in (ax_alt, ax_spd, ax_fuel):
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110)
-    plt.close(fig)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    write_bytes_atomic(path, buf.getvalue())  # temp file + rename; never through a link
-    return path
+    panels = (
+        (views.altitude, "altitude (km)"),
+        (views.speed, "|v| (km/h)\n(dotted: band θ)"),
+        (views.fuel, "fuel (kg)"),
+    )
+    for ax, label in panels:
+        if ax is not None:
+            ax.set_ylabel(label)
+            ax.grid(alpha=0.3)
+    if views.fuel is not None:
+        views.fuel.set_xlabel("time (h)")
 
 
 def flown_track(u: Any, dt: float, samples: int = 8) -> tuple[list[float], list[float]]:
@@ -95,44 +151,51 @@ def flown_track(u: Any, dt: float, samples: int = 8) -> tuple[list[float], list[
     return xs, ys
 
 
-def _airspaces(ax: Any, mission: dict[str, Any]) -> None:
-    """Draw airspace footprints (grey) and wind-zone footprints (dashed blue) as they are at
-    t = 0 (a moving or temporary shape is marked so); half-space shapes are clipped to the area."""
-    from matplotlib.patches import Polygon
-
-    area = mission["area"]
-    for zone in (mission.get("airspaces") or {}).get("zones", []):
-        footprint = _footprint(zone, area)
-        if footprint:
-            ax.add_patch(Polygon(footprint[0], closed=True, alpha=0.25, color="tab:gray"))
-            ax.annotate(_label(zone), footprint[1], ha="center", fontsize=8, color="dimgray")
-    for zone in (mission.get("wind") or {}).get("zones", []):
-        footprint = _footprint(zone, area)
-        if footprint:
-            ax.add_patch(
-                Polygon(footprint[0], closed=True, fill=False, ls="--", ec="tab:blue", alpha=0.6)
-            )
-            ax.annotate(_label(zone), footprint[1], ha="center", fontsize=8, color="tab:blue")
+# --- helpers for plugins' draw hooks ----------------------------------------------------------
 
 
-def _label(zone: dict[str, Any]) -> str:
-    moving = " (moves)" if zone.get("velocity") else ""
-    timed = " (temporary)" if zone.get("active") else ""
-    return f"{zone['id']}{moving}{timed}"
+def shape_label(zone_id: str, shape: ShapeSpec) -> str:
+    """The shape's id, marked ``(moves)`` / ``(temporary)``: the plot shows it as given at
+    ``t = 0``, which is not where or when it always is."""
+    moving = " (moves)" if shape.velocity else ""
+    timed = " (temporary)" if shape.active else ""
+    return f"{zone_id}{moving}{timed}"
 
 
-def _footprint(
-    zone: dict[str, Any], area: dict[str, Any]
+def shape_footprint(
+    shape: ShapeSpec, lo: Sequence[float], hi: Sequence[float]
 ) -> tuple[list[tuple[float, float]], tuple[float, float]] | None:
-    from uavdsl.mission.shapes import ShapeSpec, clip_to_box
+    """The shape's footprint as given at ``t = 0``: its half-spaces clipped to the box
+    ``[lo, hi]`` (e.g. the mission area) and projected onto x, y — the convex hull's corners
+    counter-clockwise and their centre, or ``None`` when nothing of it shows from above."""
+    from uavdsl.mission.shapes import clip_to_box
 
-    keys = ("halfspaces", "box", "prism")
-    shape = ShapeSpec.model_validate({k: v for k, v in zone.items() if k in keys})
-    verts = clip_to_box(shape.halfspaces_list(), area["min"], area["max"])
-    if len(verts) < 3:
+    verts = clip_to_box(shape.halfspaces_list(), lo, hi)
+    hull = _convex_hull({(round(float(v[0]), 6), round(float(v[1]), 6)) for v in verts})
+    if len(hull) < 3:
         return None
-    pts = sorted({(round(float(v[0]), 6), round(float(v[1]), 6)) for v in verts})
-    cx = sum(p[0] for p in pts) / len(pts)
-    cy = sum(p[1] for p in pts) / len(pts)
-    pts.sort(key=lambda p: math.atan2(p[1] - cy, p[0] - cx))
-    return pts, (cx, cy)
+    cx = sum(p[0] for p in hull) / len(hull)
+    cy = sum(p[1] for p in hull) / len(hull)
+    return hull, (cx, cy)
+
+
+def _convex_hull(points: Iterable[tuple[float, float]]) -> list[tuple[float, float]]:
+    """Andrew's monotone chain, counter-clockwise: a slanted face projects corners of the 3-D
+    shape into the inside of its footprint, which must not become corners of the outline."""
+    pts = sorted(set(points))
+    if len(pts) < 3:
+        return pts
+
+    def half(seq: list[tuple[float, float]]) -> list[tuple[float, float]]:
+        out: list[tuple[float, float]] = []
+        for p in seq:
+            while len(out) >= 2 and (
+                (out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
+                - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])
+                <= 1e-12
+            ):
+                out.pop()
+            out.append(p)
+        return out
+
+    return half(pts)[:-1] + half(pts[::-1])[:-1]

@@ -7,9 +7,14 @@ the interval ``[t, t+1)``; their last entry (at ``t = (n_f+1)T``) is 0. Series o
 
 from __future__ import annotations
 
-from typing import Any, Literal
+import math
+from typing import TYPE_CHECKING, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
+
+if TYPE_CHECKING:
+    import pandas as pd  # type: ignore[import-untyped]
+    import xarray as xr
 
 Status = Literal["optimal", "feasible", "infeasible", "no_solution", "error"]
 
@@ -133,3 +138,158 @@ class Solution(_Data):
     def visited(self) -> dict[str, str]:
         """Waypoint id → id of the UAV that visits it."""
         return {v.waypoint: u.id for u in self.uavs for v in u.visits}
+
+    # --- tables for notebooks (pandas / xarray: ``pip install 'uavdsl[notebook]'``) -------------
+
+    @staticmethod
+    def _optional(module: str, what: str) -> Any:
+        """Import an optional dependency only when a table is asked for, so that
+        ``import uavdsl`` and the CLI never pay for it; say which extra brings it."""
+        import importlib
+
+        try:
+            return importlib.import_module(module)
+        except ImportError as exc:
+            raise ImportError(
+                f"{what} needs {module}: pip install 'uavdsl[notebook]' (pandas and xarray)"
+            ) from exc
+
+    def _coarse_index(self, uav: UavTrajectory) -> list[int]:
+        """The coarse step ``k`` of every fine step, ``t // (n_f + 1)``."""
+        per = self.time_grid.fine_steps + 1
+        return [t // per for t in range(len(uav.t))]
+
+    def to_dataframe(self) -> pd.DataFrame:
+        """The trajectories as one tidy table, one row per UAV and fine step, with the columns of
+        ``trajectory.csv`` (units in the names; bands ``None`` on the ground) and then every
+        plugin series by name: fine-step series by step, coarse-step ones (like ``airborne``)
+        repeated on the fine steps of their coarse step, other lengths missing."""
+        pd = self._optional("pandas", "Solution.to_dataframe()")
+        fine = {
+            "x_km": "x",
+            "y_km": "y",
+            "z_km": "z",
+            "vx_kmh": "vx",
+            "vy_kmh": "vy",
+            "speed_kmh": "speed",
+            "climb_kmh": "climb",
+            "descent_kmh": "descent",
+            "ax_kmh2": "ax",
+            "ay_kmh2": "ay",
+            "fuel_kg": "fuel",
+        }
+        extra = sorted({name for u in self.uavs for name in u.series})
+        columns: dict[str, list[Any]] = {
+            c: []
+            for c in ("uav", "t_h", *fine, "airborne", "altitude_band", "throttle_band", *extra)
+        }
+        for u in self.uavs:
+            ks = self._coarse_index(u)
+            columns["uav"] += [u.id] * len(u.t)
+            columns["t_h"] += u.t
+            for column, attr in fine.items():
+                columns[column] += getattr(u, attr)
+            columns["airborne"] += [u.airborne[k] for k in ks]
+            columns["altitude_band"] += [b.altitude if (b := u.band[k]) else None for k in ks]
+            columns["throttle_band"] += [b.throttle if (b := u.band[k]) else None for k in ks]
+            for name in extra:
+                values = u.series.get(name, [])
+                if len(values) == len(u.t):
+                    columns[name] += values
+                elif len(values) == len(u.airborne):
+                    columns[name] += [values[k] for k in ks]
+                else:
+                    columns[name] += [None] * len(u.t)
+        return pd.DataFrame(columns)
+
+    @property
+    def visits(self) -> pd.DataFrame:
+        """Every waypoint visit as a table (``uav, waypoint, step, time_h, distance_km, score``),
+        UAV by UAV in time order; empty (with those columns) when nothing is visited."""
+        pd = self._optional("pandas", "Solution.visits")
+        rows = [
+            (u.id, v.waypoint, v.step, v.time, v.distance, v.score)
+            for u in self.uavs
+            for v in u.visits
+        ]
+        table = pd.DataFrame(
+            rows, columns=["uav", "waypoint", "step", "time_h", "distance_km", "score"]
+        )
+        return table.astype(
+            {"step": "int64", "time_h": "float64", "distance_km": "float64", "score": "float64"}
+        )
+
+    def to_xarray(self) -> xr.Dataset:
+        """The trajectories as a labelled array set: fine-step series on ``(uav, t)`` (``t`` in
+        hours), coarse-step ones (``airborne``, the bands, plugins' coarse series) on
+        ``(uav, k)`` with the coarse times as coordinate ``t_coarse``; units in ``attrs``.
+
+        A plugin series missing for a UAV is NaN there; one of another length is left out."""
+        xr = self._optional("xarray", "Solution.to_xarray()")
+        import numpy as np
+
+        grid = self.time_grid
+        n_fine, n_coarse = len(grid.t), len(grid.coarse_t)
+        fine = {
+            "x": ("km", "position x"),
+            "y": ("km", "position y"),
+            "z": ("km", "altitude"),
+            "vx": ("km/h", "horizontal airspeed x"),
+            "vy": ("km/h", "horizontal airspeed y"),
+            "speed": ("km/h", "speed θ of the band (2.22)"),
+            "climb": ("km/h", "climb rate on [t, t+1)"),
+            "descent": ("km/h", "descent rate on [t, t+1)"),
+            "ax": ("km/h²", "horizontal acceleration x on [t, t+1)"),
+            "ay": ("km/h²", "horizontal acceleration y on [t, t+1)"),
+            "fuel": ("kg", "remaining fuel"),
+        }
+        data: dict[str, Any] = {
+            name: (
+                ("uav", "t"),
+                [getattr(u, name) for u in self.uavs],
+                {"units": unit, "long_name": doc},
+            )
+            for name, (unit, doc) in fine.items()
+        }
+        data["airborne"] = (
+            ("uav", "k"),
+            [u.airborne for u in self.uavs],
+            {"long_name": "airborne"},
+        )
+        for kind in ("altitude", "throttle"):
+            bands = [[getattr(b, kind) if b else None for b in u.band] for u in self.uavs]
+            data[f"{kind}_band"] = (
+                ("uav", "k"),
+                np.array(bands, dtype=object),
+                {"long_name": f"{kind} band (None on the ground)"},
+            )
+        for name in sorted({name for u in self.uavs for name in u.series}):
+            lengths = {len(u.series[name]) for u in self.uavs if name in u.series}
+            dim, size = ("t", n_fine) if lengths == {n_fine} else ("k", n_coarse)
+            if lengths != {size}:
+                continue
+            values = [u.series.get(name, [math.nan] * size) for u in self.uavs]
+            data[name] = (("uav", dim), values, {"long_name": f"plugin series {name}"})
+        coords = {
+            "uav": [u.id for u in self.uavs],
+            "type": ("uav", [u.type for u in self.uavs]),
+            "t": ("t", grid.t, {"units": "h", "long_name": "time of the fine step"}),
+            "k": ("k", list(range(n_coarse)), {"long_name": "coarse step"}),
+            "t_coarse": (
+                "k",
+                grid.coarse_t,
+                {"units": "h", "long_name": "time of the coarse step"},
+            ),
+        }
+        attrs = {
+            key: value
+            for key, value in (
+                ("mission_name", self.mission_name),
+                ("status", self.status),
+                ("objective", self.objective),
+                ("bound", self.bound),
+                ("gap", self.gap),
+            )
+            if value is not None
+        }
+        return xr.Dataset(data, coords=coords, attrs=attrs)  # type: ignore[no-any-return]
