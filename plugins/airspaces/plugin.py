@@ -43,7 +43,7 @@ from pydantic import Field
 
 from uavdsl.assembly.context import BuildContext
 from uavdsl.assembly.outside import HeldPoint, OutsideOneFace
-from uavdsl.contract.plugin import BuildError, Plugin, family
+from uavdsl.contract.plugin import BuildError, PlanningHints, Plugin, family
 from uavdsl.mission.base import Km, Section
 from uavdsl.mission.fleet import given_endpoints
 from uavdsl.mission.loader import LoadedMission
@@ -52,6 +52,7 @@ from uavdsl.mission.problems import Problem, error, warning
 from uavdsl.mission.shapes import (
     HalfSpace3,
     ShapeSpec,
+    footprint,
     halfspaces_per_step,
     interior_volume,
     signed_depth,
@@ -203,6 +204,25 @@ class AirspacesPlugin(Plugin):
                         "it can only be seen from outside",
                     )
                 )
+        return out
+
+    def planning_hints(
+        self, mission: LoadedMission, cfg: AirspacesConfig
+    ) -> dict[str, PlanningHints]:
+        """Footprints of the static airspaces a UAV can neither overfly nor underfly."""
+        area = mission.spec.area
+        shapes = [q.halfspaces_list() for q in cfg.zones if not q.varies]
+        prints = [footprint(hs, area.min, area.max) for hs in shapes]
+        out = {}
+        for uid, u in mission.uavs.items():
+            top = min(u.max_altitude, area.max[2])
+            out[uid] = PlanningHints(
+                forbidden=[
+                    poly
+                    for poly, low, high in prints
+                    if len(poly) >= 3 and low <= u.min_altitude + 1e-9 and high >= top - 1e-9
+                ]
+            )
         return out
 
     def derive(self, ctx: BuildContext, cfg: AirspacesConfig) -> None:

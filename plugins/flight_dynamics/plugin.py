@@ -32,7 +32,7 @@ import pyomo.environ as pyo
 from pydantic import Field
 
 from uavdsl.assembly.context import BuildContext
-from uavdsl.contract.plugin import Plugin, family
+from uavdsl.contract.plugin import PlanningHints, Plugin, family
 from uavdsl.linear import boundary_radius, directions_for
 from uavdsl.mission.base import FuelFlow, Section
 from uavdsl.mission.fleet import UavParams
@@ -352,6 +352,16 @@ class FlightDynamicsPlugin(Plugin):
             return core.climb[u, t] <= top - less
 
         m.climb_limits = pyo.Constraint(rows, rule=rule, doc="(2.26) band climb rate")
+
+    def planning_hints(
+        self, mission: LoadedMission, cfg: FlightDynamicsConfig
+    ) -> dict[str, PlanningHints]:
+        """The take-off and landing phases: ``t̄_u`` coarse steps at each end."""
+        out = {}
+        for uid, u in mission.uavs.items():
+            steps = min_speed_steps(u, mission.grid, cfg)
+            out[uid] = PlanningHints(takeoff_steps=steps, landing_steps=steps)
+        return out
 
     # --- verification ------------------------------------------------------------------------
     def replay(self, vctx: VerifyContext, cfg: FlightDynamicsConfig) -> None:

@@ -28,7 +28,7 @@ from typing import Any, Literal
 import pyomo.environ as pyo
 
 from uavdsl.assembly.context import BuildContext
-from uavdsl.contract.plugin import Plugin, family, objective_term
+from uavdsl.contract.plugin import PlanningHints, Plugin, family, objective_term
 from uavdsl.mission.base import PerUav, Section, per_uav
 from uavdsl.mission.fleet import UavParams, acceleration_from_thrust
 from uavdsl.mission.loader import LoadedMission
@@ -169,6 +169,16 @@ class MassDynamicsPlugin(Plugin):
     ) -> dict[str, tuple[float, float]]:
         """(3')'s take-off fuel term costs at most 1/M_fuel (every tank full), see (29)."""
         return {"mass_dynamics.objective.takeoff_fuel": (1 / mission.spec.objective.M_fuel, 0.0)}
+
+    def planning_hints(
+        self, mission: LoadedMission, cfg: MassDynamicsConfig
+    ) -> dict[str, PlanningHints]:
+        """With a full tank (2.28) caps the speed at ``f(F)`` of the top speed."""
+        out = {}
+        for uid, u in mission.uavs.items():
+            mp = MassParams(u, cfg)
+            out[uid] = PlanningHints(speed_share=min(1.0, mp.factor(u.fuel_capacity)))
+        return out
 
     def derive(self, ctx: BuildContext, cfg: MassDynamicsConfig) -> None:
         table = {uid: MassParams(u, cfg) for uid, u in ctx.uavs.items()}

@@ -23,7 +23,7 @@ import pyomo.environ as pyo
 from pydantic import Field
 
 from uavdsl.assembly.context import BuildContext
-from uavdsl.contract.plugin import Plugin, family
+from uavdsl.contract.plugin import PlanningHints, Plugin, family
 from uavdsl.linear import NormPolytope, box_max_dot, polygon_for_loss
 from uavdsl.linear.norms import RANGE_LOSS_KM
 from uavdsl.mission.base import Km, PerUav, Section, per_uav
@@ -268,6 +268,19 @@ class OperatingRangePlugin(Plugin):
                     )
                 )
         return out
+
+    def planning_hints(
+        self, mission: LoadedMission, cfg: OperatingRangeConfig
+    ) -> dict[str, PlanningHints]:
+        """The radio range the polygon guarantees (at the UAV's highest altitude)."""
+        factor = range_polygon(mission, cfg).factor
+        return {
+            uid: PlanningHints(
+                max_range=factor * range_line(cfg, uid, u.type_name).at(top_altitude(mission, u)),
+                range_center=(u.ground_station[0], u.ground_station[1]),
+            )
+            for uid, u in mission.uavs.items()
+        }
 
     def derive(self, ctx: BuildContext, cfg: OperatingRangeConfig) -> None:
         lines: dict[str, RangeLine] = {}

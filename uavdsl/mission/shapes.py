@@ -279,3 +279,28 @@ def boxes_outside(
     lo = [min(b[0][a] for b in boxes) - BOX_PAD for a in range(3)]
     hi = [max(b[1][a] for b in boxes) + BOX_PAD for a in range(3)]
     return not interior_volume(halfspaces, lo, hi)
+
+
+def footprint(
+    halfspaces: Sequence[HalfSpace3], lo: Sequence[float], hi: Sequence[float]
+) -> tuple[list[tuple[float, float]], float, float]:
+    """The shape within the box ``[lo, hi]`` seen from above: the convex hull of its corners'
+    ``(x, y)`` (counter-clockwise; empty when it misses the box) and its altitude range."""
+    verts = clip_to_box(halfspaces, lo, hi)
+    if not verts:
+        return [], 0.0, 0.0
+    pts = sorted({(round(float(v[0]), 9), round(float(v[1]), 9)) for v in verts})
+    zs = [float(v[2]) for v in verts]
+    if len(pts) < 3:
+        return pts, min(zs), max(zs)
+
+    def half(points: list[tuple[float, float]]) -> list[tuple[float, float]]:
+        out: list[tuple[float, float]] = []
+        for p in points:
+            while len(out) >= 2 and _cross(out[-2], out[-1], p) <= 0:
+                out.pop()
+            out.append(p)
+        return out
+
+    lower, upper = half(pts), half(pts[::-1])
+    return lower[:-1] + upper[:-1], min(zs), max(zs)

@@ -13,8 +13,10 @@ range are already respected.
 
 from __future__ import annotations
 
+import heapq
 import itertools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 #: Share of the (polygon-reduced) top speed used for planning: room for turns, climbs, detours.
@@ -46,10 +48,82 @@ class PlanningUav:
     """Earliest coarse step it can be airborne at speed (take-off and acceleration done)."""
     last_step: int
     """Latest coarse step it may still be away from its end (landing still possible)."""
+    forbidden: tuple[tuple[tuple[float, float], ...], ...] = ()
+    """Convex footprints (corners, km) a leg must go round (the plugins' planning hints)."""
+
+    def hours(self, a: tuple[float, float], b: tuple[float, float]) -> float:
+        """Flight time of the leg a → b: straight, or round the forbidden footprints."""
+        return leg_length(a, b, self.forbidden) / self.speed
 
 
-def _hours(a: tuple[float, float], b: tuple[float, float], speed: float) -> float:
-    return math.dist(a, b) / speed
+Point = tuple[float, float]
+
+
+def _crosses(a: Point, b: Point, poly: Sequence[Point]) -> bool:
+    """True when the open segment a–b passes through the interior of the convex polygon."""
+    lo, hi = 0.0, 1.0
+    n = len(poly)
+    area2 = sum(
+        poly[i][0] * poly[(i + 1) % n][1] - poly[(i + 1) % n][0] * poly[i][1] for i in range(n)
+    )
+    sign = 1.0 if area2 > 0 else -1.0
+    d = (b[0] - a[0], b[1] - a[1])
+    for i in range(n):
+        p, q = poly[i], poly[(i + 1) % n]
+        normal = (sign * (q[1] - p[1]), -sign * (q[0] - p[0]))  # outward
+        room = normal[0] * (p[0] - a[0]) + normal[1] * (p[1] - a[1])  # inside: normal·x < ...
+        slope = normal[0] * d[0] + normal[1] * d[1]
+        if abs(slope) < 1e-12:
+            if room <= 1e-9:
+                return False
+            continue
+        s = room / slope
+        if slope > 0:
+            hi = min(hi, s)
+        else:
+            lo = max(lo, s)
+        if hi - lo <= 1e-9:
+            return False
+    return True
+
+
+def leg_length(a: Point, b: Point, forbidden: Sequence[Sequence[Point]]) -> float:
+    """Shortest path from a to b round convex footprints: straight when clear, else over their
+    corners (visibility graph, Dijkstra). A start or end inside a footprint counts as clear."""
+    blocking = [poly for poly in forbidden if _crosses(a, b, poly)]
+    if not blocking:
+        return math.dist(a, b)
+    nodes: list[Point] = [a, b, *(c for poly in forbidden for c in _inflated(poly))]
+
+    def clear(p: Point, q: Point) -> bool:
+        return not any(_crosses(p, q, poly) for poly in forbidden)
+
+    best = {0: 0.0}
+    queue = [(0.0, 0)]
+    while queue:
+        dist, i = heapq.heappop(queue)
+        if i == 1:
+            return dist
+        if dist > best.get(i, math.inf):
+            continue
+        for j in range(len(nodes)):
+            if j != i and clear(nodes[i], nodes[j]):
+                nd = dist + math.dist(nodes[i], nodes[j])
+                if nd < best.get(j, math.inf):
+                    best[j] = nd
+                    heapq.heappush(queue, (nd, j))
+    return math.dist(a, b)  # boxed in: the model will tell
+
+
+def _inflated(poly: Sequence[Point], pad: float = 1e-3) -> list[Point]:
+    """Corners moved out from the centroid by ``pad`` km, so paths along a face stay clear."""
+    cx = sum(p[0] for p in poly) / len(poly)
+    cy = sum(p[1] for p in poly) / len(poly)
+    out = []
+    for x, y in poly:
+        d = math.hypot(x - cx, y - cy) or 1.0
+        out.append((x + pad * (x - cx) / d, y + pad * (y - cy) / d))
+    return out
 
 
 def feasible(
@@ -64,10 +138,10 @@ def feasible(
         if stop.step < step:
             return False
         there = positions[stop.waypoint]
-        if _hours(here, there, uav.speed) > (stop.step - step) * dt + 1e-9:
+        if uav.hours(here, there) > (stop.step - step) * dt + 1e-9:
             return False
         here, step = there, stop.step
-    return _hours(here, uav.end, uav.speed) <= (uav.last_step - step) * dt + 1e-9
+    return uav.hours(here, uav.end) <= (uav.last_step - step) * dt + 1e-9
 
 
 def plan_routes(
@@ -86,7 +160,7 @@ def plan_routes(
 
     def length(uav: PlanningUav, stops: list[Stop]) -> float:
         pts = [uav.start, *(positions[s.waypoint] for s in stops), uav.end]
-        return sum(_hours(a, b, uav.speed) for a, b in itertools.pairwise(pts))
+        return sum(uav.hours(a, b) for a, b in itertools.pairwise(pts))
 
     while open_:
         best: tuple[float, str, list[Stop]] | None = None

@@ -24,6 +24,7 @@ from typing import Any
 import pyomo.environ as pyo
 
 from uavdsl.assembly.builder import BuiltModel
+from uavdsl.contract.plugin import PlanningHints, call
 from uavdsl.solve.highs import Progress, SolveOutcome, SolveSettings, solve_model
 from uavdsl.solve.routes import PLANNING_SPEED_SHARE, PlanningUav, Route, plan_routes
 from uavdsl.timegrid import TimeGrid
@@ -49,12 +50,24 @@ def grounded_start(model: Any, time_limit: float = 30.0) -> list[tuple[Any, floa
     return _values(model)
 
 
+def planning_hints(built: BuiltModel) -> dict[str, PlanningHints]:
+    """Per UAV the merged ``planning_hints`` of every active plugin (no plugin named here)."""
+    mission = built.mission
+    hints = {uid: PlanningHints() for uid in mission.uavs}
+    for p in built.plugins:
+        for uid, h in call(p, "planning_hints", mission, mission.configs[p.name]).items():
+            if uid in hints:
+                hints[uid] = hints[uid].merge(h)
+    return hints
+
+
 def _planning_uavs(built: BuiltModel) -> list[PlanningUav]:
     ctx = built.ctx
     grid, factor = ctx.grid, ctx.polygon.inner_factor
+    hints = planning_hints(built)
     out = []
     for uid, u in ctx.uavs.items():
-        settle = int(ctx.derived.get("flight_dynamics", {}).get(uid, {}).get("t_bar", 0))
+        h = hints[uid]
         on_ground_start = u.start[2] < u.min_altitude
         on_ground_end = u.end[2] < u.min_altitude
         out.append(
@@ -64,12 +77,19 @@ def _planning_uavs(built: BuiltModel) -> list[PlanningUav]:
                 end=(u.end[0], u.end[1]),
                 # wind is left out: the model rides tail- and avoids headwinds by itself, and a
                 # leg it cannot fly only costs that route its last visit
-                speed=u.max_speed * factor * PLANNING_SPEED_SHARE,
-                first_step=(1 + settle) if on_ground_start else 0,
-                last_step=(grid.steps - 1 - settle) if on_ground_end else grid.steps,
+                speed=u.max_speed * factor * PLANNING_SPEED_SHARE * h.speed_share,
+                first_step=(1 + h.takeoff_steps) if on_ground_start else 0,
+                last_step=(grid.steps - 1 - h.landing_steps) if on_ground_end else grid.steps,
+                forbidden=tuple(tuple(poly) for poly in h.forbidden),
             )
         )
     return out
+
+
+def _in_range(h: PlanningHints, p: tuple[float, float]) -> bool:
+    if h.max_range is None or h.range_center is None:
+        return True
+    return math.dist(p, h.range_center) <= h.max_range
 
 
 def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]] | None:
@@ -85,11 +105,13 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
     """
 
     ctx, m = built.ctx, built.model
-    candidates: dict[tuple[str, str], list[int]] = {}
-    for u, w, k in ctx.index.visits:
-        candidates.setdefault((u, w), []).append(k)
     wps = ctx.mission.spec.waypoints
     positions = {w.id: (w.position[0], w.position[1]) for w in wps}
+    hints = planning_hints(built)
+    candidates: dict[tuple[str, str], list[int]] = {}
+    for u, w, k in ctx.index.visits:
+        if _in_range(hints[u], positions[w]):
+            candidates.setdefault((u, w), []).append(k)
     scores = {w.id: w.score for w in wps}
     uavs = {u.id: u for u in _planning_uavs(built)}
     routes = plan_routes(
@@ -193,8 +215,8 @@ def _airborne_block(
     if not route.stops:
         return None
     first, last = route.stops[0], route.stops[-1]
-    out_steps = math.ceil(math.dist(uav.start, positions[first.waypoint]) / (uav.speed * grid.dt))
-    back_steps = math.ceil(math.dist(positions[last.waypoint], uav.end) / (uav.speed * grid.dt))
+    out_steps = math.ceil(uav.hours(uav.start, positions[first.waypoint]) / grid.dt)
+    back_steps = math.ceil(uav.hours(positions[last.waypoint], uav.end) / grid.dt)
     lead = uav.first_step - (1 if uav.first_step else 0)  # take-off roll and acceleration
     take_off = max(1 if uav.first_step else 0, first.step - out_steps - lead - 1)
     land = min(uav.last_step + lead, last.step + back_steps + lead)
