@@ -2,6 +2,168 @@
 
 Implements Schmidt & Fügenschuh, "A two-time-level model for mission and flight planning of an
 inhomogeneous fleet of unmanned aerial vehicles", Comput. Optim. Appl. (2023).
+
+The notebook API (docs/notebook.md)::
+
+    import uavdsl
+    m = uavdsl.load("missions/quickstart.yaml")   # LoadedMission; warnings via `warnings`
+    s = uavdsl.solve(m, time_limit=60)            # Solution; no files, no progress display
+    s.to_dataframe(); s.visits; s.to_xarray()     # pandas / xarray: uavdsl[notebook]
+    fig = uavdsl.plot(s)                          # matplotlib Figure: uavdsl[plot]
+
+``import uavdsl`` stays cheap: Pyomo, HiGHS, pandas and matplotlib are imported by the functions
+that need them.
 """
 
+from __future__ import annotations
+
+import dataclasses
+import importlib
+import types
+import warnings
+from collections.abc import Mapping
+from os import PathLike
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from uavdsl.mission.problems import MissionError, Problem, format_path
+
+if TYPE_CHECKING:
+    import inspect
+
+    from matplotlib.figure import Figure
+
+    from uavdsl.mission.loader import LoadedMission
+    from uavdsl.results.solution import Solution
+
 __version__ = "0.1.0"
+__all__ = ["MissionError", "MissionWarning", "__version__", "load", "plot", "solve"]
+
+# The subpackage `uavdsl.solve` (HiGHS adapter, starting solutions, export) shares its name with
+# the notebook function. Importing it binds `uavdsl.solve` to the module, and a plain function
+# in its place would break `import uavdsl.solve.highs as h`; so the module is imported now and
+# made callable as the function (the end of this file).
+_solve_package = importlib.import_module("uavdsl.solve")
+
+MissionSource = str | PathLike[str] | Mapping[str, Any]
+"""A mission file's path, or the mission as data (e.g. ``yaml.safe_load`` of a file)."""
+
+
+class MissionWarning(UserWarning):
+    """A finding that does not stop the mission (``uavdsl validate`` prints it as a warning);
+    ``problem`` is the :class:`~uavdsl.mission.problems.Problem` with its YAML path."""
+
+    def __init__(self, message: str, problem: Problem | None = None) -> None:
+        super().__init__(message)
+        self.problem = problem
+
+
+def load(source: MissionSource) -> LoadedMission:
+    """Load and validate a mission from a YAML file's path or from a dict of mission data.
+
+    Every problem at once raises :class:`MissionError`, as ``uavdsl validate`` reports them;
+    each warning is issued as a :class:`MissionWarning` (``FILE:LINE:COL: path: message``), so
+    ``warnings.catch_warnings`` and ``-W error`` apply. Data is checked as a file would be,
+    including the solver settings against this machine and the model-size guard.
+    """
+    from uavdsl.mission.loader import load_mission
+
+    if isinstance(source, Mapping):
+        mission = _load_data(dict(source))
+    else:  # a path: str or os.PathLike
+        mission = load_mission(Path(source))
+    for problem in mission.warnings:
+        warnings.warn(MissionWarning(_located(problem, mission.file), problem), stacklevel=2)
+    return mission
+
+
+def _load_data(data: dict[str, Any]) -> LoadedMission:
+    """:func:`load_mission_data` skips what only matters to solve here (it is meant for a
+    solution's embedded mission); a mission given to be solved gets those checks as well."""
+    from uavdsl.mission.loader import load_mission_data, solver_problems
+    from uavdsl.mission.size import size_problems
+
+    mission = load_mission_data(data, file="<dict>")
+    found = solver_problems(mission.spec.solver)
+    if not any(p.is_error for p in found):
+        found += size_problems(mission)
+    errors = [p for p in found if p.is_error]
+    if errors:
+        raise MissionError(mission.file, errors)
+    return dataclasses.replace(mission, warnings=[*mission.warnings, *found])
+
+
+def _located(problem: Problem, file: str) -> str:
+    """``FILE:LINE:COL: path: message`` (the category already says it is a warning)."""
+    where = file if problem.line is None else f"{file}:{problem.line}:{problem.column or 1}"
+    return f"{where}: {format_path(problem.path)}: {problem.message}"
+
+
+def solve(
+    mission: LoadedMission | MissionSource,
+    time_limit: float | None = 60.0,
+    gap: float | None = None,
+    threads: int | None = None,
+    seed: int | None = None,
+    start: str | None = None,
+) -> Solution:
+    """Build and solve a mission with HiGHS and return the :class:`Solution`; nothing is
+    written and nothing shown (``uavdsl solve`` without files).
+
+    ``mission`` is a :class:`LoadedMission` from :func:`load` (or what :func:`load` takes).
+    The arguments win over the mission's ``solver`` section; ``None`` keeps the section's value
+    (``time_limit=None``: the section's limit, unlimited without one). ``start`` is ``routes``,
+    ``grounded`` or ``none``. Look at ``solution.status`` (``optimal``, ``feasible``, …)."""
+    from uavdsl.mission.loader import LoadedMission, available_cores
+    from uavdsl.pipeline import settings_for, solve_loaded
+
+    loaded = mission if isinstance(mission, LoadedMission) else load(mission)
+    cores = available_cores()
+    for name, value, ok, rule in (
+        ("time_limit", time_limit, time_limit is None or time_limit > 0, "> 0"),
+        ("gap", gap, gap is None or gap >= 0, ">= 0"),
+        ("threads", threads, threads is None or 1 <= threads <= cores, f"in 1..{cores} here"),
+        ("seed", seed, seed is None or 0 <= seed < 2**31, "in 0..2**31-1"),
+        ("start", start, start in (None, "routes", "grounded", "none"), "routes/grounded/none"),
+    ):
+        if not ok:
+            raise ValueError(f"{name} must be {rule}, got {value!r}")
+    settings = settings_for(loaded, time_limit, gap, threads, seed, start)
+    return solve_loaded(loaded, settings).solution
+
+
+def plot(solution: Solution, ax: Any = None) -> Figure:
+    """The solution's plot as a matplotlib ``Figure`` (as ``uavdsl plot`` draws it, with every
+    active plugin's layers); with ``ax`` only the top view, drawn into that ``Axes``.
+
+    The figure is not registered with pyplot: no backend is chosen or changed and no file is
+    written; it shows as a notebook cell's value, and ``fig.savefig(...)`` writes it."""
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError as exc:
+        raise ImportError("uavdsl.plot() needs matplotlib: pip install 'uavdsl[plot]'") from exc
+    from uavdsl.results.plot import solution_figure
+
+    return solution_figure(solution, ax)
+
+
+_solve_function = solve
+
+
+class _CallablePackage(types.ModuleType):
+    """The subpackage ``uavdsl.solve``, callable as the notebook function :func:`solve`."""
+
+    def __call__(self, *args: Any, **kwargs: Any) -> Solution:
+        return _solve_function(*args, **kwargs)
+
+    @property
+    def __signature__(self) -> inspect.Signature:
+        """The function's signature, for ``help``, IPython's ``?`` and completion."""
+        import inspect
+
+        return inspect.signature(_solve_function)
+
+
+_CallablePackage.__call__.__doc__ = solve.__doc__
+_solve_package.__class__ = _CallablePackage
+globals()["solve"] = _solve_package  # typed as the function above; the module at run time

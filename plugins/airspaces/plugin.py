@@ -42,7 +42,7 @@ from typing import Any, Literal
 from pydantic import Field
 
 from uavdsl.assembly.context import BuildContext
-from uavdsl.assembly.outside import HeldPoint, OutsideOneFace
+from uavdsl.assembly.outside import OutsideOneFace, arc_control, flight_points, position
 from uavdsl.contract.plugin import BuildError, PlanningHints, Plugin, family
 from uavdsl.mission.base import Km, Section
 from uavdsl.mission.fleet import given_endpoints
@@ -236,19 +236,6 @@ class AirspacesPlugin(Plugin):
                 arc_deviation_bound=u.max_acceleration * dt * dt / 8,
             )
 
-    def _points(self, ctx: BuildContext, k: int, cfg: AirspacesConfig) -> list[int]:
-        """Fine points held to coarse step k's sides."""
-        pts = list(ctx.grid.fine_in(k))
-        if cfg.inter_sample and k < ctx.grid.steps:
-            pts.append(ctx.grid.fine_of(k + 1))
-        return pts
-
-    def _arcs(self, ctx: BuildContext, k: int, cfg: AirspacesConfig) -> list[int]:
-        """Fine steps t whose arc to t+1 (its control point) is held to coarse step k's sides."""
-        if not cfg.inter_sample:
-            return []
-        return [t for t in ctx.grid.fine_in(k) if t < ctx.grid.n_fine]
-
     def declare(self, ctx: BuildContext, block: Any, cfg: AirspacesConfig) -> None:
         """Plan one disjunction per (UAV, airspace, step) that can be inside: the fine points of
         the step (with ``inter_sample`` also the next step's first and every arc's control
@@ -261,11 +248,7 @@ class AirspacesPlugin(Plugin):
                     hs = steps[k]
                     if hs is None:  # the airspace does not exist on this step
                         continue
-                    points = [HeldPoint(t, ctx.reach[uid][t]) for t in self._points(ctx, k, cfg)]
-                    points += [
-                        HeldPoint(t, control_box(ctx, uid, t), "arc")
-                        for t in self._arcs(ctx, k, cfg)
-                    ]
+                    points = flight_points(ctx, uid, k, arcs=cfg.inter_sample)
                     padded = [(n, o + pad) for n, o in hs]
                     if index.plan.add((uid, qid, k), padded, points) == "impossible":
                         raise BuildError(
@@ -282,13 +265,8 @@ class AirspacesPlugin(Plugin):
     @family("(2.15')")
     def sides(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
         """c_{q,i} · r_u(t) ≥ c^{rhs}_{q,i} − M(1 − side) on the fine points of step k (+ next)."""
-        core = ctx.block("core")
         ctx.state[self.name].plan.build_rows(
-            m,
-            "sides",
-            m.side,
-            lambda key, t: (core.x[key[0], t], core.y[key[0], t], core.z[key[0], t]),
-            "(2.15') outside the chosen half-space",
+            m, "sides", m.side, position(ctx), "(2.15') outside the chosen half-space"
         )
 
     @family("(2.15')")
@@ -299,23 +277,11 @@ class AirspacesPlugin(Plugin):
         both ends of the arc held by (2.15'), its control triangle — and the arc in it — lies on
         the outer side of the chosen half-space.
         """
-        core, half = ctx.block("core"), ctx.grid.dt_fine / 2
-        drift = ctx.slots.drift
-
-        def control(key: tuple[Any, ...], t: Any) -> tuple[Any, Any, Any]:
-            u = key[0]
-            wind = [sum(term[a] for term in drift.get((u, t), ())) for a in (0, 1)]
-            return (
-                core.x[u, t] + half * (core.vx[u, t] + wind[0]),
-                core.y[u, t] + half * (core.vy[u, t] + wind[1]),
-                (core.z[u, t] + core.z[u, t + 1]) / 2,
-            )
-
         ctx.state[self.name].plan.build_rows(
             m,
             "arc_sides",
             m.side,
-            control,
+            arc_control(ctx),
             "(2.15') the flown arc's control point outside as well",
             kind="arc",
         )
@@ -332,14 +298,3 @@ class AirspacesPlugin(Plugin):
         from uavdsl_plugins.airspaces import verify as checks
 
         return checks.verify(vctx, cfg)
-
-
-def control_box(ctx: BuildContext, uid: str, t: int) -> tuple[list[float], list[float]]:
-    """A box holding the control point ``P_t`` of the arc from fine point t to t+1: the reach box
-    at t widened by half a fine step at the envelope's ground speed; z between t and t+1."""
-    (lo, hi), (lo1, hi1) = ctx.reach[uid][t], ctx.reach[uid][t + 1]
-    h = ctx.envelopes[uid].max_ground_speed * ctx.grid.dt_fine / 2
-    return (
-        [lo[0] - h, lo[1] - h, min(lo[2], lo1[2])],
-        [hi[0] + h, hi[1] + h, max(hi[2], hi1[2])],
-    )

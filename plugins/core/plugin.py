@@ -27,6 +27,7 @@ from typing import Any
 
 import pyomo.environ as pyo
 
+from uavdsl.assembly.caps import norm_cap
 from uavdsl.assembly.context import BuildContext, CoreIndex, Envelope
 from uavdsl.contract.plugin import BuildError, Plugin, family, objective_term
 from uavdsl.linear import NormPolytope, boundary_radius, box_max_dot, selector, sphere_for_loss
@@ -64,14 +65,8 @@ def _polyhedron(k: int) -> NormPolytope:
 
 
 def sensor_radius(mission: LoadedMission, w_index: int, u: UavParams) -> float:
-    """``δ_{u,w}``: the waypoint's radius for this UAV id, its type, or the type's sensor radius."""
-    r = mission.spec.waypoints[w_index].radius
-    if r is None:
-        return u.sensor_radius
-    if isinstance(r, dict):
-        value = r.get(u.id, r.get(u.type_name))
-        return u.sensor_radius if value is None else float(value)
-    return float(r)
+    """``δ_{u,w}`` (:meth:`uavdsl.mission.loader.LoadedMission.sensor_radius`)."""
+    return mission.sensor_radius(w_index, u)
 
 
 class CorePlugin(Plugin):
@@ -606,29 +601,6 @@ class CorePlugin(Plugin):
         from uavdsl_plugins.core import verify as checks
 
         return checks.verify(vctx)
-
-
-def norm_cap(
-    ctx: BuildContext,
-    block: Any,
-    name: str,
-    vector: tuple[Any, Any],
-    index: list[tuple[str, int]],
-    cap: Callable[[str, int], Any],
-    doc: str,
-) -> None:
-    """``‖(x, y)[u, t]‖ ≤ cap(u, t)`` on ``index`` with the inscribed polygon: component ``name``
-    in ``block``, indexed ``[u, t, direction]``. Every speed and acceleration limit uses it."""
-    poly = ctx.polygon
-    xv, yv = vector
-    block.add_component(
-        name,
-        pyo.Constraint(
-            [(u, t, e) for u, t in index for e in range(poly.size)],
-            rule=lambda _m, u, t, e: poly.dot(e, xv[u, t], yv[u, t]) <= poly.factor * cap(u, t),
-            doc=doc,
-        ),
-    )
 
 
 def speed_equality(

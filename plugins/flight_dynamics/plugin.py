@@ -31,6 +31,7 @@ from typing import Any
 import pyomo.environ as pyo
 from pydantic import Field
 
+from uavdsl.assembly.caps import norm_cap
 from uavdsl.assembly.context import BuildContext
 from uavdsl.contract.plugin import PlanningHints, Plugin, family
 from uavdsl.linear import boundary_radius, directions_for
@@ -41,7 +42,7 @@ from uavdsl.mission.problems import Problem, error, warning
 from uavdsl.timegrid import TimeGrid
 from uavdsl.verify.context import VerifyContext
 from uavdsl.verify.report import Violation
-from uavdsl_plugins.core.plugin import CorePlugin, norm_cap, speed_equality
+from uavdsl_plugins.core.plugin import CorePlugin, speed_equality
 
 #: BADA's reduction from take-off to cruise thrust, C_Tcr = 0.95 (Sect. 2.1, (2.9')).
 CRUISE_THRUST = 0.95

@@ -26,10 +26,13 @@ from __future__ import annotations
 
 from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from uavdsl.linear import box_max_dot, box_min_dot
 from uavdsl.mission.shapes import HalfSpace3, boxes_outside
+
+if TYPE_CHECKING:
+    from uavdsl.assembly.context import BuildContext
 
 Box = tuple[Sequence[float], Sequence[float]]
 Key = tuple[Any, ...]
@@ -84,9 +87,7 @@ class OutsideOneFace:
         hs = list(halfspaces)
         names: list[Hashable] = list(labels) if labels is not None else list(range(len(hs)))
         if self.drop_outside_points:
-            points = [
-                p for p in points if not any(box_min_dot(n, *p.box) >= o for n, o in hs)
-            ]
+            points = [p for p in points if not any(box_min_dot(n, *p.box) >= o for n, o in hs)]
         boxes = [p.box for p in points]
         if boxes_outside(hs, boxes):
             return "outside"
@@ -175,3 +176,61 @@ class OutsideOneFace:
 
 def _number(x: Any) -> bool:
     return isinstance(x, int | float)
+
+
+# --- the points a flight must keep outside --------------------------------------------------------
+
+
+def flight_points(ctx: BuildContext, uid: str, k: int, arcs: bool = True) -> list[HeldPoint]:
+    """What a UAV must keep outside a shape on coarse step ``k`` for its *flown path* to stay
+    out: the fine points of the step and, with ``arcs``, the next step's first point (so every
+    chord ends on the chosen side) and the control point of every arc (kind ``"arc"``), whose
+    triangle holds the flown parabola. Boxes from the reach boxes (:func:`control_box`)."""
+    grid = ctx.grid
+    pts = list(grid.fine_in(k))
+    if arcs and k < grid.steps:
+        pts.append(grid.fine_of(k + 1))
+    out = [HeldPoint(t, ctx.reach[uid][t]) for t in pts]
+    if arcs:
+        out += [
+            HeldPoint(t, control_box(ctx, uid, t), "arc")
+            for t in grid.fine_in(k)
+            if t < grid.n_fine
+        ]
+    return out
+
+
+def control_box(ctx: BuildContext, uid: str, t: int) -> Box:
+    """A box holding the control point ``P_t`` of the arc from fine point t to t+1: the reach box
+    at t widened by half a fine step at the envelope's ground speed; z between t and t+1."""
+    (lo, hi), (lo1, hi1) = ctx.reach[uid][t], ctx.reach[uid][t + 1]
+    h = ctx.envelopes[uid].max_ground_speed * ctx.grid.dt_fine / 2
+    return (
+        [lo[0] - h, lo[1] - h, min(lo[2], lo1[2])],
+        [hi[0] + h, hi[1] + h, max(hi[2], hi1[2])],
+    )
+
+
+def position(ctx: BuildContext) -> Callable[[Key, Hashable], tuple[Any, Any, Any]]:
+    """For :meth:`OutsideOneFace.build_rows`: the UAV's position at fine step t (the group key
+    starts with the UAV id)."""
+    core = ctx.block("core")
+    return lambda key, t: (core.x[key[0], t], core.y[key[0], t], core.z[key[0], t])
+
+
+def arc_control(ctx: BuildContext) -> Callable[[Key, Hashable], tuple[Any, Any, Any]]:
+    """For :meth:`OutsideOneFace.build_rows` (kind ``"arc"``): the control point
+    ``P_t = r_t + (v_t + w̃_t) Δt_f/2`` (altitude: the midpoint) of the arc t → t+1, with the
+    drift from the core's slot."""
+    core, half, drift = ctx.block("core"), ctx.grid.dt_fine / 2, ctx.slots.drift
+
+    def point(key: Key, t: Any) -> tuple[Any, Any, Any]:
+        u = key[0]
+        wind = [sum(term[a] for term in drift.get((u, t), ())) for a in (0, 1)]
+        return (
+            core.x[u, t] + half * (core.vx[u, t] + wind[0]),
+            core.y[u, t] + half * (core.vy[u, t] + wind[1]),
+            (core.z[u, t] + core.z[u, t + 1]) / 2,
+        )
+
+    return point

@@ -58,6 +58,17 @@ class LoadedMission:
     def config(self, plugin: str) -> Any:
         return self.configs.get(plugin)
 
+    def sensor_radius(self, w_index: int, u: UavParams) -> float:
+        """``δ_{u,w}``: waypoint ``w_index``'s radius for this UAV id, its type, or the type's
+        sensor radius."""
+        r = self.spec.waypoints[w_index].radius
+        if r is None:
+            return u.sensor_radius
+        if isinstance(r, dict):
+            value = r.get(u.id, r.get(u.type_name))
+            return u.sensor_radius if value is None else float(value)
+        return float(r)
+
     def normalised(self) -> dict[str, Any]:
         """The mission as solved: every value in model units (km, h, kg), defaults filled in."""
         data = self.spec.model_dump(mode="json", exclude_none=True)

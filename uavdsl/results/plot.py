@@ -54,9 +54,10 @@ def solution_figure(sol: Solution, ax: Any = None, registry: Registry | None = N
     if ax is None:
         fig = Figure(figsize=(13, 7))
         grid = fig.add_gridspec(3, 2, width_ratios=(1.3, 1))
+        ax_map = fig.add_subplot(grid[:, 0])  # first: fig.axes lists map, altitude, speed, fuel
         ax_alt = fig.add_subplot(grid[0, 1])
         views = Views(
-            map=fig.add_subplot(grid[:, 0]),
+            map=ax_map,
             altitude=ax_alt,
             speed=fig.add_subplot(grid[1, 1], sharex=ax_alt),
             fuel=fig.add_subplot(grid[2, 1], sharex=ax_alt),
