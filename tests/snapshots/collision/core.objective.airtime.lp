@@ -1,0 +1,10 @@
+\ objective term (maximised): core.objective.airtime
+\ equations: (3)
+\ mission: collision
+\ components: objective_airtime
+\ terms: 4
+core.objective_airtime:
+  -0.00333333333 core.b[UAV-1,1]
+  -0.00666666667 core.b[UAV-1,2]
+  -0.00333333333 core.b[UAV-2,1]
+  -0.00666666667 core.b[UAV-2,2]

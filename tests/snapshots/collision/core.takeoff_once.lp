@@ -1,0 +1,11 @@
+\ family: core.takeoff_once
+\ equations: (2.12)
+\ mission: collision
+\ components: takeoff_once
+\ rows: 6
+core.takeoff_once[UAV-1,0]: +1 core.b_plus[UAV-1,0] -1 core.b_plus[UAV-1,1] <= 0
+core.takeoff_once[UAV-1,1]: +1 core.b_plus[UAV-1,1] -1 core.b_plus[UAV-1,2] <= 0
+core.takeoff_once[UAV-1,2]: +1 core.b_plus[UAV-1,2] -1 core.b_plus[UAV-1,3] <= 0
+core.takeoff_once[UAV-2,0]: +1 core.b_plus[UAV-2,0] -1 core.b_plus[UAV-2,1] <= 0
+core.takeoff_once[UAV-2,1]: +1 core.b_plus[UAV-2,1] -1 core.b_plus[UAV-2,2] <= 0
+core.takeoff_once[UAV-2,2]: +1 core.b_plus[UAV-2,2] -1 core.b_plus[UAV-2,3] <= 0

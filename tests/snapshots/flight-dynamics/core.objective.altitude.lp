@@ -1,0 +1,15 @@
+\ objective term (maximised): core.objective.altitude
+\ equations: (3)
+\ mission: flight-dynamics
+\ components: objective_altitude
+\ terms: 9
+core.objective_altitude:
+  +0.000111111111 core.z[UAV-1,0]
+  +0.000111111111 core.z[UAV-1,1]
+  +0.000111111111 core.z[UAV-1,2]
+  +0.000111111111 core.z[UAV-1,3]
+  +0.000111111111 core.z[UAV-1,4]
+  +0.000111111111 core.z[UAV-1,5]
+  +0.000111111111 core.z[UAV-1,6]
+  +0.000111111111 core.z[UAV-1,7]
+  +0.000111111111 core.z[UAV-1,8]

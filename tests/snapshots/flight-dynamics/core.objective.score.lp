@@ -1,0 +1,9 @@
+\ objective term (maximised): core.objective.score
+\ equations: (3)
+\ mission: flight-dynamics
+\ components: objective_score
+\ terms: 3
+core.objective_score:
+  +1 core.d[UAV-1,W1,1]
+  +1 core.d[UAV-1,W1,2]
+  +1 core.d[UAV-1,W1,3]

@@ -1,0 +1,9 @@
+\ family: core.visit_airborne
+\ equations: (2.13) valid inequality
+\ mission: flight-dynamics
+\ components: visit_airborne
+\ rows: 4
+core.visit_airborne[UAV-1,W1,0]: +1 core.d[UAV-1,W1,1] <= 0
+core.visit_airborne[UAV-1,W1,1]: -1 core.b[UAV-1,1] +1 core.d[UAV-1,W1,1] +1 core.d[UAV-1,W1,2] <= 0
+core.visit_airborne[UAV-1,W1,2]: -1 core.b[UAV-1,2] +1 core.d[UAV-1,W1,2] +1 core.d[UAV-1,W1,3] <= 0
+core.visit_airborne[UAV-1,W1,3]: -1 core.b[UAV-1,3] +1 core.d[UAV-1,W1,3] <= 0

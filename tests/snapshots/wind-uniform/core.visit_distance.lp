@@ -1,0 +1,59 @@
+\ family: core.visit_distance
+\ equations: (2.13)
+\ mission: wind-uniform
+\ components: visit_distance
+\ rows: 54
+core.visit_distance[UAV-1,W1,1,2]: +5.02221206 core.d[UAV-1,W1,1] +0.309016994 core.x[UAV-1,2] +0.951056516 core.y[UAV-1,2] <= 45.6146611
+core.visit_distance[UAV-1,W1,1,3]: +18.5571564 core.d[UAV-1,W1,1] -0.309016994 core.x[UAV-1,2] +0.951056516 core.y[UAV-1,2] <= 34.4282459
+core.visit_distance[UAV-1,W1,1,4]: +32.6721619 core.d[UAV-1,W1,1] -0.809016994 core.x[UAV-1,2] +0.587785252 core.y[UAV-1,2] <= 21.2778261
+core.visit_distance[UAV-1,W1,1,5]: +30.7893611 core.d[UAV-1,W1,1] -1 core.x[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,6]: +34.9057459 core.d[UAV-1,W1,1] -0.809016994 core.x[UAV-1,2] -0.587785252 core.y[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,7]: +22.1711712 core.d[UAV-1,W1,1] -0.309016994 core.x[UAV-1,2] -0.951056516 core.y[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,8]: +8.63622683 core.d[UAV-1,W1,1] +0.309016994 core.x[UAV-1,2] -0.951056516 core.y[UAV-1,2] <= 11.1864152
+core.visit_distance[UAV-1,W1,1,12]: +2.73391281 core.d[UAV-1,W1,1] +0.433012702 core.x[UAV-1,2] +0.75 core.y[UAV-1,2] +0.5 core.z[UAV-1,2] <= 44.2650598
+core.visit_distance[UAV-1,W1,1,13]: +1.29391281 core.d[UAV-1,W1,1] +0.433012702 core.x[UAV-1,2] +0.75 core.y[UAV-1,2] -0.5 core.z[UAV-1,2] <= 42.8250598
+core.visit_distance[UAV-1,W1,1,14]: +12.0611806 core.d[UAV-1,W1,1] -0.150383733 core.x[UAV-1,2] +0.852868532 core.y[UAV-1,2] +0.5 core.z[UAV-1,2] <= 32.3138409
+core.visit_distance[UAV-1,W1,1,15]: +10.6211806 core.d[UAV-1,W1,1] -0.150383733 core.x[UAV-1,2] +0.852868532 core.y[UAV-1,2] -0.5 core.z[UAV-1,2] <= 30.8738409
+core.visit_distance[UAV-1,W1,1,16]: +27.7839795 core.d[UAV-1,W1,1] -0.663413948 core.x[UAV-1,2] +0.556670399 core.y[UAV-1,2] +0.5 core.z[UAV-1,2] <= 21.5914685
+core.visit_distance[UAV-1,W1,1,17]: +26.3439795 core.d[UAV-1,W1,1] -0.663413948 core.x[UAV-1,2] +0.556670399 core.y[UAV-1,2] -0.5 core.z[UAV-1,2] <= 20.1514685
+core.visit_distance[UAV-1,W1,1,18]: +26.8703772 core.d[UAV-1,W1,1] -0.866025404 core.x[UAV-1,2] +0.5 core.z[UAV-1,2] <= 1.44
+core.visit_distance[UAV-1,W1,1,19]: +25.4303772 core.d[UAV-1,W1,1] -0.866025404 core.x[UAV-1,2] -0.5 core.z[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,20]: +29.899327 core.d[UAV-1,W1,1] -0.663413948 core.x[UAV-1,2] -0.556670399 core.y[UAV-1,2] +0.5 core.z[UAV-1,2] <= 1.44
+core.visit_distance[UAV-1,W1,1,21]: +28.459327 core.d[UAV-1,W1,1] -0.663413948 core.x[UAV-1,2] -0.556670399 core.y[UAV-1,2] -0.5 core.z[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,22]: +15.302081 core.d[UAV-1,W1,1] -0.150383733 core.x[UAV-1,2] -0.852868532 core.y[UAV-1,2] +0.5 core.z[UAV-1,2] <= 1.44
+core.visit_distance[UAV-1,W1,1,23]: +13.862081 core.d[UAV-1,W1,1] -0.150383733 core.x[UAV-1,2] -0.852868532 core.y[UAV-1,2] -0.5 core.z[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,24]: +5.58391281 core.d[UAV-1,W1,1] +0.433012702 core.x[UAV-1,2] -0.75 core.y[UAV-1,2] +0.5 core.z[UAV-1,2] <= 17.1150598
+core.visit_distance[UAV-1,W1,1,25]: +4.14391281 core.d[UAV-1,W1,1] +0.433012702 core.x[UAV-1,2] -0.75 core.y[UAV-1,2] -0.5 core.z[UAV-1,2] <= 15.6750598
+core.visit_distance[UAV-1,W1,1,30]: +0.399939735 core.d[UAV-1,W1,1] +0.154508497 core.x[UAV-1,2] +0.475528258 core.y[UAV-1,2] +0.866025404 core.z[UAV-1,2] <= 25.3014837
+core.visit_distance[UAV-1,W1,1,32]: +14.2249147 core.d[UAV-1,W1,1] -0.404508497 core.x[UAV-1,2] +0.293892626 core.y[UAV-1,2] +0.866025404 core.z[UAV-1,2] <= 13.1330662
+core.visit_distance[UAV-1,W1,1,33]: +11.7307615 core.d[UAV-1,W1,1] -0.404508497 core.x[UAV-1,2] +0.293892626 core.y[UAV-1,2] -0.866025404 core.z[UAV-1,2] <= 10.6389131
+core.visit_distance[UAV-1,W1,1,34]: +15.3417067 core.d[UAV-1,W1,1] -0.404508497 core.x[UAV-1,2] -0.293892626 core.y[UAV-1,2] +0.866025404 core.z[UAV-1,2] <= 2.49415316
+core.visit_distance[UAV-1,W1,1,35]: +12.8475535 core.d[UAV-1,W1,1] -0.404508497 core.x[UAV-1,2] -0.293892626 core.y[UAV-1,2] -0.866025404 core.z[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,36]: +2.20694712 core.d[UAV-1,W1,1] +0.154508497 core.x[UAV-1,2] -0.475528258 core.y[UAV-1,2] +0.866025404 core.z[UAV-1,2] <= 8.08736076
+core.visit_distance[UAV-1,W1,2,2]: +5.02221206 core.d[UAV-1,W1,2] +0.309016994 core.x[UAV-1,4] +0.951056516 core.y[UAV-1,4] <= 45.6146611
+core.visit_distance[UAV-1,W1,2,3]: +18.5571564 core.d[UAV-1,W1,2] -0.309016994 core.x[UAV-1,4] +0.951056516 core.y[UAV-1,4] <= 34.4282459
+core.visit_distance[UAV-1,W1,2,4]: +32.6721619 core.d[UAV-1,W1,2] -0.809016994 core.x[UAV-1,4] +0.587785252 core.y[UAV-1,4] <= 21.2778261
+core.visit_distance[UAV-1,W1,2,5]: +30.7893611 core.d[UAV-1,W1,2] -1 core.x[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,6]: +34.9057459 core.d[UAV-1,W1,2] -0.809016994 core.x[UAV-1,4] -0.587785252 core.y[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,7]: +22.1711712 core.d[UAV-1,W1,2] -0.309016994 core.x[UAV-1,4] -0.951056516 core.y[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,8]: +8.63622683 core.d[UAV-1,W1,2] +0.309016994 core.x[UAV-1,4] -0.951056516 core.y[UAV-1,4] <= 11.1864152
+core.visit_distance[UAV-1,W1,2,12]: +4.17391281 core.d[UAV-1,W1,2] +0.433012702 core.x[UAV-1,4] +0.75 core.y[UAV-1,4] +0.5 core.z[UAV-1,4] <= 45.7050598
+core.visit_distance[UAV-1,W1,2,13]: +1.29391281 core.d[UAV-1,W1,2] +0.433012702 core.x[UAV-1,4] +0.75 core.y[UAV-1,4] -0.5 core.z[UAV-1,4] <= 42.8250598
+core.visit_distance[UAV-1,W1,2,14]: +13.5011806 core.d[UAV-1,W1,2] -0.150383733 core.x[UAV-1,4] +0.852868532 core.y[UAV-1,4] +0.5 core.z[UAV-1,4] <= 33.7538409
+core.visit_distance[UAV-1,W1,2,15]: +10.6211806 core.d[UAV-1,W1,2] -0.150383733 core.x[UAV-1,4] +0.852868532 core.y[UAV-1,4] -0.5 core.z[UAV-1,4] <= 30.8738409
+core.visit_distance[UAV-1,W1,2,16]: +29.2239795 core.d[UAV-1,W1,2] -0.663413948 core.x[UAV-1,4] +0.556670399 core.y[UAV-1,4] +0.5 core.z[UAV-1,4] <= 23.0314685
+core.visit_distance[UAV-1,W1,2,17]: +26.3439795 core.d[UAV-1,W1,2] -0.663413948 core.x[UAV-1,4] +0.556670399 core.y[UAV-1,4] -0.5 core.z[UAV-1,4] <= 20.1514685
+core.visit_distance[UAV-1,W1,2,18]: +28.3103772 core.d[UAV-1,W1,2] -0.866025404 core.x[UAV-1,4] +0.5 core.z[UAV-1,4] <= 2.88
+core.visit_distance[UAV-1,W1,2,19]: +25.4303772 core.d[UAV-1,W1,2] -0.866025404 core.x[UAV-1,4] -0.5 core.z[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,20]: +31.339327 core.d[UAV-1,W1,2] -0.663413948 core.x[UAV-1,4] -0.556670399 core.y[UAV-1,4] +0.5 core.z[UAV-1,4] <= 2.88
+core.visit_distance[UAV-1,W1,2,21]: +28.459327 core.d[UAV-1,W1,2] -0.663413948 core.x[UAV-1,4] -0.556670399 core.y[UAV-1,4] -0.5 core.z[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,22]: +16.742081 core.d[UAV-1,W1,2] -0.150383733 core.x[UAV-1,4] -0.852868532 core.y[UAV-1,4] +0.5 core.z[UAV-1,4] <= 2.88
+core.visit_distance[UAV-1,W1,2,23]: +13.862081 core.d[UAV-1,W1,2] -0.150383733 core.x[UAV-1,4] -0.852868532 core.y[UAV-1,4] -0.5 core.z[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,24]: +7.02391281 core.d[UAV-1,W1,2] +0.433012702 core.x[UAV-1,4] -0.75 core.y[UAV-1,4] +0.5 core.z[UAV-1,4] <= 18.5550598
+core.visit_distance[UAV-1,W1,2,25]: +4.14391281 core.d[UAV-1,W1,2] +0.433012702 core.x[UAV-1,4] -0.75 core.y[UAV-1,4] -0.5 core.z[UAV-1,4] <= 15.6750598
+core.visit_distance[UAV-1,W1,2,30]: +2.8940929 core.d[UAV-1,W1,2] +0.154508497 core.x[UAV-1,4] +0.475528258 core.y[UAV-1,4] +0.866025404 core.z[UAV-1,4] <= 27.7956369
+core.visit_distance[UAV-1,W1,2,32]: +16.7190678 core.d[UAV-1,W1,2] -0.404508497 core.x[UAV-1,4] +0.293892626 core.y[UAV-1,4] +0.866025404 core.z[UAV-1,4] <= 15.6272194
+core.visit_distance[UAV-1,W1,2,33]: +11.7307615 core.d[UAV-1,W1,2] -0.404508497 core.x[UAV-1,4] +0.293892626 core.y[UAV-1,4] -0.866025404 core.z[UAV-1,4] <= 10.6389131
+core.visit_distance[UAV-1,W1,2,34]: +17.8358598 core.d[UAV-1,W1,2] -0.404508497 core.x[UAV-1,4] -0.293892626 core.y[UAV-1,4] +0.866025404 core.z[UAV-1,4] <= 4.98830633
+core.visit_distance[UAV-1,W1,2,35]: +12.8475535 core.d[UAV-1,W1,2] -0.404508497 core.x[UAV-1,4] -0.293892626 core.y[UAV-1,4] -0.866025404 core.z[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,36]: +4.70110028 core.d[UAV-1,W1,2] +0.154508497 core.x[UAV-1,4] -0.475528258 core.y[UAV-1,4] +0.866025404 core.z[UAV-1,4] <= 10.5815139

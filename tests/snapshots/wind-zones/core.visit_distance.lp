@@ -1,0 +1,65 @@
+\ family: core.visit_distance
+\ equations: (2.13)
+\ mission: wind-zones
+\ components: visit_distance
+\ rows: 60
+core.visit_distance[UAV-1,W1,1,1]: +1.42762433 core.d[UAV-1,W1,1] +0.809016994 core.x[UAV-1,2] +0.587785252 core.y[UAV-1,2] <= 54.7546481
+core.visit_distance[UAV-1,W1,1,2]: +8.8024326 core.d[UAV-1,W1,1] +0.309016994 core.x[UAV-1,2] +0.951056516 core.y[UAV-1,2] <= 49.3948816
+core.visit_distance[UAV-1,W1,1,3]: +21.410326 core.d[UAV-1,W1,1] -0.309016994 core.x[UAV-1,2] +0.951056516 core.y[UAV-1,2] <= 37.2814154
+core.visit_distance[UAV-1,W1,1,4]: +34.4355177 core.d[UAV-1,W1,1] -0.809016994 core.x[UAV-1,2] +0.587785252 core.y[UAV-1,2] <= 23.0411819
+core.visit_distance[UAV-1,W1,1,5]: +30.7893611 core.d[UAV-1,W1,1] -1 core.x[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,6]: +34.9057459 core.d[UAV-1,W1,1] -0.809016994 core.x[UAV-1,2] -0.587785252 core.y[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,7]: +22.1711712 core.d[UAV-1,W1,1] -0.309016994 core.x[UAV-1,2] -0.951056516 core.y[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,8]: +9.56327781 core.d[UAV-1,W1,1] +0.309016994 core.x[UAV-1,2] -0.951056516 core.y[UAV-1,2] <= 12.1134662
+core.visit_distance[UAV-1,W1,1,9]: +1.89785253 core.d[UAV-1,W1,1] +0.809016994 core.x[UAV-1,2] -0.587785252 core.y[UAV-1,2] <= 31.7134662
+core.visit_distance[UAV-1,W1,1,12]: +6.28295092 core.d[UAV-1,W1,1] +0.433012702 core.x[UAV-1,2] +0.75 core.y[UAV-1,2] +0.5 core.z[UAV-1,2] <= 47.8140979
+core.visit_distance[UAV-1,W1,1,13]: +4.84295092 core.d[UAV-1,W1,1] +0.433012702 core.x[UAV-1,2] +0.75 core.y[UAV-1,2] -0.5 core.z[UAV-1,2] <= 46.3740979
+core.visit_distance[UAV-1,W1,1,14]: +14.6197862 core.d[UAV-1,W1,1] -0.150383733 core.x[UAV-1,2] +0.852868532 core.y[UAV-1,2] +0.5 core.z[UAV-1,2] <= 34.8724465
+core.visit_distance[UAV-1,W1,1,15]: +13.1797862 core.d[UAV-1,W1,1] -0.150383733 core.x[UAV-1,2] +0.852868532 core.y[UAV-1,2] -0.5 core.z[UAV-1,2] <= 33.4324465
+core.visit_distance[UAV-1,W1,1,16]: +29.4539907 core.d[UAV-1,W1,1] -0.663413948 core.x[UAV-1,2] +0.556670399 core.y[UAV-1,2] +0.5 core.z[UAV-1,2] <= 23.2614796
+core.visit_distance[UAV-1,W1,1,17]: +28.0139907 core.d[UAV-1,W1,1] -0.663413948 core.x[UAV-1,2] +0.556670399 core.y[UAV-1,2] -0.5 core.z[UAV-1,2] <= 21.8214796
+core.visit_distance[UAV-1,W1,1,18]: +26.8703772 core.d[UAV-1,W1,1] -0.866025404 core.x[UAV-1,2] +0.5 core.z[UAV-1,2] <= 1.44
+core.visit_distance[UAV-1,W1,1,19]: +25.4303772 core.d[UAV-1,W1,1] -0.866025404 core.x[UAV-1,2] -0.5 core.z[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,20]: +29.899327 core.d[UAV-1,W1,1] -0.663413948 core.x[UAV-1,2] -0.556670399 core.y[UAV-1,2] +0.5 core.z[UAV-1,2] <= 1.44
+core.visit_distance[UAV-1,W1,1,21]: +28.459327 core.d[UAV-1,W1,1] -0.663413948 core.x[UAV-1,2] -0.556670399 core.y[UAV-1,2] -0.5 core.z[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,22]: +15.302081 core.d[UAV-1,W1,1] -0.150383733 core.x[UAV-1,2] -0.852868532 core.y[UAV-1,2] +0.5 core.z[UAV-1,2] <= 1.44
+core.visit_distance[UAV-1,W1,1,23]: +13.862081 core.d[UAV-1,W1,1] -0.150383733 core.x[UAV-1,2] -0.852868532 core.y[UAV-1,2] -0.5 core.z[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,24]: +6.88295092 core.d[UAV-1,W1,1] +0.433012702 core.x[UAV-1,2] -0.75 core.y[UAV-1,2] +0.5 core.z[UAV-1,2] <= 18.4140979
+core.visit_distance[UAV-1,W1,1,25]: +5.44295092 core.d[UAV-1,W1,1] +0.433012702 core.x[UAV-1,2] -0.75 core.y[UAV-1,2] -0.5 core.z[UAV-1,2] <= 16.9740979
+core.visit_distance[UAV-1,W1,1,30]: +2.29005 core.d[UAV-1,W1,1] +0.154508497 core.x[UAV-1,2] +0.475528258 core.y[UAV-1,2] +0.866025404 core.z[UAV-1,2] <= 27.191594
+core.visit_distance[UAV-1,W1,1,32]: +15.1065926 core.d[UAV-1,W1,1] -0.404508497 core.x[UAV-1,2] +0.293892626 core.y[UAV-1,2] +0.866025404 core.z[UAV-1,2] <= 14.0147441
+core.visit_distance[UAV-1,W1,1,33]: +12.6124394 core.d[UAV-1,W1,1] -0.404508497 core.x[UAV-1,2] +0.293892626 core.y[UAV-1,2] -0.866025404 core.z[UAV-1,2] <= 11.5205909
+core.visit_distance[UAV-1,W1,1,34]: +15.3417067 core.d[UAV-1,W1,1] -0.404508497 core.x[UAV-1,2] -0.293892626 core.y[UAV-1,2] +0.866025404 core.z[UAV-1,2] <= 2.49415316
+core.visit_distance[UAV-1,W1,1,35]: +12.8475535 core.d[UAV-1,W1,1] -0.404508497 core.x[UAV-1,2] -0.293892626 core.y[UAV-1,2] -0.866025404 core.z[UAV-1,2] <= 0
+core.visit_distance[UAV-1,W1,1,36]: +2.67047261 core.d[UAV-1,W1,1] +0.154508497 core.x[UAV-1,2] -0.475528258 core.y[UAV-1,2] +0.866025404 core.z[UAV-1,2] <= 8.55088625
+core.visit_distance[UAV-1,W1,1,37]: +0.176319445 core.d[UAV-1,W1,1] +0.154508497 core.x[UAV-1,2] -0.475528258 core.y[UAV-1,2] -0.866025404 core.z[UAV-1,2] <= 6.05673309
+core.visit_distance[UAV-1,W1,2,1]: +1.42762433 core.d[UAV-1,W1,2] +0.809016994 core.x[UAV-1,4] +0.587785252 core.y[UAV-1,4] <= 54.7546481
+core.visit_distance[UAV-1,W1,2,2]: +8.8024326 core.d[UAV-1,W1,2] +0.309016994 core.x[UAV-1,4] +0.951056516 core.y[UAV-1,4] <= 49.3948816
+core.visit_distance[UAV-1,W1,2,3]: +21.410326 core.d[UAV-1,W1,2] -0.309016994 core.x[UAV-1,4] +0.951056516 core.y[UAV-1,4] <= 37.2814154
+core.visit_distance[UAV-1,W1,2,4]: +34.4355177 core.d[UAV-1,W1,2] -0.809016994 core.x[UAV-1,4] +0.587785252 core.y[UAV-1,4] <= 23.0411819
+core.visit_distance[UAV-1,W1,2,5]: +30.7893611 core.d[UAV-1,W1,2] -1 core.x[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,6]: +34.9057459 core.d[UAV-1,W1,2] -0.809016994 core.x[UAV-1,4] -0.587785252 core.y[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,7]: +22.1711712 core.d[UAV-1,W1,2] -0.309016994 core.x[UAV-1,4] -0.951056516 core.y[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,8]: +9.56327781 core.d[UAV-1,W1,2] +0.309016994 core.x[UAV-1,4] -0.951056516 core.y[UAV-1,4] <= 12.1134662
+core.visit_distance[UAV-1,W1,2,9]: +1.89785253 core.d[UAV-1,W1,2] +0.809016994 core.x[UAV-1,4] -0.587785252 core.y[UAV-1,4] <= 31.7134662
+core.visit_distance[UAV-1,W1,2,12]: +7.72295092 core.d[UAV-1,W1,2] +0.433012702 core.x[UAV-1,4] +0.75 core.y[UAV-1,4] +0.5 core.z[UAV-1,4] <= 49.2540979
+core.visit_distance[UAV-1,W1,2,13]: +4.84295092 core.d[UAV-1,W1,2] +0.433012702 core.x[UAV-1,4] +0.75 core.y[UAV-1,4] -0.5 core.z[UAV-1,4] <= 46.3740979
+core.visit_distance[UAV-1,W1,2,14]: +16.0597862 core.d[UAV-1,W1,2] -0.150383733 core.x[UAV-1,4] +0.852868532 core.y[UAV-1,4] +0.5 core.z[UAV-1,4] <= 36.3124465
+core.visit_distance[UAV-1,W1,2,15]: +13.1797862 core.d[UAV-1,W1,2] -0.150383733 core.x[UAV-1,4] +0.852868532 core.y[UAV-1,4] -0.5 core.z[UAV-1,4] <= 33.4324465
+core.visit_distance[UAV-1,W1,2,16]: +30.8939907 core.d[UAV-1,W1,2] -0.663413948 core.x[UAV-1,4] +0.556670399 core.y[UAV-1,4] +0.5 core.z[UAV-1,4] <= 24.7014796
+core.visit_distance[UAV-1,W1,2,17]: +28.0139907 core.d[UAV-1,W1,2] -0.663413948 core.x[UAV-1,4] +0.556670399 core.y[UAV-1,4] -0.5 core.z[UAV-1,4] <= 21.8214796
+core.visit_distance[UAV-1,W1,2,18]: +28.3103772 core.d[UAV-1,W1,2] -0.866025404 core.x[UAV-1,4] +0.5 core.z[UAV-1,4] <= 2.88
+core.visit_distance[UAV-1,W1,2,19]: +25.4303772 core.d[UAV-1,W1,2] -0.866025404 core.x[UAV-1,4] -0.5 core.z[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,20]: +31.339327 core.d[UAV-1,W1,2] -0.663413948 core.x[UAV-1,4] -0.556670399 core.y[UAV-1,4] +0.5 core.z[UAV-1,4] <= 2.88
+core.visit_distance[UAV-1,W1,2,21]: +28.459327 core.d[UAV-1,W1,2] -0.663413948 core.x[UAV-1,4] -0.556670399 core.y[UAV-1,4] -0.5 core.z[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,22]: +16.742081 core.d[UAV-1,W1,2] -0.150383733 core.x[UAV-1,4] -0.852868532 core.y[UAV-1,4] +0.5 core.z[UAV-1,4] <= 2.88
+core.visit_distance[UAV-1,W1,2,23]: +13.862081 core.d[UAV-1,W1,2] -0.150383733 core.x[UAV-1,4] -0.852868532 core.y[UAV-1,4] -0.5 core.z[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,24]: +8.32295092 core.d[UAV-1,W1,2] +0.433012702 core.x[UAV-1,4] -0.75 core.y[UAV-1,4] +0.5 core.z[UAV-1,4] <= 19.8540979
+core.visit_distance[UAV-1,W1,2,25]: +5.44295092 core.d[UAV-1,W1,2] +0.433012702 core.x[UAV-1,4] -0.75 core.y[UAV-1,4] -0.5 core.z[UAV-1,4] <= 16.9740979
+core.visit_distance[UAV-1,W1,2,30]: +4.78420316 core.d[UAV-1,W1,2] +0.154508497 core.x[UAV-1,4] +0.475528258 core.y[UAV-1,4] +0.866025404 core.z[UAV-1,4] <= 29.6857471
+core.visit_distance[UAV-1,W1,2,32]: +17.6007457 core.d[UAV-1,W1,2] -0.404508497 core.x[UAV-1,4] +0.293892626 core.y[UAV-1,4] +0.866025404 core.z[UAV-1,4] <= 16.5088973
+core.visit_distance[UAV-1,W1,2,33]: +12.6124394 core.d[UAV-1,W1,2] -0.404508497 core.x[UAV-1,4] +0.293892626 core.y[UAV-1,4] -0.866025404 core.z[UAV-1,4] <= 11.5205909
+core.visit_distance[UAV-1,W1,2,34]: +17.8358598 core.d[UAV-1,W1,2] -0.404508497 core.x[UAV-1,4] -0.293892626 core.y[UAV-1,4] +0.866025404 core.z[UAV-1,4] <= 4.98830633
+core.visit_distance[UAV-1,W1,2,35]: +12.8475535 core.d[UAV-1,W1,2] -0.404508497 core.x[UAV-1,4] -0.293892626 core.y[UAV-1,4] -0.866025404 core.z[UAV-1,4] <= 0
+core.visit_distance[UAV-1,W1,2,36]: +5.16462577 core.d[UAV-1,W1,2] +0.154508497 core.x[UAV-1,4] -0.475528258 core.y[UAV-1,4] +0.866025404 core.z[UAV-1,4] <= 11.0450394
+core.visit_distance[UAV-1,W1,2,37]: +0.176319445 core.d[UAV-1,W1,2] +0.154508497 core.x[UAV-1,4] -0.475528258 core.y[UAV-1,4] -0.866025404 core.z[UAV-1,4] <= 6.05673309
