@@ -35,12 +35,22 @@ from typing import Annotated, Any
 import pyomo.environ as pyo
 from pydantic import Field
 
-from uavdsl.assembly.context import BuildContext
-from uavdsl.contract.plugin import Plugin, family
-from uavdsl.mission.base import Hours, PerUav, Section, per_uav
-from uavdsl.mission.loader import LoadedMission
-from uavdsl.mission.problems import Problem, error, warning
-from uavdsl.timegrid import TimeGrid
+from uavdsl.plugin import (
+    BuildContext,
+    Hours,
+    LoadedMission,
+    PerUav,
+    Plugin,
+    Problem,
+    Section,
+    TimeGrid,
+    VerifyContext,
+    Violation,
+    error,
+    family,
+    per_uav,
+    warning,
+)
 
 __all__ = ["EQUATION", "AirtimeCapConfig", "AirtimeCapPlugin", "CapTable", "cap_of"]
 __version__ = "0.1.0"
@@ -184,4 +194,19 @@ class AirtimeCapPlugin(Plugin):
                 total += round(pyo.value(core.b[uid, k], exception=False) or 0.0)
                 hours.append(round(total * grid.dt, 9))
             out[uid] = {"airborne_hours": hours}
+        return out
+
+    # --- verification --------------------------------------------------------------------------
+    def verify(self, vctx: VerifyContext, cfg: AirtimeCapConfig) -> list[Violation]:
+        """The airborne time of the plan (whole coarse steps) within each UAV's cap."""
+        out = []
+        for uid, u in vctx.uavs.items():
+            cap = cap_of(cfg, uid, u.params.type_name)
+            if cap is None:
+                continue
+            vctx.count("airtime_cap")
+            hours = len(u.airborne_steps()) * vctx.grid.dt
+            if hours > cap + 1e-9:
+                msg = f"airborne {hours:g} h > cap {cap:g} h"
+                out.append(vctx.violation("airtime_cap", uid, None, msg, hours - cap))
         return out
