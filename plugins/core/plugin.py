@@ -102,6 +102,7 @@ class CorePlugin(Plugin):
     def derive(self, ctx: BuildContext, cfg: Any) -> None:
         area = ctx.mission.spec.area
         for uid, u in ctx.uavs.items():
+            ctx.slots.band_speed[uid] = tuple(tuple(u.throttle_speeds) for _ in u.band_names)
             ctx.envelopes[uid] = Envelope(
                 max_ground_speed=u.max_speed,  # inscribed polygons: true ‖v‖ ≤ v̄
                 max_climb_rate=u.max_climb_rate,
@@ -201,12 +202,13 @@ class CorePlugin(Plugin):
                 domain=pyo.Binary,
                 doc="velocity on polygon edge l (speed equality (2.22))",
             )
+        theta = ctx.slots.band_speed
         m.speed = pyo.Expression(
             ut,
             rule=lambda _m, u, t: self.band_sum(
-                ctx, m, u, grid.coarse(t), lambda i, j: ctx.uavs[u].throttle_speeds[j]
+                ctx, m, u, grid.coarse(t), lambda i, j: theta[u][i][j]
             ),
-            doc="(2.22) speed sum_j theta_{u,j} s_{u,i,j}(⟦t⟧) (km/h); plugins may redefine it",
+            doc="(2.22) speed sum theta s_{u,i,j}(⟦t⟧) (km/h), theta from the band-speed slot",
         )
         m.d = pyo.Var(visits, domain=pyo.Binary, doc="visit d_{u,w}(t)")
 

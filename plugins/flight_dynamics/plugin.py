@@ -19,8 +19,8 @@ underestimated); uavdsl errs on the safe side and charges the phase fuel flow ``
 power) through the core's burn slot, on top of the climb surplus ``ξ_u v^{z,+}``.
 
 ``b̄`` is continuous in [0, 1]: ``Σ s = b̄`` (2.21') with binary ``s`` makes it integral.
-The plugin redefines the core's speed expression ``core.speed`` as ``Σ θ_{u,i,j} s_{u,i,j}``
-(2.22'), so the objective's speed term follows.
+The plugin sets the band speeds of the core's slot to ``θ_{u,i,j}`` (2.22'), so the core's speed
+expression ``core.speed`` and the objective's speed term follow.
 """
 
 from __future__ import annotations
@@ -117,8 +117,10 @@ class FlightDynamicsPlugin(Plugin):
         return out
 
     def derive(self, ctx: BuildContext, cfg: FlightDynamicsConfig) -> None:
+        """t̄, the phase fuel flow; the band speeds θ_{u,i,j} of (2.22') into the core's slot."""
         c = ctx.polygon.factor
         for uid, u in ctx.uavs.items():
+            ctx.slots.band_speed[uid] = u.band_speeds
             ctx.record(
                 self.name,
                 uid,
@@ -144,17 +146,12 @@ class FlightDynamicsPlugin(Plugin):
                 ctx.slots.add_burn(uid, k, flow * (core.b[uid, k] - block.b_bar[uid, k]), flow)
 
     def declare(self, ctx: BuildContext, block: Any, cfg: FlightDynamicsConfig) -> None:
-        core, grid = ctx.block("core"), ctx.grid
+        grid = ctx.grid
         uk = [(u, k) for u in ctx.uavs for k in grid.K]
         block.b_bar = pyo.Var(uk, bounds=(0, 1), doc="airborne at minimum speed b̄_u(t)")
         for u, k in uk:
             if k not in ctx.index.flyable[u]:
                 block.b_bar[u, k].fix(0)
-        for u, t in core.speed:  # (2.22'): the speed of the band depends on the altitude too
-            theta = ctx.uavs[u].band_speeds
-            core.speed[u, t].set_value(
-                CorePlugin.band_sum(ctx, core, u, grid.coarse(t), lambda i, j, th=theta: th[i][j])
-            )
 
     # --- (2.24) --------------------------------------------------------------------------
     @family("(2.24)")

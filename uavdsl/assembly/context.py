@@ -68,6 +68,11 @@ class Slots:
     """Extra caps on ``‖v_u(t)‖`` (e.g. (2.28)); built with the core's polygon."""
     accel_caps: list[Cap] = field(default_factory=list)
     """Extra caps on ``‖a_u(t)‖`` (e.g. (2.29)); built with the core's polygon."""
+    band_speed: dict[str, tuple[tuple[float, ...], ...]] = field(default_factory=dict)
+    """Per UAV the speed ``θ`` of band (i, j) that the core's speed expression ``core.speed``
+    (the objective's speed term) uses: the core sets ``θ_{u,j}`` in ``derive``,
+    ``flight_dynamics`` ``θ_{u,i,j}`` (2.22'). Set it in ``derive``; the core reads it in
+    ``declare``."""
     burn: dict[tuple[str, int], list[tuple[Any, float]]] = field(
         default_factory=lambda: defaultdict(list)
     )
