@@ -4,7 +4,7 @@ The small mission (tests/data/cli/small.yaml) is solved once per module through
 ``typer.testing.CliRunner`` and every file it writes is checked against the others (JSON schema,
 CSV = JSON, summary = JSON, log = JSON). The console script is run once as a subprocess (flags
 over the YAML ``solver`` section, live progress on stderr). The status mapping of
-:mod:`uavdsl.solve.highs` is unit-tested with a fake solver and with real HiGHS log lines.
+:mod:`uavdsl.solver.highs` is unit-tested with a fake solver and with real HiGHS log lines.
 """
 
 from __future__ import annotations
@@ -42,7 +42,7 @@ from uavdsl.cli import (
 from uavdsl.mission.loader import load_mission
 from uavdsl.pipeline import settings_for
 from uavdsl.schema import solution_schema
-from uavdsl.solve.highs import (
+from uavdsl.solver.highs import (
     LogStream,
     Progress,
     SolveSettings,
@@ -622,7 +622,7 @@ def test_build_error_leaves_no_output_folder(
     assert not (tmp_path / "cli-thick").exists()
 
 
-# --- status mapping of uavdsl.solve.highs without running HiGHS -------------------------------
+# --- status mapping of uavdsl.solver.highs without running HiGHS -------------------------------
 
 T, S = TerminationCondition, SolutionStatus
 
@@ -641,7 +641,7 @@ class FakeResults:
 
 
 class FakeHighs:
-    """Stands in for the adapter's Pyomo HiGHS interface (``uavdsl.solve.highs._highs``)."""
+    """Stands in for the adapter's Pyomo HiGHS interface (``uavdsl.solver.highs._highs``)."""
 
     def __init__(self, results: FakeResults, log: str = "") -> None:
         self.results = results
@@ -667,7 +667,7 @@ def fake_solve(
     settings: SolveSettings | None = None,
     **kwargs: Any,
 ) -> tuple[Any, FakeHighs]:
-    import uavdsl.solve.highs as adapter
+    import uavdsl.solver.highs as adapter
 
     fake = FakeHighs(results, kwargs.pop("log", ""))
     monkeypatch.setattr(adapter, "_highs", lambda start: fake)

@@ -105,7 +105,7 @@ def test_the_circle_is_flown_round_and_verified(stadium: Solved) -> None:
 
 
 def test_the_route_start_goes_round_it(stadium: Solved) -> None:
-    from uavdsl.solve.start import planning_hints
+    from uavdsl.solver.start import planning_hints
 
     (poly,) = planning_hints(stadium.built)["UAV-1"].forbidden
     assert len(poly) == 16

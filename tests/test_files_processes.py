@@ -29,8 +29,8 @@ from typer.testing import CliRunner, Result
 from uavdsl.cli import EXIT_INVALID, EXIT_OK, EXIT_SOLVER_ERROR, app, available_cores
 from uavdsl.results import files
 from uavdsl.results.files import OutputFolder, OutputLockedError, read_bounded
-from uavdsl.solve import highs
-from uavdsl.solve.highs import Interrupted, InterruptGuard, LogStream, max_violation
+from uavdsl.solver import highs
+from uavdsl.solver.highs import Interrupted, InterruptGuard, LogStream, max_violation
 
 DATA = Path(__file__).parent / "data" / "cli"
 OUTPUT_FILES = {"solution.json", "trajectory.csv", "solver.log"}
@@ -224,7 +224,7 @@ def test_sigint_during_the_build_exits_130_without_output(
 def test_sigterm_during_the_start_heuristic_exits_143_and_keeps_the_old_result(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, tiny_result: Path
 ) -> None:
-    import uavdsl.solve.start as start
+    import uavdsl.solver.start as start
 
     route_start = start.route_start
 
@@ -288,8 +288,8 @@ def test_failed_resolve_leaves_the_old_result_intact(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, tiny_result: Path
 ) -> None:
     """The solver crashes after HiGHS ran (and its live log was written)."""
-    import uavdsl.solve.start as start
-    from uavdsl.solve.highs import solve_model
+    import uavdsl.solver.start as start
+    from uavdsl.solver.highs import solve_model
 
     def crashing_solve(*args: Any, **kwargs: Any) -> Any:
         outcome = solve_model(*args, **kwargs)

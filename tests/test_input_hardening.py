@@ -29,7 +29,7 @@ from uavdsl.mission.problems import MissionError
 from uavdsl.mission.size import estimate_size
 from uavdsl.pipeline import solve_file
 from uavdsl.results.extract import model_size
-from uavdsl.solve.export import ExportTargetError, UniqueLabeler, write_model
+from uavdsl.solver.export import ExportTargetError, UniqueLabeler, write_model
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = Path(__file__).parent / "data"

@@ -14,8 +14,8 @@ from uavdsl.contract.plugin import PlanningHints, Plugin
 from uavdsl.contract.registry import discover
 from uavdsl.mission.base import Section
 from uavdsl.mission.loader import load_mission_text
-from uavdsl.solve.routes import PlanningUav, feasible, leg_length
-from uavdsl.solve.start import _planning_uavs, planning_hints
+from uavdsl.solver.routes import PlanningUav, feasible, leg_length
+from uavdsl.solver.start import _planning_uavs, planning_hints
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -84,7 +84,7 @@ def test_feasible_counts_the_detour() -> None:
     square = ((40.0, -20.0), (60.0, -20.0), (60.0, 20.0), (40.0, 20.0))
     free = PlanningUav("U", (0, 0), (0, 0), 100.0, 0, 10)
     walled = PlanningUav("U", (0, 0), (0, 0), 100.0, 0, 10, forbidden=(square,))
-    from uavdsl.solve.routes import Stop
+    from uavdsl.solver.routes import Stop
 
     stops = [Stop("far", 5)]
     positions = {"far": (100.0, 0.0)}
@@ -93,7 +93,7 @@ def test_feasible_counts_the_detour() -> None:
 
 
 @pytest.mark.parametrize(
-    "module", ["uavdsl/solve/start.py", "uavdsl/results/plot.py", "uavdsl/verify"]
+    "module", ["uavdsl/solver/start.py", "uavdsl/results/plot.py", "uavdsl/verify"]
 )
 def test_the_engines_import_no_plugin(module: str) -> None:
     paths = [ROOT / module] if module.endswith(".py") else sorted((ROOT / module).glob("*.py"))

@@ -17,7 +17,7 @@ from uavdsl.mission.problems import MissionError, format_path
 from uavdsl.pipeline import settings_for, solve_loaded
 from uavdsl.results.extract import extract_solution
 from uavdsl.results.solution import Solution, UavTrajectory
-from uavdsl.solve.highs import solve_model
+from uavdsl.solver.highs import solve_model
 from uavdsl.timegrid import TimeGrid
 from uavdsl.verify import verify_solution
 from uavdsl_plugins.wind.plugin import WindFrom, wind_series

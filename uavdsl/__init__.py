@@ -18,8 +18,6 @@ that need them.
 from __future__ import annotations
 
 import dataclasses
-import importlib
-import types
 import warnings
 from collections.abc import Mapping
 from os import PathLike
@@ -29,8 +27,6 @@ from typing import TYPE_CHECKING, Any
 from uavdsl.mission.problems import MissionError, Problem, format_path
 
 if TYPE_CHECKING:
-    import inspect
-
     from matplotlib.figure import Figure
 
     from uavdsl.mission.loader import LoadedMission
@@ -38,12 +34,6 @@ if TYPE_CHECKING:
 
 __version__ = "0.1.0"
 __all__ = ["MissionError", "MissionWarning", "__version__", "load", "plot", "solve"]
-
-# The subpackage `uavdsl.solve` (HiGHS adapter, starting solutions, export) shares its name with
-# the notebook function. Importing it binds `uavdsl.solve` to the module, and a plain function
-# in its place would break `import uavdsl.solve.highs as h`; so the module is imported now and
-# made callable as the function (the end of this file).
-_solve_package = importlib.import_module("uavdsl.solve")
 
 MissionSource = str | PathLike[str] | Mapping[str, Any]
 """A mission file's path, or the mission as data (e.g. ``yaml.safe_load`` of a file)."""
@@ -145,25 +135,3 @@ def plot(solution: Solution, ax: Any = None) -> Figure:
     from uavdsl.results.plot import solution_figure
 
     return solution_figure(solution, ax)
-
-
-_solve_function = solve
-
-
-class _CallablePackage(types.ModuleType):
-    """The subpackage ``uavdsl.solve``, callable as the notebook function :func:`solve`."""
-
-    def __call__(self, *args: Any, **kwargs: Any) -> Solution:
-        return _solve_function(*args, **kwargs)
-
-    @property
-    def __signature__(self) -> inspect.Signature:
-        """The function's signature, for ``help``, IPython's ``?`` and completion."""
-        import inspect
-
-        return inspect.signature(_solve_function)
-
-
-_CallablePackage.__call__.__doc__ = solve.__doc__
-_solve_package.__class__ = _CallablePackage
-globals()["solve"] = _solve_package  # typed as the function above; the module at run time

@@ -37,7 +37,7 @@ if TYPE_CHECKING:  # the commands import lazily: `uavdsl --help` stays fast
     from uavdsl.assembly.builder import BuiltModel
     from uavdsl.results.files import OutputFolder
     from uavdsl.results.solution import Solution
-    from uavdsl.solve.highs import InterruptGuard, SolveSettings
+    from uavdsl.solver.highs import InterruptGuard, SolveSettings
 
 EXIT_OK = 0
 EXIT_INTERNAL = 1
@@ -111,7 +111,7 @@ def handled(fn: F) -> F:
         from uavdsl.contract.plugin import BuildError, PluginCrash, PluginError
         from uavdsl.mission.problems import MissionError
         from uavdsl.results.files import FilesError
-        from uavdsl.solve.highs import Interrupted
+        from uavdsl.solver.highs import Interrupted
 
         try:
             return fn(*args, **kwargs)
@@ -320,7 +320,7 @@ def export(
     """Write the model as LP or MPS with readable names (for HiGHS, SCIP, Gurobi, CPLEX)."""
     from uavdsl.assembly.builder import build_model
     from uavdsl.results.files import OutputExistsError, cannot_write, refuse_symlink
-    from uavdsl.solve.export import write_model
+    from uavdsl.solver.export import write_model
 
     refuse_symlink(output)
     if os.path.lexists(output) and not force:
@@ -402,7 +402,7 @@ def solve(
     from uavdsl.assembly.builder import build_model
     from uavdsl.pipeline import settings_for
     from uavdsl.results.files import OutputFolder, default_output_dir
-    from uavdsl.solve.highs import InterruptGuard
+    from uavdsl.solver.highs import InterruptGuard
 
     cores = available_cores()
     for name, value, ok, rule in (
@@ -444,9 +444,9 @@ def _solve_into(
     summary; after SIGINT/SIGTERM keep the incumbent (exit 128 + signal) or write nothing."""
     from uavdsl.results.extract import extract_solution
     from uavdsl.results.files import OutputWriteError
-    from uavdsl.solve.highs import Interrupted
-    from uavdsl.solve.progress import ProgressDisplay
-    from uavdsl.solve.start import solve_with_start
+    from uavdsl.solver.highs import Interrupted
+    from uavdsl.solver.progress import ProgressDisplay
+    from uavdsl.solver.start import solve_with_start
 
     staging = target.stage()  # only now: a build error leaves no folder behind
     with ProgressDisplay(enabled=not quiet, name=built.mission.name) as display:

@@ -6,6 +6,7 @@ import math
 from typing import Any
 
 from uavdsl.assembly.builder import build_model
+from uavdsl.contract.plugin import call
 from uavdsl.contract.registry import Registry
 from uavdsl.mission.loader import LoadedMission
 
@@ -41,7 +42,7 @@ def derived_parameters(
             if uid in per_uav:
                 out[uid][plugin] = dict(per_uav[uid])
     for p in built.plugins:  # the plugins' own report hook, on top of what they recorded
-        for uid, values in p.derived(built.ctx, mission.config(p.name)).items():
+        for uid, values in call(p, "derived", built.ctx, mission.config(p.name)).items():
             if uid in out:
                 out[uid].setdefault(p.name, {}).update(values)
     return out

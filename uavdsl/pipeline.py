@@ -11,8 +11,8 @@ from uavdsl.contract.registry import Registry, discover
 from uavdsl.mission.loader import LoadedMission, load_mission, load_mission_text
 from uavdsl.results.extract import extract_solution
 from uavdsl.results.solution import Solution
-from uavdsl.solve.highs import Progress, SolveOutcome, SolveSettings
-from uavdsl.solve.start import solve_with_start
+from uavdsl.solver.highs import Progress, SolveOutcome, SolveSettings
+from uavdsl.solver.start import solve_with_start
 
 
 def settings_for(

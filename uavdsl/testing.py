@@ -7,7 +7,7 @@
     def test_reserve_rows():
         built = build(tiny_mission("fuel_reserve: {share: 0.1}"), plugins=[FuelReserve])
         assert rows(built, "fuel_reserve.reserve") == [
-            "fuel_reserve.reserve[UAV-1]: +1 core.fuel[UAV-1,8] >= 200",
+            "fuel_reserve.reserve[UAV-1]: +1 core.fuel[UAV-1,16] >= 200",
         ]
 
     def test_reserve_holds():

@@ -43,7 +43,7 @@ from pydantic import Field
 
 from uavdsl.assembly.context import BuildContext
 from uavdsl.assembly.outside import OutsideOneFace, arc_control, flight_points, position
-from uavdsl.contract.plugin import BuildError, PlanningHints, Plugin, family
+from uavdsl.contract.plugin import BuildError, PlanningHints, Plugin, Views, family
 from uavdsl.mission.base import Km, Section
 from uavdsl.mission.fleet import given_endpoints
 from uavdsl.mission.loader import LoadedMission
@@ -292,6 +292,14 @@ class AirspacesPlugin(Plugin):
         ctx.state[self.name].plan.build_cover(
             m, "outside", m.side, lambda key: 1, "(2.16') outside every airspace"
         )
+
+    def draw(
+        self, mission: LoadedMission, solution: Any, cfg: AirspacesConfig, views: Views
+    ) -> None:
+        """The shapes' footprints on the top view (``draw.py``: needs matplotlib)."""
+        from uavdsl_plugins.airspaces.draw import draw
+
+        draw(mission, solution, cfg, views)
 
     # --- verification ------------------------------------------------------------------------
     def verify(self, vctx: VerifyContext, cfg: AirspacesConfig) -> list[Violation]:

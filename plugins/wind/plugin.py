@@ -44,7 +44,7 @@ from pydantic import Discriminator, Field, Tag, model_validator
 
 from uavdsl.assembly.context import BuildContext
 from uavdsl.assembly.outside import HeldPoint, OutsideOneFace
-from uavdsl.contract.plugin import Plugin, family
+from uavdsl.contract.plugin import Plugin, Views, family
 from uavdsl.linear import box_max_dot
 from uavdsl.mission.base import Km, Section, Speed
 from uavdsl.mission.fleet import UavParams
@@ -685,6 +685,12 @@ class WindPlugin(Plugin):
                 ]
             out[uid] = values
         return out
+
+    def draw(self, mission: LoadedMission, solution: Any, cfg: WindConfig, views: Views) -> None:
+        """The shapes' footprints on the top view (``draw.py``: needs matplotlib)."""
+        from uavdsl_plugins.wind.draw import draw
+
+        draw(mission, solution, cfg, views)
 
     # --- verification ------------------------------------------------------------------------
     def replay(self, vctx: VerifyContext, cfg: WindConfig) -> None:

@@ -212,6 +212,8 @@ def discover(extra: Iterable[type[Plugin]] = ()) -> Registry:
             )
         reg.add(obj, f"entry point {ep.value}")
     for cls in extra:
+        if cls.name in reg and type(reg[cls.name]) is cls:
+            continue  # the same class, already installed through its entry point
         reg.add(cls, f"class {cls.__module__}.{cls.__qualname__}")
     if "core" not in reg:
         raise PluginError("the core plugin is not registered (is uavdsl installed?)")

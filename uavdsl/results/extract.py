@@ -10,8 +10,9 @@ import pyomo.environ as pyo
 
 from uavdsl import __version__
 from uavdsl.assembly.builder import BuiltModel
+from uavdsl.contract.plugin import call
 from uavdsl.results.solution import Band, Solution, TimeGridData, UavTrajectory, Visit
-from uavdsl.solve.highs import SolveOutcome, SolveSettings
+from uavdsl.solver.highs import SolveOutcome, SolveSettings
 
 
 def _val(v: Any) -> float:
@@ -46,7 +47,7 @@ def extract_solution(built: BuiltModel, outcome: SolveOutcome, settings: SolveSe
     if outcome.has_solution:
         for plugin in built.plugins:
             block = built.ctx.block(plugin.name)
-            extra = plugin.series(built.ctx, block, mission.config(plugin.name))
+            extra = call(plugin, "series", built.ctx, block, mission.config(plugin.name))
             for uid, named in extra.items():
                 for name, values in named.items():
                     plugin_series.setdefault(uid, {})[f"{plugin.name}.{name}"] = values

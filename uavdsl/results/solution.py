@@ -161,7 +161,7 @@ class Solution(_Data):
 
     def to_dataframe(self) -> pd.DataFrame:
         """The trajectories as one tidy table, one row per UAV and fine step, with the columns of
-        ``trajectory.csv`` (units in the names; bands ``None`` on the ground) and then every
+        ``trajectory.csv`` (units in the names; bands missing, NaN, on the ground) and then every
         plugin series by name: fine-step series by step, coarse-step ones (like ``airborne``)
         repeated on the fine steps of their coarse step, other lengths missing."""
         pd = self._optional("pandas", "Solution.to_dataframe()")
@@ -261,7 +261,7 @@ class Solution(_Data):
             data[f"{kind}_band"] = (
                 ("uav", "k"),
                 np.array(bands, dtype=object),
-                {"long_name": f"{kind} band (None on the ground)"},
+                {"long_name": f"{kind} band (missing on the ground)"},
             )
         for name in sorted({name for u in self.uavs for name in u.series}):
             lengths = {len(u.series[name]) for u in self.uavs if name in u.series}

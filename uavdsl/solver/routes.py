@@ -4,7 +4,7 @@ HiGHS finds trajectories easily once it knows which UAV visits which waypoint wh
 seconds on paper-sized missions), but it may search for minutes for that assignment itself.
 This module builds the assignment combinatorially: greedy insertion for the team orienteering
 problem with time windows, with travel times from straight-line distances at a cautious
-planning speed. It only proposes; :mod:`uavdsl.solve.start` lets the model decide whether the
+planning speed. It only proposes; :mod:`uavdsl.solver.start` lets the model decide whether the
 plan can be flown.
 
 Candidate visit steps come from the core's pruned visit index, so windows, reach boxes and

@@ -6,7 +6,7 @@ choices rarely fit. Two starts help:
 
 * ``grounded``: nobody takes off — feasible whenever every UAV may stay at its start; an
   incumbent from the first second, so a time limit always returns a valid plan.
-* ``routes`` (default): a greedy team-orienteering plan (:mod:`uavdsl.solve.routes`) fixes which
+* ``routes`` (default): a greedy team-orienteering plan (:mod:`uavdsl.solver.routes`) fixes which
   UAV visits which waypoint around which step; with the assignment given, HiGHS finds the
   trajectories in seconds. Waypoints the plan cannot fly are dropped one by one; if nothing
   works, the grounded start is used.
@@ -25,8 +25,8 @@ import pyomo.environ as pyo
 
 from uavdsl.assembly.builder import BuiltModel
 from uavdsl.contract.plugin import PlanningHints, call
-from uavdsl.solve.highs import Progress, SolveOutcome, SolveSettings, solve_model
-from uavdsl.solve.routes import PLANNING_SPEED_SHARE, PlanningUav, Route, plan_routes
+from uavdsl.solver.highs import Progress, SolveOutcome, SolveSettings, solve_model
+from uavdsl.solver.routes import PLANNING_SPEED_SHARE, PlanningUav, Route, plan_routes
 from uavdsl.timegrid import TimeGrid
 
 

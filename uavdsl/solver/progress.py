@@ -19,7 +19,7 @@ from rich.console import Console
 from rich.live import Live
 from rich.text import Text
 
-from uavdsl.solve.highs import Progress
+from uavdsl.solver.highs import Progress
 
 
 class ProgressDisplay:

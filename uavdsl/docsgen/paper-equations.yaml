@@ -1,0 +1,235 @@
+# The numbered equations of Sect. 2 of Schmidt & Fügenschuh (2023), in the paper's order: the
+# catalogue behind docs/equations.md, read and validated once by uavdsl.docsgen.paper.
+#
+# sections: subsection number → title.
+# equations: one entry per numbered equation, in the paper's order, with
+#   label        as printed, with parentheses: "(2.15')" (unique)
+#   section      a key of `sections`
+#   description  one line (escaped for Markdown when rendered)
+#   supersedes   optional: labels of earlier equations of this list that it replaces
+#   derivation   optional: true when it is only part of a proof (defines no constraint and
+#                no parameter), so "not implemented" is no gap
+
+sections:
+  "2": "model (2) and objective (3)"
+  "2.1": "flight dynamics"
+  "2.2": "fuel-dependent flight dynamics"
+  "2.3": "range"
+  "2.4": "restricted airspaces"
+  "2.5": "wind"
+
+equations:
+  # --- 2: model (2) and objective (3)
+  - label: "(1)"
+    section: "2"
+    description: "fine-to-coarse time map ⟦t⟧ = ⌊t/(n_f+1)⌋(n_f+1)"
+  - label: "(2.1)"
+    section: "2"
+    description: "start location r_u(0) = R⁰_u"
+  - label: "(2.2)"
+    section: "2"
+    description: "end location r_u((n_f+1)T) = R^T_u"
+  - label: "(2.3)"
+    section: "2"
+    description: "constant operating range ‖r_u(t) − G_u‖₂ ≤ ϱ_u"
+  - label: "(2.4)"
+    section: "2"
+    description: "minimum and maximum altitude while airborne, 0 on the ground"
+  - label: "(2.5)"
+    section: "2"
+    description: "horizontal equation of motion (with constant wind)"
+  - label: "(2.6)"
+    section: "2"
+    description: "velocity integrates the acceleration"
+  - label: "(2.7)"
+    section: "2"
+    description: "altitude integrates climb minus descent rate"
+  - label: "(2.8)"
+    section: "2"
+    description: "minimum and maximum velocity while airborne"
+  - label: "(2.9)"
+    section: "2"
+    description: "maximum acceleration while airborne"
+  - label: "(2.10)"
+    section: "2"
+    description: "airborne b = b⁺ + b⁻ − 1"
+  - label: "(2.11)"
+    section: "2"
+    description: "b⁻ non-increasing: lands at most once"
+  - label: "(2.12)"
+    section: "2"
+    description: "b⁺ non-decreasing: takes off at most once"
+  - label: "(2.13)"
+    section: "2"
+    description: "within the operational distance δ_{u,w} of a visited waypoint"
+  - label: "(2.14)"
+    section: "2"
+    description: "every waypoint is visited at most once"
+  - label: "(2.15)"
+    section: "2"
+    description: "axis-parallel box airspaces: coordinate comparisons with the corners"
+  - label: "(2.16)"
+    section: "2"
+    description: "outside at least one side of every box airspace"
+  - label: "(2.17)"
+    section: "2"
+    description: "collision avoidance: safety distance ε between two UAVs"
+  - label: "(2.18)"
+    section: "2"
+    description: "collision avoidance binds only when both UAVs are airborne"
+  - label: "(2.19)"
+    section: "2"
+    description: "take off with a full tank g_u(0) = F_u"
+  - label: "(2.20)"
+    section: "2"
+    description: "fuel balance: climb surplus plus band consumption"
+  - label: "(2.21)"
+    section: "2"
+    description: "exactly one (altitude, throttle) band while airborne"
+  - label: "(2.22)"
+    section: "2"
+    description: "the speed equals the chosen throttle band's velocity θ_{u,j}"
+  - label: "(2.23)"
+    section: "2"
+    description: "the altitude lies in the chosen altitude band"
+  - label: "(3)"
+    section: "2"
+    description: "objective: score − airtime + fuel + altitude − speed"
+
+  # --- 2.1: flight dynamics
+  - label: "(2.24)"
+    section: "2.1"
+    description: "b̄_u(t): airborne long enough to have minimum velocity (Prop. 1)"
+  - label: "(2.8')"
+    section: "2.1"
+    description: "minimum velocity only where b̄_u = 1"
+    supersedes: ["(2.8)"]
+  - label: "(2.21')"
+    section: "2.1"
+    description: "a band is chosen only where b̄_u = 1"
+    supersedes: ["(2.21)"]
+  - label: "(2.4')"
+    section: "2.1"
+    description: "minimum altitude only where b̄_u = 1"
+    supersedes: ["(2.4)"]
+  - label: "(2.8'')"
+    section: "2.1"
+    description: "altitude-dependent maximum velocity v̄_{u,i}"
+    supersedes: ["(2.8')"]
+  - label: "(2.22')"
+    section: "2.1"
+    description: "altitude-dependent band velocity θ_{u,i,j}"
+    supersedes: ["(2.22)"]
+  - label: "(2.25)"
+    section: "2.1"
+    description: "descent rate limit per band v̄^{z,−}_{u,i,j}"
+  - label: "(2.26)"
+    section: "2.1"
+    description: "climb rate limit per band, from the take-off climb rate v̄^{z,+,0}_u"
+  - label: "(2.9')"
+    section: "2.1"
+    description: "cruise acceleration reduced by the BADA factor 0.95"
+    supersedes: ["(2.9)"]
+
+  # --- 2.2: fuel-dependent flight dynamics
+  - label: "(2.27)"
+    section: "2.2"
+    description: "fuel-dependent maximum altitude"
+  - label: "(2.28)"
+    section: "2.2"
+    description: "fuel-dependent maximum velocity (Prop. 2)"
+  - label: "(2.29)"
+    section: "2.2"
+    description: "fuel-dependent maximum acceleration (Prop. 2)"
+  - label: "(4)"
+    section: "2.2"
+    description: "coefficient φ^acc_u of (2.28)–(2.29)"
+  - label: "(5)"
+    section: "2.2"
+    description: "mass-dependent maximum velocity by energy preservation"
+    derivation: true
+  - label: "(6)"
+    section: "2.2"
+    description: "mass-dependent maximum acceleration"
+    derivation: true
+  - label: "(7)"
+    section: "2.2"
+    description: "least-squares problem whose solution is (4)"
+    derivation: true
+  - label: "(2.20i)"
+    section: "2.2"
+    description: "fuel-dependent fuel balance while airborne, upper side"
+    supersedes: ["(2.20)"]
+  - label: "(2.20ii)"
+    section: "2.2"
+    description: "fuel-dependent fuel balance while airborne, lower side"
+    supersedes: ["(2.20)"]
+  - label: "(2.20iii)"
+    section: "2.2"
+    description: "no fuel gain on the ground"
+    supersedes: ["(2.20)"]
+  - label: "(2.20iv)"
+    section: "2.2"
+    description: "no fuel burn on the ground"
+    supersedes: ["(2.20)"]
+  - label: "(3')"
+    section: "2.2"
+    description: "objective with variable take-off fuel (drops (2.19))"
+    supersedes: ["(3)"]
+
+  # --- 2.3: range
+  - label: "(2.3')"
+    section: "2.3"
+    description: "altitude-dependent operating range (Prop. 3)"
+    supersedes: ["(2.3)"]
+  - label: "(8)"
+    section: "2.3"
+    description: "coefficients ϱ^alt, ϱ^init of (2.3')"
+  - label: "(9)"
+    section: "2.3"
+    description: "exact range over the curved earth"
+    derivation: true
+  - label: "(10)"
+    section: "2.3"
+    description: "least-squares problem whose solution is (8)"
+    derivation: true
+
+  # --- 2.4: restricted airspaces
+  - label: "(11)"
+    section: "2.4"
+    description: "restricted airspace as a convex polyhedron {x : c_{q,i}·x ≤ c^{rhs}_{q,i}}"
+  - label: "(2.15')"
+    section: "2.4"
+    description: "outside the chosen half-space of a polyhedral airspace"
+    supersedes: ["(2.15)"]
+  - label: "(2.16')"
+    section: "2.4"
+    description: "outside at least one half-space of every airspace"
+    supersedes: ["(2.16)"]
+
+  # --- 2.5: wind
+  - label: "(2.5')"
+    section: "2.5"
+    description: "horizontal motion with the wind influence w̃_u"
+    supersedes: ["(2.5)"]
+  - label: "(12)"
+    section: "2.5"
+    description: "w̃_u from altitude-dependent wind (convex combination over a step)"
+  - label: "(13)"
+    section: "2.5"
+    description: "wind zone as a convex polyhedron"
+  - label: "(2.30)"
+    section: "2.5"
+    description: "wind-zone half-space binaries w_{u,p,i}"
+  - label: "(2.31)"
+    section: "2.5"
+    description: "inside every half-space ⇒ inside the zone"
+  - label: "(2.32)"
+    section: "2.5"
+    description: "inside the zone ⇒ inside every half-space"
+  - label: "(2.33)"
+    section: "2.5"
+    description: "wind zones count only while airborne"
+  - label: "(2.34)"
+    section: "2.5"
+    description: "w̃_u from the wind zones (convex combination over a step)"
