@@ -173,3 +173,16 @@ def test_every_command_exits_2_when_an_installed_plugin_breaks_the_contract(
         assert run.returncode == 2, run.stderr
         assert "'broken'" in run.stderr and "`declar` looks like the hook `declare`" in run.stderr
         assert "Traceback" not in run.stderr
+
+
+def test_an_installed_class_passed_again_is_registered_once() -> None:
+    """``uavdsl.testing`` passes a plugin class next to the installed ones; the class of an
+    installed entry point again is no collision, another class of the same name is."""
+    installed = type(discover()["airspaces"])
+    assert type(discover(extra=[installed])["airspaces"]) is installed
+
+    class Impostor(Plugin):
+        name = "airspaces"
+
+    with pytest.raises(PluginError, match="registered twice"):
+        discover(extra=[Impostor])

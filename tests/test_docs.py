@@ -271,3 +271,20 @@ def test_replaced_members_and_unbuildable_sections() -> None:
     assert "\n## `test_needs` (plugin)" in reference
     assert "`test_needs: {}`" not in reference  # its section needs `level`
     assert "`test_mass: {}` uses the defaults" in reference
+
+
+def test_code_quoted_in_the_plugin_guide_is_the_examples_code() -> None:
+    """Every block after ``<!-- quote: path -->`` in docs/plugin-guide.md appears in that file,
+    line by line (indentation and blank lines aside): the walk-throughs cannot drift from the
+    tested example packages."""
+    root = Path(__file__).resolve().parents[1]
+    guide = (root / "docs" / "plugin-guide.md").read_text(encoding="utf-8")
+    quotes = re.findall(r"<!-- quote: (\S+) -->\n```\w*\n(.*?)\n```", guide, re.S)
+    assert len(quotes) >= 10
+    for path, block in quotes:
+        source = [line.strip() for line in (root / path).read_text(encoding="utf-8").splitlines()]
+        source = [line for line in source if line]
+        lines = [line.strip() for line in block.splitlines() if line.strip()]
+        start = next((i for i, line in enumerate(source) if line == lines[0]), None)
+        assert start is not None, f"{path}: {lines[0]!r} not found"
+        assert source[start : start + len(lines)] == lines, f"{path}: quote differs"
