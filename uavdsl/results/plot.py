@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import io
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -167,36 +167,14 @@ def shape_footprint(
     shape: ShapeSpec, lo: Sequence[float], hi: Sequence[float]
 ) -> tuple[list[tuple[float, float]], tuple[float, float]] | None:
     """The shape's footprint as given at ``t = 0``: its half-spaces clipped to the box
-    ``[lo, hi]`` (e.g. the mission area) and projected onto x, y — the convex hull's corners
-    counter-clockwise and their centre, or ``None`` when nothing of it shows from above."""
-    from uavdsl.mission.shapes import clip_to_box
+    ``[lo, hi]`` (e.g. the mission area) and seen from above (:func:`uavdsl.mission.shapes.
+    footprint`) — the convex hull's corners and their centre, or ``None`` when nothing of it
+    shows from above."""
+    from uavdsl.mission.shapes import footprint
 
-    verts = clip_to_box(shape.halfspaces_list(), lo, hi)
-    hull = _convex_hull({(round(float(v[0]), 6), round(float(v[1]), 6)) for v in verts})
+    hull, _, _ = footprint(shape.halfspaces_list(), lo, hi)
     if len(hull) < 3:
         return None
     cx = sum(p[0] for p in hull) / len(hull)
     cy = sum(p[1] for p in hull) / len(hull)
     return hull, (cx, cy)
-
-
-def _convex_hull(points: Iterable[tuple[float, float]]) -> list[tuple[float, float]]:
-    """Andrew's monotone chain, counter-clockwise: a slanted face projects corners of the 3-D
-    shape into the inside of its footprint, which must not become corners of the outline."""
-    pts = sorted(set(points))
-    if len(pts) < 3:
-        return pts
-
-    def half(seq: list[tuple[float, float]]) -> list[tuple[float, float]]:
-        out: list[tuple[float, float]] = []
-        for p in seq:
-            while len(out) >= 2 and (
-                (out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
-                - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])
-                <= 1e-12
-            ):
-                out.pop()
-            out.append(p)
-        return out
-
-    return half(pts)[:-1] + half(pts[::-1])[:-1]
