@@ -10,6 +10,7 @@ from uavdsl.assembly.builder import build_model
 from uavdsl.mission.loader import load_mission_text
 from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import Solved, solve_text
+from uavdsl.verify import verify_solution
 from uavdsl_plugins.mass_dynamics.plugin import phi_acc
 
 SURVEY = """
@@ -123,7 +124,6 @@ def test_mass_dynamics_activates_flight_dynamics() -> None:
 
 
 def test_verifier_replays_the_mass_model(heavy: Solved) -> None:
-    from uavdsl.verify import verify_solution
 
     report = verify_solution(heavy.solution, heavy.mission)
     assert report.ok, "\n".join(report.lines())
@@ -135,3 +135,35 @@ def test_verifier_replays_the_mass_model(heavy: Solved) -> None:
     tr.z[t] = 13.7  # above the (2.27) ceiling at that fuel
     bad = verify_solution(sol, heavy.mission)
     assert {v.check for v in bad.violations} >= {"fuel", "mass"}
+
+
+# A Heron in the air at 10 km that must cover 180 km in 0.8 h (225 km/h on average): faster
+# than the cruise band (204 km/h), so only full throttle at the speed its mass allows will do.
+DASH = """
+name: dash
+time: {steps: 8, dt: 0.1, fine_steps: 0}
+area: {min: [0, 0, 0], max: [280, 280, 14]}
+linearization: {directions: 32}
+uavs:
+  - {id: UAV-1, type: heron-tp, start: [50, 140, 10], end: [230, 140, 10]}
+waypoints: []
+operating_range: {range: 300}
+"""
+
+
+def test_full_throttle_flies_at_the_speed_the_mass_allows() -> None:
+    """With the default ``band_speeds: mass_limited`` the military band flies at ``f(g) v̄``
+    with fuel aboard; the paper's literal (2.22') with (2.28) (``nominal``) needs an empty
+    tank for it, so the dash is infeasible there."""
+    fast = solve_text(DASH + "mass_dynamics: {}\n")
+    assert fast.solution.status == "optimal"
+    report = verify_solution(fast.solution)
+    assert report.ok, "\n".join(report.lines())
+    tr = fast.solution.uavs[0]
+    speeds = [math.hypot(vx, vy) for vx, vy in zip(tr.vx, tr.vy, strict=True)]
+    assert max(speeds) > 220  # beyond the cruise band's 204 km/h
+    assert all(g > 1 for g in tr.fuel[:-1])  # ... with fuel aboard
+    for s, g in zip(speeds, tr.fuel, strict=True):
+        assert s <= _factor(g) * 232 + 1e-6  # never above the (2.28) cap
+    literal = solve_text(DASH + "mass_dynamics: {band_speeds: nominal}\n")
+    assert literal.solution.status == "infeasible"

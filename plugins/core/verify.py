@@ -398,10 +398,15 @@ def check_band_choice(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:
 
 
 def band_speed_check(
-    ctx: VerifyContext, u: ReplayUav, radius: Callable[[int, int], float], eq: str
+    ctx: VerifyContext,
+    u: ReplayUav,
+    radius: Callable[[int, int], float],
+    eq: str,
+    floor: Callable[[int, int, int], float] | None = None,
 ) -> list[Violation]:
     """The speed equality of a band: true ``‖v‖ ∈ [R cos(π/K), R]`` for the band's polygon
-    radius ``R`` (recomputed from the mission), and never below the stall speed ``v̲_u``."""
+    radius ``R`` (recomputed from the mission), and never below the stall speed ``v̲_u``;
+    ``floor(t, i, j)`` replaces the lower end ``R cos(π/K)`` (e.g. mass-limited speeds)."""
     tr, p, g, out = u.traj, u.params, ctx.grid, []
     c = math.cos(math.pi / ctx.mission.spec.linearization.directions)
     for t in range(g.n_fine + 1):
@@ -436,15 +441,15 @@ def band_speed_check(
                     speed - r,
                 )
             )
-        elif speed < r * c - SPEED_TOL:
+        elif speed < (low := r * c if floor is None else floor(t, i, j)) - SPEED_TOL:
             out.append(
                 ctx.violation(
                     "band_speed",
                     u.id,
                     t,
-                    f"|v| = {fmt_v(speed)} km/h below {fmt_v(r * c)} km/h, the {eq} speed of band "
+                    f"|v| = {fmt_v(speed)} km/h below {fmt_v(low)} km/h, the {eq} speed of band "
                     f"{name}",
-                    r * c - speed,
+                    low - speed,
                 )
             )
     return out

@@ -26,6 +26,7 @@ expression ``core.speed`` and the objective's speed term follow.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 import pyomo.environ as pyo
@@ -264,27 +265,7 @@ class FlightDynamicsPlugin(Plugin):
     def speed_definition(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """‖v‖ = θ_{u,i,j} of the band at minimum speed (polygon radius R_{u,i,j}: true speed in
         [v̲_u, v̄_{u,i}]); in [0, v̲_u] while b − b̄ = 1 (take-off and landing phases)."""
-        core, g, c = ctx.block("core"), ctx.grid, ctx.polygon.factor
-
-        def radius(u: str, t: int) -> Any:
-            p = ctx.uavs[u]
-            return CorePlugin.band_sum(
-                ctx, core, u, g.coarse(t), lambda i, j: band_radius(p, i, j, c)
-            )
-
-        def upper(u: str, t: int) -> Any:
-            k = g.coarse(t)
-            return radius(u, t) + ctx.uavs[u].min_speed * (core.b[u, k] - m.b_bar[u, k])
-
-        speed_equality(
-            ctx,
-            m,
-            "speed_definition",
-            "(2.22')",
-            upper=upper,
-            lower=radius,
-            on=lambda u, t: m.b_bar[u, g.coarse(t)],
-        )
+        band_speed_rows(ctx, m, "(2.22')", m.b_bar)
 
     @family("(2.23) relaxed by (b − b̄)", replaces="core.altitude_bands")
     def altitude_bands(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
@@ -371,3 +352,37 @@ class FlightDynamicsPlugin(Plugin):
         from uavdsl_plugins.flight_dynamics import verify as checks
 
         return checks.verify(vctx, cfg)
+
+
+def band_speed_rows(
+    ctx: BuildContext,
+    block: Any,
+    eq: str,
+    b_bar: Any,
+    slack: Callable[[str, int], Any] | None = None,
+) -> None:
+    """The rows of (2.22') into ``block``: the polygon radius of the band flown, lowered by
+    ``slack(u, t)`` on the lower side (``mass_dynamics``: a heavier UAV flies slower), and up
+    to ``v̲_u`` in the take-off and landing phases (``b − b̄``)."""
+    core, g, c = ctx.block("core"), ctx.grid, ctx.polygon.factor
+
+    def radius(u: str, t: int) -> Any:
+        p = ctx.uavs[u]
+        return CorePlugin.band_sum(ctx, core, u, g.coarse(t), lambda i, j: band_radius(p, i, j, c))
+
+    def upper(u: str, t: int) -> Any:
+        k = g.coarse(t)
+        return radius(u, t) + ctx.uavs[u].min_speed * (core.b[u, k] - b_bar[u, k])
+
+    def lower(u: str, t: int) -> Any:
+        return radius(u, t) - (slack(u, t) if slack is not None else 0)
+
+    speed_equality(
+        ctx,
+        block,
+        "speed_definition",
+        eq,
+        upper=upper,
+        lower=lower,
+        on=lambda u, t: b_bar[u, g.coarse(t)],
+    )

@@ -36,7 +36,8 @@ def verify(ctx: VerifyContext, cfg: FlightDynamicsConfig) -> list[Violation]:
         out += check_altitude_limits(ctx, u)
         out += check_speed_limits(ctx, u)
         out += check_acceleration(ctx, u, cfg)
-        out += check_speed_definition(ctx, u)
+        if ctx.built("flight_dynamics.speed_definition"):
+            out += check_speed_definition(ctx, u)
         out += altitude_band_check(ctx, u, u.params.band_ceilings[0])
         out += check_rates(ctx, u)
     return out

@@ -36,7 +36,7 @@ from uavdsl.mission.problems import Problem, error
 from uavdsl.verify.context import VerifyContext
 from uavdsl.verify.report import Violation
 from uavdsl_plugins.core.plugin import CorePlugin
-from uavdsl_plugins.flight_dynamics.plugin import band_radius
+from uavdsl_plugins.flight_dynamics.plugin import band_radius, band_speed_rows
 
 #: The paper's Sect. 4 defaults.
 DEFAULT_PHI_ALT1 = 0.5
@@ -75,6 +75,12 @@ class MassDynamicsConfig(Section):
     phi_alt2: Factor = DEFAULT_PHI_ALT2
     """``φ^{alt,2}_u`` ∈ [0, 1]: share of the service ceiling reachable with a full tank
     (1: no fuel-dependent ceiling)."""
+    band_speeds: Literal["mass_limited", "nominal"] = "mass_limited"
+    """Speed of a throttle band at fuel ``g``: ``mass_limited`` (default) — the band flies at
+    ``θ_{u,i,j}`` or slower, down to ``max(v̲_u, f(g) θ_{u,i,j})``, the speed its throttle gives
+    the heavier UAV (full throttle is the top speed ``f(g) v̄_{u,i}`` the mass allows), at the
+    band's fuel flow; ``nominal`` — the paper's literal (2.22') with (2.28): exactly ``θ``, so a
+    band faster than ``f(g) v̄_{u,i}`` cannot be flown (full throttle only with an empty tank)."""
     acceleration_reference: Literal["gross", "empty"] = "gross"
     """Maximum acceleration that (2.29) scales: ``gross`` = the type's ``ā_u`` (the paper), or
     ``empty`` = eq. (28) with the empty mass, so the fuel mass is not counted twice; ``empty``
@@ -264,7 +270,10 @@ class MassDynamicsPlugin(Plugin):
             if mp.phi_acc >= 0:
                 continue
             for i, j in u.bands:
-                need = band_radius(u, i, j, c) * c / u.band_max_speeds[i]
+                slowest = band_radius(u, i, j, c) * c
+                if cfg.band_speeds == "mass_limited":
+                    slowest = u.min_speed  # the band may be flown down to the stall speed
+                need = slowest / u.band_max_speeds[i]
                 most = (1 - need) * (u.fuel_capacity + u.empty_mass) / -mp.phi_acc
                 if most < u.fuel_capacity:
                     limits.setdefault(uid, {})[(i, j)] = max(most, 0.0)
@@ -281,6 +290,69 @@ class MassDynamicsPlugin(Plugin):
             [(u, t) for u, t in ctx.index.fly_t if u in limits],
             rule=rule,
             doc="(2.28) valid inequality: fast bands only with little fuel",
+        )
+
+    @family("(2.22') with (2.28)", replaces="flight_dynamics.speed_definition")
+    def speed_definition(self, ctx: BuildContext, m: Any, cfg: MassDynamicsConfig) -> None:
+        """(2.22') where a heavier UAV flies a band slower: speed in ``[max(v̲, f(g) θ), θ]``.
+
+        Read literally, (2.22') pins the speed of band (i, j) to ``θ_{u,i,j}`` while (2.28) caps
+        it at ``f(g) v̄_{u,i}``: full throttle (``θ = v̄``) would need ``g = 0``. With
+        ``band_speeds: mass_limited`` the lower side of (2.22') is the band's polygon radius
+        ``R`` less a slack ``λ_u(t) ≥ 0`` (``speed_slack``) with ``λ ≤ R (1 − f(g))`` in the band
+        flown (``speed_slack_mass``, big-M ``max λ``) and ``λ ≤ R − max(v̲_u/c, f(F) R)`` (no
+        stall, ``speed_slack_floor``; 0 without a band). The band's fuel flow is charged
+        whatever the speed, which errs on the safe side. ``nominal`` builds (2.22') as written.
+        """
+        fd = ctx.block("flight_dynamics")
+        if cfg.band_speeds == "nominal":
+            band_speed_rows(ctx, m, "(2.22')", fd.b_bar)
+            return
+        core, g, c = ctx.block("core"), ctx.grid, ctx.polygon.factor
+        room: dict[str, dict[tuple[int, int], float]] = {}
+        for uid, u in ctx.uavs.items():
+            mp = mass_params(ctx, uid)
+            for i, j in u.bands:
+                r = band_radius(u, i, j, c)
+                gap = r - max(u.min_speed / c, r * mp.factor(u.fuel_capacity))
+                if gap > 1e-9:
+                    room.setdefault(uid, {})[(i, j)] = gap
+        fly = [(u, t) for u, t in ctx.index.fly_t if u in room]
+        m.speed_slack = pyo.Var(
+            fly,
+            bounds=lambda _m, u, t: (0, max(room[u].values())),
+            doc="(2.22') with (2.28): how much slower than θ a heavier UAV flies its band (km/h)",
+        )
+
+        def s(u: str, i: int, j: int, t: int) -> Any:
+            p = ctx.uavs[u]
+            return core.s[u, p.band_names[i], p.throttle_names[j], g.coarse(t)]
+
+        m.speed_slack_floor = pyo.Constraint(
+            fly,
+            rule=lambda _m, u, t: (
+                m.speed_slack[u, t] <= sum(gap * s(u, i, j, t) for (i, j), gap in room[u].items())
+            ),
+            doc="(2.22') with (2.28): never below the stall speed, none without a band",
+        )
+
+        def mass_rule(_m: Any, u: str, t: int, i: int, j: int) -> Any:
+            p, mp = ctx.uavs[u], mass_params(ctx, u)
+            r = band_radius(p, i, j, c)
+            lost = -mp.phi_acc * r * core.fuel[u, t] / (p.fuel_capacity + p.empty_mass)
+            return m.speed_slack[u, t] <= lost + max(room[u].values()) * (1 - s(u, i, j, t))
+
+        m.speed_slack_mass = pyo.Constraint(
+            [(u, t, i, j) for u, t in fly for (i, j) in room[u]],
+            rule=mass_rule,
+            doc="(2.22') with (2.28): at most R (1 − f(g)) slower in the band flown",
+        )
+        band_speed_rows(
+            ctx,
+            m,
+            "(2.22') with (2.28)",
+            fd.b_bar,
+            slack=lambda u, t: m.speed_slack[u, t] if u in room else 0,
         )
 
     @family("(2.27)")

@@ -14,7 +14,8 @@ from uavdsl.verify.report import (
     dyn_tol,
     fmt_v,
 )
-from uavdsl_plugins.core.verify import band_flow
+from uavdsl_plugins.core.verify import band_flow, band_speed_check
+from uavdsl_plugins.flight_dynamics.plugin import band_radius
 from uavdsl_plugins.mass_dynamics.plugin import MassDynamicsConfig, MassParams
 
 
@@ -23,6 +24,8 @@ def verify(ctx: VerifyContext, cfg: MassDynamicsConfig) -> list[Violation]:
     for u in ctx.uavs.values():
         mp = MassParams(u.params, cfg)
         out += check_caps(ctx, u, mp)
+        if ctx.built("mass_dynamics.speed_definition"):
+            out += check_band_speeds(ctx, u, mp, cfg)
         out += check_fuel_balance(ctx, u, mp)
     if len(ctx.uavs) == len(ctx.mission.uavs) and ctx.built("mass_dynamics.objective.takeoff_fuel"):
         w = ctx.mission.spec.objective
@@ -71,6 +74,26 @@ def check_caps(ctx: VerifyContext, u: ReplayUav, mp: MassParams) -> list[Violati
             )
             out.append(ctx.violation("mass", u.id, t, msg, acc - acc_top))
     return out
+
+
+def check_band_speeds(
+    ctx: VerifyContext, u: ReplayUav, mp: MassParams, cfg: MassDynamicsConfig
+) -> list[Violation]:
+    """(2.22') with (2.28): ``mass_limited`` — the true speed of band (i, j) lies in
+    ``[max(v̲, c R f(g)), R]`` (``R`` its polygon radius, ``c = cos(π/K)``); ``nominal`` — in
+    ``[c R, R]`` as without mass dynamics."""
+    c = math.cos(math.pi / ctx.mission.spec.linearization.directions)
+
+    def radius(i: int, j: int) -> float:
+        return band_radius(u.params, i, j, c)
+
+    def floor(t: int, i: int, j: int) -> float:
+        r = radius(i, j)
+        if cfg.band_speeds == "nominal":
+            return r * c
+        return max(u.params.min_speed, c * r * min(1.0, float(mp.factor(u.traj.fuel[t]))))
+
+    return band_speed_check(ctx, u, radius, "(2.22') with (2.28)", floor)
 
 
 def check_fuel_balance(ctx: VerifyContext, u: ReplayUav, mp: MassParams) -> list[Violation]:

@@ -1,6 +1,7 @@
 # Formulation snapshot: fuel-dependent flight dynamics of Sect. 2.2: ceiling (2.27), the speed
-# and acceleration caps (2.28)-(2.29) through the core's extra_caps slot, the band fuel cut,
-# fuel balance (2.20i)-(2.20iv) and objective (3'); flight_dynamics comes with it (required).
+# and acceleration caps (2.28)-(2.29) through the core's extra_caps slot, mass-limited band
+# speeds (2.22') with (2.28), fuel balance (2.20i)-(2.20iv) and objective (3');
+# flight_dynamics comes with it (required).
 # One Heron TP, T = 3, n_f = 1.
 # Regenerate with `make snapshots`.
 name: mass-dynamics

@@ -1,0 +1,8 @@
+\ family: core.landing_once
+\ equations: (2.11)
+\ mission: mass-nominal
+\ components: landing_once
+\ rows: 3
+core.landing_once[UAV-1,0]: -1 core.b_minus[UAV-1,0] +1 core.b_minus[UAV-1,1] <= 0
+core.landing_once[UAV-1,1]: -1 core.b_minus[UAV-1,1] +1 core.b_minus[UAV-1,2] <= 0
+core.landing_once[UAV-1,2]: -1 core.b_minus[UAV-1,2] +1 core.b_minus[UAV-1,3] <= 0
