@@ -177,7 +177,8 @@ def check_vertical(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:
 def check_ground(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:
     """A UAV whose coarse step is grounded (``airborne[k] ≠ 1``) does not move at all: no
     speed, no drift, its position unchanged until the take-off roll (the last fine step before
-    an airborne coarse step), altitude 0."""
+    an airborne coarse step). Its altitude (0 on the ground) belongs to the altitude limits
+    (:func:`ground_altitude_check`), which a plugin may replace (``rcp``: stopped mid-air)."""
     tr, g, out = u.traj, ctx.grid, []
     drift = ctx.drift[u.id]
     for t in range(g.n_fine + 1):
@@ -189,10 +190,6 @@ def check_ground(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:
         if speed > SPEED_TOL:
             out.append(
                 ctx.violation("ground", u.id, t, f"|v| = {fmt_v(speed)} km/h on the ground", speed)
-            )
-        if tr.z[t] > ALTITUDE_TOL:
-            out.append(
-                ctx.violation("ground", u.id, t, f"z = {fmt_v(tr.z[t])} km on the ground", tr.z[t])
             )
         if t == g.n_fine:
             continue
@@ -276,9 +273,24 @@ def check_variable_bounds(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:
     return out
 
 
+def ground_altitude_check(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:
+    """(2.4) and its variants: ``z ≤ h̄ b``, so altitude 0 on the ground."""
+    tr, g, out = u.traj, ctx.grid, []
+    for t in range(g.n_fine + 1):
+        if u.airborne(g.coarse(t)):
+            continue
+        ctx.count("ground")
+        if tr.z[t] > ALTITUDE_TOL:
+            out.append(
+                ctx.violation("ground", u.id, t, f"z = {fmt_v(tr.z[t])} km on the ground", tr.z[t])
+            )
+    return out
+
+
 def check_altitude_limits(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:
-    """(2.4) airborne: ``h̲_u ≤ z ≤ min(h̄_u, area top)``."""
-    tr, p, g, out = u.traj, u.params, ctx.grid, []
+    """(2.4) airborne: ``h̲_u ≤ z ≤ min(h̄_u, area top)``; on the ground ``z = 0``."""
+    tr, p, g = u.traj, u.params, ctx.grid
+    out = ground_altitude_check(ctx, u)
     top = min(p.max_altitude, ctx.mission.spec.area.max[2])
     for t in range(g.n_fine + 1):
         if not u.airborne(g.coarse(t)):

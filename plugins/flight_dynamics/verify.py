@@ -10,7 +10,12 @@ import math
 
 from uavdsl.verify.context import ReplayUav, VerifyContext
 from uavdsl.verify.report import ALTITUDE_TOL, RATE_TOL, SPEED_TOL, Violation, fmt_v
-from uavdsl_plugins.core.verify import acceleration_check, altitude_band_check, band_speed_check
+from uavdsl_plugins.core.verify import (
+    acceleration_check,
+    altitude_band_check,
+    band_speed_check,
+    ground_altitude_check,
+)
 from uavdsl_plugins.flight_dynamics.plugin import (
     FlightDynamicsConfig,
     band_radius,
@@ -31,15 +36,19 @@ def replay(ctx: VerifyContext, cfg: FlightDynamicsConfig) -> None:
 
 def verify(ctx: VerifyContext, cfg: FlightDynamicsConfig) -> list[Violation]:
     out: list[Violation] = []
+    checks = [
+        ("min_speed_indicator", lambda u: check_min_speed_indicator(ctx, u, cfg)),
+        ("altitude_limits", lambda u: check_altitude_limits(ctx, u)),
+        ("speed_limits", lambda u: check_speed_limits(ctx, u)),
+        ("acceleration_limits", lambda u: check_acceleration(ctx, u, cfg)),
+        ("speed_definition", lambda u: check_speed_definition(ctx, u)),
+        ("altitude_bands", lambda u: altitude_band_check(ctx, u, u.params.band_ceilings[0])),
+        ("descent_limits", lambda u: check_rates(ctx, u)),
+    ]
     for u in ctx.uavs.values():
-        out += check_min_speed_indicator(ctx, u, cfg)
-        out += check_altitude_limits(ctx, u)
-        out += check_speed_limits(ctx, u)
-        out += check_acceleration(ctx, u, cfg)
-        if ctx.built("flight_dynamics.speed_definition"):
-            out += check_speed_definition(ctx, u)
-        out += altitude_band_check(ctx, u, u.params.band_ceilings[0])
-        out += check_rates(ctx, u)
+        for member, check in checks:
+            if ctx.built(f"flight_dynamics.{member}"):
+                out += check(u)
     return out
 
 
@@ -76,8 +85,9 @@ def check_min_speed_indicator(
 
 
 def check_altitude_limits(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:
-    """(2.4') ``h̲_u b̄ ≤ z ≤ min(h̄_u, area top)`` while airborne."""
-    tr, p, g, out = u.traj, u.params, ctx.grid, []
+    """(2.4') ``h̲_u b̄ ≤ z ≤ min(h̄_u, area top)`` while airborne, 0 on the ground."""
+    tr, p, g = u.traj, u.params, ctx.grid
+    out = ground_altitude_check(ctx, u)
     top = min(p.max_altitude, ctx.mission.spec.area.max[2])
     for t in range(g.n_fine + 1):
         k = g.coarse(t)

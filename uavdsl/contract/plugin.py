@@ -8,7 +8,7 @@ all active plugins in dependency order before the next one starts:
 * build: ``derive`` → ``declare`` → ``contribute`` → constraint families → objective terms;
 * after a solve: ``series`` (output columns), ``derived`` (``uavdsl derive``);
 * ``uavdsl verify``: ``replay`` → ``verify``;
-* ``uavdsl plot``: ``draw``; the starting heuristic: ``planning_hints``.
+* ``uavdsl plot``: ``draw``; the starting solution: ``warm_start``, ``planning_hints``.
 
 Constraint families and objective terms are methods marked with :func:`family` and
 :func:`objective_term`. Each has a stable full name (``core.fuel_balance``,
@@ -272,6 +272,13 @@ class Plugin:
         forbidden regions, range) — the starting heuristic knows no plugin by name."""
         return {}
 
+    def warm_start(self, ctx: BuildContext, block: Any, cfg: Any) -> list[tuple[Any, float]]:
+        """Variables of the built model with the values a known plan gives them (e.g. the
+        binaries of a construction): the solver fixes them, completes the rest in a short solve
+        and starts HiGHS from the completed assignment, before any generic start. ``[]``: no
+        start from this plugin."""
+        return []
+
 
 # --- hooks: their parameters and what they must return ----------------------------------------
 
@@ -305,6 +312,12 @@ def _is_bounds(value: Any) -> bool:
     )
 
 
+def _is_fixings(value: Any) -> bool:
+    return isinstance(value, list) and all(
+        isinstance(v, tuple) and len(v) == 2 and isinstance(v[1], (int, float)) for v in value
+    )
+
+
 def _is_hints(value: Any) -> bool:
     return isinstance(value, dict) and all(
         isinstance(k, str) and isinstance(v, PlanningHints) for k, v in value.items()
@@ -333,6 +346,7 @@ HOOKS: dict[str, HookSpec] = {
     "verify": HookSpec(("vctx", "cfg"), "list[Violation]", _is_list_of("Violation")),
     "draw": HookSpec(("mission", "solution", "cfg", "views"), "None", lambda v: v is None),
     "planning_hints": HookSpec(("mission", "cfg"), "dict[uav, PlanningHints]", _is_hints),
+    "warm_start": HookSpec(("ctx", "block", "cfg"), "list[(variable, value)]", _is_fixings),
 }
 """Every hook a plugin may implement."""
 

@@ -187,6 +187,10 @@ class SolveOutcome:
     solver_version: str
     interrupted: bool = False
     """The run was stopped by SIGINT/SIGTERM (see :class:`InterruptGuard`)."""
+    start: str | None = None
+    """Which starting solution HiGHS got: ``plugin``, ``routes``, ``grounded`` or none."""
+    start_seconds: float = 0.0
+    """Seconds spent finding it (included in ``seconds``)."""
 
     @property
     def has_solution(self) -> bool:

@@ -4,6 +4,8 @@ On paper-sized missions HiGHS's own heuristics may find no feasible point for mi
 dives head for the many-waypoint region of the LP bound, where the speed equalities and band
 choices rarely fit. Two starts help:
 
+* a plugin's ``warm_start`` (first, when one offers it): its fixings completed by HiGHS, e.g.
+  the construction of Proposition 4 for a Random Circle Problem;
 * ``grounded``: nobody takes off — feasible whenever every UAV may stay at its start; an
   incumbent from the first second, so a time limit always returns a valid plan.
 * ``routes`` (default): a greedy team-orienteering plan (:mod:`uavdsl.solver.routes`) fixes which
@@ -48,6 +50,37 @@ def grounded_start(model: Any, time_limit: float = 30.0) -> list[tuple[Any, floa
     if not outcome.has_solution:
         return None
     return _values(model)
+
+
+def plugin_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]] | None:
+    """The plugins' ``warm_start`` fixings completed into a solution, or ``None``.
+
+    Every active plugin may name variables with values a known plan gives them (``rcp``: the
+    construction of Proposition 4); they are fixed, HiGHS finds any solution of what is left
+    (stopping at the first), and the complete assignment is returned. ``None`` when no plugin
+    offers one or the completion fails within ``time_limit``.
+    """
+    model, mission = built.model, built.mission
+    fixings: list[tuple[Any, float]] = []
+    for p in built.plugins:
+        cfg = mission.configs[p.name]
+        fixings += call(p, "warm_start", built.ctx, built.ctx.block(p.name), cfg)
+    if not fixings:
+        return None
+    fixed = []
+    for var, value in fixings:
+        if not var.fixed:
+            var.fix(value)
+            fixed.append(var)
+    try:
+        outcome = solve_model(
+            model,
+            SolveSettings(time_limit=time_limit, gap=1.0, options={"mip_max_improving_sols": 1}),
+        )
+    finally:
+        for var in fixed:
+            var.unfix()
+    return _values(model) if outcome.has_solution else None
 
 
 def planning_hints(built: BuiltModel) -> dict[str, PlanningHints]:
@@ -260,17 +293,22 @@ def solve_with_start(
     """
     model = built.model
     t0 = time.perf_counter()
-    start = None
+    start, used = None, None
     if settings.start in ("routes", "grounded"):
         share = 0.5 if settings.start == "routes" else 0.2
         budget = 60.0 if settings.time_limit is None else max(1.0, share * settings.time_limit)
-        if settings.start == "routes":
-            start = route_start(built, budget)
+        start, used = plugin_start(built, budget), "plugin"
+        if start is None and settings.start == "routes":
+            left = max(1.0, budget - (time.perf_counter() - t0))
+            start, used = route_start(built, left), "routes"
         if start is None:
-            start = grounded_start(model, max(1.0, budget - (time.perf_counter() - t0)))
+            left = max(1.0, budget - (time.perf_counter() - t0))
+            start, used = grounded_start(model, left), "grounded"
     spent = time.perf_counter() - t0
     if settings.time_limit is not None:
         settings = dataclasses.replace(settings, time_limit=max(1.0, settings.time_limit - spent))
     outcome = solve_model(model, settings, log_path, on_progress, start)
     outcome.seconds += spent
+    outcome.start = used if start is not None else None
+    outcome.start_seconds = spent
     return outcome

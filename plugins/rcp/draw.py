@@ -1,0 +1,34 @@
+"""The ``rcp`` layer of ``uavdsl plot``: the circle, the inner circle of Proposition 4, and the
+start and end points.
+
+Called by :meth:`RcpPlugin.draw`; matplotlib is imported only here.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from uavdsl_plugins.rcp.instance import Instance, paper_bounds
+
+if TYPE_CHECKING:
+    from uavdsl.contract.plugin import Views
+    from uavdsl.mission.loader import LoadedMission
+    from uavdsl.results.solution import Solution
+    from uavdsl_plugins.rcp.plugin import RcpConfig
+
+
+def draw(mission: LoadedMission, solution: Solution, cfg: RcpConfig, views: Views) -> None:
+    """The circle (solid), the circle the construction of Proposition 4 rotates on (dashed),
+    start (diamond) and end (diamond labelled with the UAV) points as in the paper's Fig. 14."""
+    from matplotlib.patches import Circle
+
+    inst = Instance.from_mission(mission)
+    ax = views.map
+    ax.add_patch(Circle(inst.center, inst.radius, fill=False, color="black", lw=0.8))
+    r_ub = paper_bounds(inst).r_ub
+    if r_ub > 0:
+        ax.add_patch(Circle(inst.center, r_ub, fill=False, color="gray", lw=0.8, ls="--"))
+    for u in mission.uavs.values():
+        ax.plot(*u.start[:2], marker="D", ms=4, color="gray", ls="none")
+        ax.plot(*u.end[:2], marker="D", ms=4, color="black", ls="none")
+        ax.annotate(u.id, u.end[:2], fontsize=7, xytext=(3, 3), textcoords="offset points")
