@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 from uavdsl.verify.context import ReplayUav, VerifyContext
 from uavdsl.verify.report import ALTITUDE_TOL, RATE_TOL, SPEED_TOL, Violation, fmt_v
@@ -36,7 +37,7 @@ def replay(ctx: VerifyContext, cfg: FlightDynamicsConfig) -> None:
 
 def verify(ctx: VerifyContext, cfg: FlightDynamicsConfig) -> list[Violation]:
     out: list[Violation] = []
-    checks = [
+    checks: list[tuple[str, Callable[[ReplayUav], list[Violation]]]] = [
         ("min_speed_indicator", lambda u: check_min_speed_indicator(ctx, u, cfg)),
         ("altitude_limits", lambda u: check_altitude_limits(ctx, u)),
         ("speed_limits", lambda u: check_speed_limits(ctx, u)),

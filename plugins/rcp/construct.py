@@ -17,11 +17,14 @@ by the widest margin); HiGHS completes speeds, headings and bands in a short sol
 
 from __future__ import annotations
 
+import itertools
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from uavdsl.assembly.context import BuildContext
+from uavdsl.linear import selector
 from uavdsl.mission.loader import LoadedMission
 from uavdsl_plugins.rcp import bounds
 from uavdsl_plugins.rcp.instance import Instance, model_speed, paper_bounds
@@ -31,6 +34,10 @@ Point3 = tuple[float, float, float]
 #: A face counts as kept by the construction when it clears the safety box up to this share
 #: (layers are exactly ε^z apart).
 FACE_TOL = 1e-9
+
+#: The construction keeps every pair ``(1 + MARGIN)‖ε‖`` apart, so the linear programme that
+#: completes it has room to fly the exact model speeds.
+MARGIN = 0.03
 
 
 @dataclass(frozen=True)
@@ -87,31 +94,52 @@ def _along(
     return (center[0] + rho * math.cos(ang), center[1] + rho * math.sin(ang))
 
 
-def construct(
-    inst: Instance, steps: int, layers: Sequence[int] | None, speed: float
-) -> Construction:
-    """The construction flown in exactly ``steps`` coarse steps, each layer at the speed that
-    takes its path that long; ``r^ub`` from the straight flight at ``speed`` (the caller checks
-    that the model can fly it)."""
-    n = len(inst.starts)
-    layer_of = list(layers) if layers is not None else [0] * n
-    eps = inst.safety_norm
+def path_length(start: tuple[float, float], center: tuple[float, float], r_ub: float) -> float:
+    """In to ``r^ub``, half a circle, out again: ``2(d − r^ub) + π r^ub``."""
+    return 2 * (math.dist(start, center) - r_ub) + math.pi * r_ub
+
+
+def layer_radii(
+    inst: Instance, layer_of: Sequence[int], speed: float, margin: float = MARGIN
+) -> dict[int, float]:
+    """``r^ub`` per altitude layer, with the pair distance kept at ``(1 + margin)‖ε‖``."""
     radii: dict[int, float] = {}
     for i in sorted(set(layer_of)):
-        members = [inst.starts2d[u] for u in range(n) if layer_of[u] == i]
+        members = [inst.starts2d[u] for u in range(len(layer_of)) if layer_of[u] == i]
+        eps = inst.safety_norm * (1 + margin)
         radii[i] = bounds.straight_in(members, inst.center, speed, inst.dt, eps).r_ub
+    return radii
+
+
+def construct(
+    inst: Instance,
+    steps: int,
+    layers: Sequence[int] | None,
+    speed: float,
+    distance: Callable[[int, float], list[float]] | None = None,
+) -> Construction:
+    """The construction flown in ``steps`` coarse steps; ``r^ub`` from the straight flight at
+    ``speed``. ``distance(u, length)`` gives UAV ``u``'s arc length flown at every step
+    ``0..T`` of its path of ``length`` km (default: uniform speed over all ``T`` steps)."""
+    n = len(inst.starts)
+    layer_of = list(layers) if layers is not None else [0] * n
+    radii = layer_radii(inst, layer_of, speed)
     tracks = []
     for u, start in enumerate(inst.starts):
         r_ub = radii[layer_of[u]]
-        d = math.dist(start[:2], inst.center)
-        length = 2 * (d - r_ub) + math.pi * r_ub
+        length = path_length(start[:2], inst.center, r_ub)
+        flown = (
+            distance(u, length)
+            if distance is not None
+            else [length * k / steps for k in range(steps + 1)]
+        )
         if layers is not None and inst.altitude is not None:
             level = inst.altitude[0] + layer_of[u] * inst.safety[2]
         else:
             level = start[2]
         track = []
         for k in range(steps + 1):
-            x, y = _along(start[:2], inst.center, r_ub, length * k / steps)
+            x, y = _along(start[:2], inst.center, r_ub, flown[k])
             hours = k * inst.dt
             left = (steps - k) * inst.dt
             gap = abs(start[2] - level)
@@ -125,6 +153,47 @@ def construct(
     )
 
 
+@dataclass(frozen=True)
+class Schedule:
+    """Per coarse step ``0..T−1`` the throttle band flown (``None``: stopped) and the planned
+    true speed (km/h), and the arc length flown at every step ``0..T``."""
+
+    throttle: tuple[int | None, ...]
+    speed: tuple[float, ...]
+    flown: tuple[float, ...]
+
+
+def schedule(length: float, speeds: Sequence[float], steps: int, dt: float) -> Schedule | None:
+    """Fly ``length`` km with the throttle bands of planned ``speeds`` (km/h), the faster one of
+    two neighbouring bands first, so that the trapezoidal positions of the model
+    (``Δr = Δt (v_k + v_{k+1})/2``, at rest at arrival) reach the end exactly; early arrival
+    (then stop) when even the slowest band is too fast. ``None`` if the fastest is too slow."""
+    order = sorted(range(len(speeds)), key=lambda j: speeds[j])
+    need = length / dt  # Σ_{k<T0} p_k − p_0/2
+    if need > (steps - 0.5) * speeds[order[-1]]:
+        return None
+    arrive = steps
+    if need < (steps - 0.5) * speeds[order[0]]:
+        arrive = max(1, math.floor(need / speeds[order[0]] + 0.5))
+    lo, hi = order[0], order[0]
+    for a, b in itertools.pairwise(order):
+        if need >= (arrive - 0.5) * speeds[a]:
+            lo, hi = a, b
+    # n steps at hi (the first one included) and arrive − n at lo
+    n = round((need - (arrive - 0.5) * speeds[lo]) / (speeds[hi] - speeds[lo] or 1.0))
+    n = min(max(n, 0), arrive)
+    throttle: list[int | None] = [hi if k < n else lo for k in range(arrive)]
+    throttle += [None] * (steps - arrive)
+    planned = [speeds[j] if j is not None else 0.0 for j in throttle]
+    total = sum(planned) - planned[0] / 2
+    planned = [p * need / total for p in planned]  # the small rest, spread over every step
+    flown = [0.0]
+    for k in range(steps):
+        nxt = planned[k + 1] if k + 1 < steps else 0.0
+        flown.append(min(flown[-1] + dt * (planned[k] + nxt) / 2, length))
+    return Schedule(tuple(throttle), tuple(planned), tuple(flown))
+
+
 def face_ratios(p: Point3, q: Point3, safety: tuple[float, float, float]) -> dict[str, float]:
     """How far ``p − q`` lies beyond each face of the safety box, in units of ``ε``."""
     out = {}
@@ -135,29 +204,113 @@ def face_ratios(p: Point3, q: Point3, safety: tuple[float, float, float]) -> dic
     return out
 
 
-def fixings(
-    mission: LoadedMission, model: Any, pairs: Sequence[tuple[str, str]]
-) -> list[tuple[Any, float]]:
-    """What the construction decides for a model of ``T`` steps: every UAV airborne on
-    ``0..T−1``, and per pair and step the face it keeps; ``[]`` when ``T`` is shorter than the
-    construction needs (:func:`model_steps`)."""
-    steps = mission.grid.steps
+def fixings(ctx: BuildContext, pairs: Sequence[tuple[str, str]]) -> list[tuple[Any, float]]:
+    """Every binary of the model as the construction sets it, for ``T`` steps: airborne until
+    arrival, the polygon edge nearest the path's direction, the altitude and throttle band of
+    the speed schedule, and per pair and step the safety face kept by the widest margin (the
+    others 0). ``[]`` when ``T`` is shorter than the construction needs (:func:`model_steps`)
+    or a UAV cannot keep the schedule's speeds. What is left is a linear programme."""
+    mission, model, grid = ctx.mission, ctx.model, ctx.grid
+    steps = grid.steps
     size = model_steps(mission)
-    if steps < size.steps:
+    if steps < size.steps or grid.fine_steps != 0:
         return []
     inst = Instance.from_mission(mission)
-    plan = construct(inst, steps, size.layers, size.speed)
-    index = {uid: i for i, uid in enumerate(mission.uavs)}
+    ids = list(mission.uavs)
+    c = ctx.polygon.factor
+    plans: dict[str, tuple[int, Schedule]] = {}
+    layer_of = list(size.layers) if size.layers is not None else [0] * len(ids)
+    radii = layer_radii(inst, layer_of, size.speed)
+    for idx, uid in enumerate(ids):
+        u = ctx.uavs[uid]
+        level = inst.starts[idx][2]
+        if size.layers is not None and inst.altitude is not None:
+            level = inst.altitude[0] + layer_of[idx] * inst.safety[2]
+        band = _band_at(ctx, uid, level)
+        if band is None:
+            return []
+        theta = ctx.slots.band_speed[uid][band]
+        speeds = [max(c * th, u.min_speed) for th in theta]
+        length = path_length(inst.starts2d[idx], inst.center, radii[layer_of[idx]])
+        plan = schedule(length, speeds, steps, inst.dt)
+        if plan is None:
+            return []
+        plans[uid] = (band, plan)
+    built = construct(
+        inst, steps, size.layers, size.speed, lambda u, _length: list(plans[ids[u]][1].flown)
+    )
+    core = model.core
     out: list[tuple[Any, float]] = []
-    for uid in mission.uavs:
-        out += [(model.core.b[uid, k], 1.0) for k in range(steps)]
+
+    def put(var: Any, value: float) -> None:
+        if not var.fixed:
+            out.append((var, value))
+
+    log = mission.spec.linearization.heading_encoding == "log"
+    fly_t = set(ctx.index.fly_t)
+    width = selector.bits(ctx.polygon.size)
+    for idx, uid in enumerate(ids):
+        u, (band, plan), track = ctx.uavs[uid], plans[uid], built.tracks[idx]
+        for k in range(steps):
+            flying = plan.throttle[k] is not None
+            put(core.b[uid, k], 1.0 if flying else 0.0)
+            for i, j in u.bands:
+                chosen = flying and i == band and j == plan.throttle[k]
+                put(core.s[uid, u.band_names[i], u.throttle_names[j], k], 1.0 if chosen else 0.0)
+            t = grid.fine_of(k)
+            if (uid, t) not in fly_t:
+                continue
+            edge = _edge(ctx, _direction(inst, track, k)) if flying else None
+            if log:
+                code = selector.gray_code(edge, width) if edge is not None else (0,) * width
+                for bit in range(width):
+                    put(core.heading[uid, t, bit], float(code[bit]))
+            else:
+                for e in range(ctx.polygon.size):
+                    put(core.heading[uid, t, e], 1.0 if e == edge else 0.0)
     apart = getattr(getattr(model, "collision", None), "apart", None)
     if apart is None:
         return out
+    index = {uid: i for i, uid in enumerate(ids)}
     for u, v in pairs:
         for k in range(steps + 1):
-            ratios = face_ratios(plan.tracks[index[u]][k], plan.tracks[index[v]][k], inst.safety)
-            face, ratio = max(ratios.items(), key=lambda fr: fr[1])
-            if ratio >= 1 - FACE_TOL and (u, v, k, face) in apart:
-                out.append((apart[u, v, k, face], 1.0))
+            ratios = face_ratios(built.tracks[index[u]][k], built.tracks[index[v]][k], inst.safety)
+            present = {f: r for f, r in ratios.items() if (u, v, k, f) in apart}
+            if not present:
+                continue
+            face, ratio = max(present.items(), key=lambda fr: fr[1])
+            if ratio < 1 - FACE_TOL:
+                continue
+            for f in present:
+                put(apart[u, v, k, f], 1.0 if f == face else 0.0)
     return out
+
+
+def _band_at(ctx: BuildContext, uid: str, z: float) -> int | None:
+    """The altitude band the model may fly at altitude ``z`` (its band binaries not pruned)."""
+    u, core = ctx.uavs[uid], ctx.model.core
+    for i in range(len(u.band_names)):
+        if not u.band_floors[i] <= z <= u.band_ceilings[i]:
+            continue
+        var = core.s[uid, u.band_names[i], u.throttle_names[-1], 0]
+        if not (var.fixed and var.value == 0):
+            return i
+    return None
+
+
+def _direction(inst: Instance, track: Sequence[Point3], k: int) -> tuple[float, float]:
+    """The flight direction at step ``k``: towards the centre at the start (14), else the
+    central difference of the planned positions."""
+    if k == 0:
+        s = track[0]
+        return (inst.center[0] - s[0], inst.center[1] - s[1])
+    a, b = track[k - 1], track[min(k + 1, len(track) - 1)]
+    return (b[0] - a[0], b[1] - a[1])
+
+
+def _edge(ctx: BuildContext, direction: tuple[float, float]) -> int:
+    """The polygon edge whose normal is nearest ``direction``."""
+    dirs = ctx.polygon.directions
+    return max(
+        range(len(dirs)), key=lambda e: dirs[e][0] * direction[0] + dirs[e][1] * direction[1]
+    )

@@ -7,6 +7,7 @@ hold along any direction for a whole flight, which sizes the constructive warm s
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -77,7 +78,7 @@ class Instance:
         angles = sorted(
             math.atan2(y - self.center[1], x - self.center[0]) for x, y in self.starts2d
         )
-        gaps = [b - a for a, b in zip(angles, angles[1:], strict=False)]
+        gaps = [b - a for a, b in itertools.pairwise(angles)]
         gaps.append(angles[0] + 2 * math.pi - angles[-1])
         return all(abs(gap - 2 * math.pi / n) < EVEN_TOL for gap in gaps)
 
@@ -155,7 +156,7 @@ def model_speed(mission: LoadedMission, steps: int) -> float:
     c = math.cos(math.pi / mission.spec.linearization.directions)
     hours = steps * mission.grid.dt
     out = math.inf
-    for uid, u in mission.uavs.items():
+    for u in mission.uavs.values():
         lo, hi = (u.start[2], u.start[2]) if cfg.dim == 2 or cfg.altitude is None else cfg.altitude
         bands = [
             i

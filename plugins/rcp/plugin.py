@@ -93,7 +93,7 @@ class RcpPlugin(Plugin):
 
     name = "rcp"
     Config = RcpConfig
-    requires = ("mass_dynamics", "collision")
+    requires = ("mass_dynamics",)
     summary = "Random Circle Problem (Sect. 3): start in the air, stop at the end, (14), (27)"
 
     # --- load ----------------------------------------------------------------------------------
@@ -303,6 +303,18 @@ class RcpPlugin(Plugin):
         if cfg.objective != "arrival":
             return None
         return -m.arrival
+
+    def warm_start(self, ctx: BuildContext, block: Any, cfg: RcpConfig) -> list[tuple[Any, float]]:
+        """The construction behind Proposition 4/5 (fly in, half a turn, fly out): every UAV
+        airborne until ``T`` and per pair and step the safety face it keeps; ``[]`` when ``T`` is
+        shorter than the construction needs."""
+        from uavdsl_plugins.collision.plugin import pair_list
+        from uavdsl_plugins.rcp.construct import fixings
+
+        pairs = []
+        if "collision" in ctx.mission.active:
+            pairs = pair_list(ctx.mission.configs["collision"], list(ctx.uavs))
+        return fixings(ctx, pairs)
 
     # --- after the solve -----------------------------------------------------------------------
     def verify(self, vctx: VerifyContext, cfg: RcpConfig) -> list[Violation]:

@@ -37,15 +37,16 @@ def verify(ctx: VerifyContext, cfg: RcpConfig) -> list[Violation]:
         if ctx.built("rcp.altitude_bands"):
             out += altitude_band_check(ctx, u, None)
     if len(ctx.uavs) == len(ctx.mission.uavs) and cfg.objective == "arrival":
-        latest = max(arrival_step(ctx, u) for u in ctx.uavs.values())
+        latest = max(min(arrival_step(ctx, u), ctx.grid.steps) for u in ctx.uavs.values())
         out += ctx.check_term("rcp.objective.arrival", -float(latest))
     return out
 
 
 def arrival_step(ctx: VerifyContext, u: ReplayUav) -> int:
-    """The coarse step at which the UAV stops (``T`` if it is still flying at the horizon)."""
+    """The coarse step at which the UAV stops (``T + 1`` if it is still flying at the horizon,
+    where the core holds it at its end point)."""
     flags = u.traj.airborne
-    return next((k for k, f in enumerate(flags) if f != 1), ctx.grid.steps)
+    return next((k for k, f in enumerate(flags) if f != 1), len(flags))
 
 
 def check_stop(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:

@@ -123,7 +123,13 @@ def extract_solution(built: BuiltModel, outcome: SolveOutcome, settings: SolveSe
         objective_terms=terms,
         build_seconds=round(built.seconds, 3),
         solve_seconds=round(outcome.seconds, 3),
-        solver={"name": "highs", "version": outcome.solver_version, **settings.as_dict()},
+        solver={
+            "name": "highs",
+            "version": outcome.solver_version,
+            **settings.as_dict(),
+            "start_used": outcome.start,
+            "start_seconds": round(outcome.start_seconds, 3),
+        },
         model_size=model_size(built),
         time_grid=TimeGridData(
             steps=grid.steps,
