@@ -272,17 +272,17 @@ def fixings(ctx: BuildContext, pairs: Sequence[tuple[str, str]]) -> list[tuple[A
     if apart is None:
         return out
     index = {uid: i for i, uid in enumerate(ids)}
-    for u, v in pairs:
+    for a, b in pairs:
         for k in range(steps + 1):
-            ratios = face_ratios(built.tracks[index[u]][k], built.tracks[index[v]][k], inst.safety)
-            present = {f: r for f, r in ratios.items() if (u, v, k, f) in apart}
+            ratios = face_ratios(built.tracks[index[a]][k], built.tracks[index[b]][k], inst.safety)
+            present = {f: r for f, r in ratios.items() if (a, b, k, f) in apart}
             if not present:
                 continue
             face, ratio = max(present.items(), key=lambda fr: fr[1])
             if ratio < 1 - FACE_TOL:
                 continue
             for f in present:
-                put(apart[u, v, k, f], 1.0 if f == face else 0.0)
+                put(apart[a, b, k, f], 1.0 if f == face else 0.0)
     return out
 
 
