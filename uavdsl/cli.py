@@ -599,9 +599,36 @@ def docs(
         raise typer.Exit(EXIT_INVALID)
 
 
+COMMANDS_GROUP = "uavdsl.commands"
+"""Entry-point group of command groups (name → ``typer.Typer``): ``uavdsl rcp`` comes from
+``rcp = "uavdsl_plugins.rcp.cli:app"``; a third-party package adds its own the same way."""
+
+
+def add_command_groups(target: typer.Typer) -> None:
+    """Mount every installed command group; one that fails to load is named and skipped."""
+    from importlib.metadata import entry_points
+
+    taken = {c.name for c in target.registered_commands} | {
+        g.name for g in target.registered_groups
+    }
+    for ep in sorted(entry_points(group=COMMANDS_GROUP), key=lambda e: e.name):
+        if ep.name in taken:
+            continue
+        try:
+            sub = ep.load()
+            if not isinstance(sub, typer.Typer):
+                raise TypeError(f"{ep.value} is not a typer.Typer")
+        except Exception as exc:
+            err.print(f"warning: command group {ep.name!r} not loaded: {exc}", markup=False)
+            continue
+        target.add_typer(sub, name=ep.name)
+        taken.add(ep.name)
+
+
 def main() -> None:
     """Console-script entry point."""
     try:
+        add_command_groups(app)
         app()
     except SystemExit:
         raise

@@ -23,12 +23,15 @@ DT = 0.02
 START_ALTITUDE = 10.0
 ALTITUDE_3D = (9.0, 10.972)
 UAV_TYPE = "heron-tp"
-#: Directions of the speed polygon: T^min measured for K = 8, 16, 32 (docs/rcp.md); with 32 the
-#: polygon costs at most 0.5 % of the top speed, so T^min is not an artefact of K.
-DIRECTIONS = 32
+#: Directions of the speed polygon K: T^min measured for K = 8, 16, 32 (docs/rcp.md); 16 costs
+#: at most 1.9 % of the top speed (one step at most), and HiGHS finds plans where 32 stalls.
+DIRECTIONS = 16
 #: Redraws before giving up (only a ring too crowded for the safety box gets there).
 MAX_DRAWS = 100_000
 DECIMALS = 6
+#: km/h: the mission that sizes the horizon is first loaded with time for half a circle at this
+#: speed (slower than any fixed-wing UAV of the type library flies).
+PROBE_SPEED = 100.0
 
 
 class GenerateError(ValueError):
@@ -143,3 +146,15 @@ def mission_text(family: RcpFamily, steps: int) -> str:
         rcp += f", altitude: [{lo:g}, {hi:g}]"
     lines.append(rcp + "}")
     return "\n".join(lines) + "\n"
+
+
+def generate(family: RcpFamily) -> str:
+    """The mission file of one instance, its horizon ``T`` the steps the construction of
+    Proposition 4/5 needs in this model (so ``uavdsl solve`` on it always has a warm start)."""
+    from uavdsl.mission.loader import load_mission_text
+    from uavdsl_plugins.rcp.construct import model_steps
+
+    # any horizon long enough to pass the load-time reachability checks
+    probe_steps = math.ceil(math.pi * family.radius / (PROBE_SPEED * family.dt))
+    probe = load_mission_text(mission_text(family, probe_steps), file=f"<{family.name}>")
+    return mission_text(family, model_steps(probe).steps)

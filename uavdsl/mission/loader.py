@@ -110,10 +110,20 @@ def _section_field(plugin: Any) -> Any:
 
 
 def load_mission(
-    path: str | Path, registry: Registry | None = None, disabled: Sequence[str] = ()
+    path: str | Path,
+    registry: Registry | None = None,
+    disabled: Sequence[str] = (),
+    steps: int | None = None,
 ) -> LoadedMission:
-    """Read, validate and resolve a mission file; raises :class:`MissionError` with all problems."""
-    return _load(read_document(path), registry, disabled, to_solve=True)
+    """Read, validate and resolve a mission file; raises :class:`MissionError` with all problems.
+    ``steps`` replaces ``time.steps`` (a search over the horizon ``T``, e.g. ``uavdsl rcp
+    solve``); problems are still placed in the file."""
+    doc = read_document(path)
+    if steps is not None and isinstance(doc.data, dict) and isinstance(doc.data.get("time"), dict):
+        data = dict(doc.data)
+        data["time"] = {**data["time"], "steps": steps}
+        doc = YamlDocument(data, doc.source, doc.file, doc.problems)
+    return _load(doc, registry, disabled, to_solve=True)
 
 
 def load_mission_text(

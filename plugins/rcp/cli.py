@@ -1,0 +1,230 @@
+"""``uavdsl rcp``: generate, bound, solve and benchmark Random Circle Problems (Sect. 3, 4.3).
+
+Registered through the ``uavdsl.commands`` entry-point group, like any third-party command.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated
+
+import typer
+
+from uavdsl.cli import (
+    EXIT_FEASIBLE,
+    EXIT_INVALID,
+    EXIT_NO_SOLUTION,
+    EXIT_OK,
+    err,
+    handled,
+    out,
+)
+
+if TYPE_CHECKING:
+    from uavdsl.mission.loader import LoadedMission
+
+app = typer.Typer(
+    name="rcp",
+    help="Random Circle Problems (Sect. 3): generate instances, print the paper's bounds, "
+    "search T^min with the sequential method, run the benchmark.",
+    no_args_is_help=True,
+    add_completion=False,
+)
+
+Dim = Annotated[int, typer.Option("--dim", help="2 (Sect. 3.1) or 3 (Sect. 3.2).")]
+TimeLimit = Annotated[
+    float, typer.Option("--time-limit", help="Seconds per iteration of the sequential method.")
+]
+
+
+def _check_dim(dim: int) -> None:
+    if dim not in (2, 3):
+        err.print(f"error: --dim must be 2 or 3, got {dim}")
+        raise typer.Exit(EXIT_INVALID)
+
+
+@app.command()
+@handled
+def generate(
+    uavs: Annotated[int, typer.Option("--uavs", help="Fleet size N.")],
+    output: Annotated[Path, typer.Option("-o", "--output", help="Mission file to write.")],
+    seed: Annotated[int, typer.Option("--seed", help="Instance seed (same file everywhere).")] = 1,
+    dim: Dim = 2,
+    even: Annotated[bool, typer.Option("--even", help="Evenly spaced start angles.")] = False,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
+) -> None:
+    """Write an RCP mission: N heron-tp on a circle, each bound for the opposite point."""
+    import os
+
+    from uavdsl.results.files import OutputExistsError, refuse_symlink, write_text_atomic
+    from uavdsl_plugins.rcp.generate import GenerateError, RcpFamily
+    from uavdsl_plugins.rcp.generate import generate as make
+
+    _check_dim(dim)
+    if uavs < 1 or seed < 0:
+        err.print("error: --uavs must be >= 1 and --seed >= 0")
+        raise typer.Exit(EXIT_INVALID)
+    refuse_symlink(output)
+    if os.path.lexists(output) and not force:
+        raise OutputExistsError(f"{output} exists; pass --force to overwrite it")
+    try:
+        text = make(RcpFamily(uavs=uavs, seed=seed, dim=dim, even=even))
+    except GenerateError as exc:
+        err.print(f"error: {exc}", markup=False)
+        raise typer.Exit(EXIT_INVALID) from None
+    write_text_atomic(output, text)
+    out.print(f"wrote {output}", markup=False)
+
+
+@app.command()
+@handled
+def bounds(
+    mission: Annotated[Path, typer.Argument(help="RCP mission file.", show_default=False)],
+    as_json: Annotated[bool, typer.Option("--json", help="Print JSON.")] = False,
+) -> None:
+    """The paper's bounds without solving: T_lower, Proposition 4 (2-D) / 5 (3-D), Corollary 2
+    (evenly spaced fleets), and the horizon from which the construction is a warm start."""
+    from uavdsl_plugins.rcp.construct import model_steps
+    from uavdsl_plugins.rcp.instance import Instance, paper_bounds
+
+    loaded = _rcp_mission(mission)
+    b = paper_bounds(Instance.from_mission(loaded))
+    data = {
+        "t_lower": b.t_lower,
+        "t_upper": b.t_upper,
+        "t_corollary2": b.t_corollary2,
+        "t_construction": model_steps(loaded).steps,
+        "t_prime": b.t_prime,
+        "r_ub": round(b.r_ub, 6),
+        "layers": None if b.layers is None else list(b.layers),
+    }
+    if as_json:
+        out.print(json.dumps(data), markup=False, soft_wrap=True)
+        return
+    for key, value in data.items():
+        out.print(f"{key:15s} {value}", markup=False)
+
+
+def _rcp_mission(path: Path) -> LoadedMission:
+    from uavdsl.mission.loader import load_mission
+
+    loaded = load_mission(path)
+    if "rcp" not in loaded.active:
+        err.print(f"error: {path}: no rcp section, not a Random Circle Problem", markup=False)
+        raise typer.Exit(EXIT_INVALID)
+    return loaded
+
+
+@app.command()
+@handled
+def solve(
+    mission: Annotated[Path, typer.Argument(help="RCP mission file.", show_default=False)],
+    output: Annotated[Path, typer.Option("-o", "--output", help="Folder for the T^min plan.")],
+    time_limit: TimeLimit = 300.0,
+    threads: Annotated[int | None, typer.Option("--threads", show_default=False)] = None,
+    keep_going: Annotated[
+        bool,
+        typer.Option("--keep-going", help="After an undecided T go on to the first feasible one."),
+    ] = False,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the result as JSON.")] = False,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite existing outputs.")] = False,
+) -> None:
+    """The sequential method: T from the lower bound upward until a plan is found (T^min) or an
+    iteration exhausts --time-limit (unknown, exit 5; with --keep-going: on to the first plan,
+    exit 3). Writes the plan into the folder."""
+    from uavdsl.results.files import OutputFolder
+    from uavdsl_plugins.rcp.sequential import Iteration, solve_sequential
+
+    if time_limit <= 0:
+        err.print(f"error: --time-limit must be > 0, got {time_limit}")
+        raise typer.Exit(EXIT_INVALID)
+    _rcp_mission(mission)
+
+    def show(it: Iteration) -> None:
+        how = f" ({it.proof})" if it.proof else ""
+        start = f", start {it.start}" if it.start else ""
+        err.print(f"T = {it.t}: {it.status}{how} in {it.seconds:.1f} s{start}", markup=False)
+
+    with OutputFolder(output, force) as target:
+        result = solve_sequential(
+            mission, time_limit, threads, None if as_json else show, keep_going
+        )
+        if result.solution is not None:
+            target.stage()
+            target.write(result.solution, result.log)
+            target.commit()
+    data = result.as_dict()
+    if as_json:
+        out.print(json.dumps(data), markup=False, soft_wrap=True)
+    else:
+        found = f"T^min = {result.t_min}" if result.t_min is not None else "T^min unknown"
+        if result.t_min is None and result.t_best is not None:
+            found += f", a plan at T = {result.t_best}"
+        out.print(
+            f"{found} (T_lower {result.t_lower}, Proposition bound {result.t_upper}, "
+            f"construction {result.t_construction}) in {result.seconds:.1f} s"
+            + (f"; plan in {output}" if result.solution is not None else ""),
+            markup=False,
+        )
+    if result.corollary1 is False:
+        err.print("warning: T^min outside Corollary 1's [T_lower, π/2 T_lower]", markup=False)
+    codes = {"solved": EXIT_OK, "feasible": EXIT_FEASIBLE, "unknown": EXIT_NO_SOLUTION}
+    raise typer.Exit(codes[result.status])
+
+
+@app.command()
+@handled
+def bench(
+    output: Annotated[Path, typer.Option("-o", "--output", help="Folder for CSV and figures.")],
+    uavs: Annotated[str, typer.Option("--uavs", help="Fleet sizes, e.g. 2:8 or 2,4,6.")] = "2:5",
+    instances: Annotated[int, typer.Option("--instances", help="Seeds 1..K per size.")] = 5,
+    dim: Dim = 2,
+    time_limit: TimeLimit = 300.0,
+    workers: Annotated[
+        int | None, typer.Option("--workers", help="Processes (default: one per core).")
+    ] = None,
+) -> None:
+    """Generate instances per fleet size, run the sequential method on each in parallel, write
+    rcp-bench.csv and figures like the paper's Fig. 12, 13 and 15."""
+    from uavdsl_plugins.rcp.bench import figures, run_bench, summary
+
+    _check_dim(dim)
+    sizes = _sizes(uavs)
+    if instances < 1 or time_limit <= 0:
+        err.print("error: --instances must be >= 1 and --time-limit > 0")
+        raise typer.Exit(EXIT_INVALID)
+
+    def show(row: dict[str, object]) -> None:
+        err.print(
+            f"N = {row['uavs']} seed {row['seed']}: {row['status']} T^min {row['t_min']} "
+            f"in {row['seconds']} s {row['error'] or ''}",
+            markup=False,
+        )
+
+    rows = run_bench(sizes, instances, dim, time_limit, output, workers, show)
+    for path in figures(rows, output, dim):
+        out.print(f"wrote {path}", markup=False)
+    out.print(f"wrote {output / 'rcp-bench.csv'}", markup=False)
+    for t in summary(rows):
+        med = "-" if t["median_seconds"] is None else f"{t['median_seconds']:.1f}"
+        out.print(
+            f"N = {t['uavs']:2d}: solved {t['solved']}/{t['instances']}, median {med} s, "
+            f"median T^min {t['t_min_median']}, median bound {t['t_upper_median']}",
+            markup=False,
+        )
+
+
+def _sizes(spec: str) -> list[int]:
+    try:
+        if ":" in spec:
+            lo, hi = (int(x) for x in spec.split(":", 1))
+            sizes = list(range(lo, hi + 1))
+        else:
+            sizes = [int(x) for x in spec.split(",")]
+    except ValueError:
+        sizes = []
+    if not sizes or min(sizes) < 1:
+        err.print(f"error: --uavs {spec!r}: give N, LO:HI or N1,N2,... with N >= 1")
+        raise typer.Exit(EXIT_INVALID)
+    return sizes
