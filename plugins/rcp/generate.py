@@ -117,6 +117,8 @@ def mission_text(family: RcpFamily, steps: int) -> str:
         "bounds.",
         "# yaml-language-server: $schema=../schemas/mission.schema.json",
         f"name: {family.name}",
+        f"description: Random Circle Problem, {family.dim}-D, {family.uavs} UAVs "
+        f"({'evenly spaced' if family.even else f'seed {family.seed}'})",
         "time:",
         f"  steps: {steps}      # T; this many suffice for the construction of Proposition "
         f"{4 if family.dim == 2 else 5}",

@@ -1,0 +1,299 @@
+"""The Random Circle Problem (Sect. 3, 4.3): generator, bounds, warm start, sequential method.
+
+Every plan is replayed here from its own coordinates, independently of the verifier: each pair
+of UAVs keeps its safety box (per-axis distances) at every step while both are airborne, and
+every UAV ends at the point opposite its start.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from uavdsl.batch import Job, run_batch
+from uavdsl.cli import add_command_groups, app
+from uavdsl.mission.loader import load_mission, load_mission_text
+from uavdsl.mission.problems import MissionError
+from uavdsl.pipeline import solve_file
+from uavdsl.results.solution import Solution
+from uavdsl.solver.highs import SolveSettings
+from uavdsl.verify import verify_solution
+from uavdsl_plugins.rcp import bounds
+from uavdsl_plugins.rcp.construct import model_steps
+from uavdsl_plugins.rcp.generate import GenerateError, RcpFamily, generate, starts
+from uavdsl_plugins.rcp.sequential import solve_sequential
+
+EPS = (9.26, 9.26, 1.0)
+CENTER = (140.0, 140.0)
+add_command_groups(app)
+
+
+def cli(*args: object) -> tuple[int, str]:
+    result = CliRunner().invoke(app, [str(a) for a in args])
+    return result.exit_code, result.output
+
+
+def write(tmp_path: Path, family: RcpFamily, steps: int | None = None) -> Path:
+    text = generate(family)
+    if steps is not None:
+        text = text.replace(f"steps: {_steps(text)} ", f"steps: {steps} ")
+    path = tmp_path / f"{family.name}.yaml"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def _steps(text: str) -> int:
+    line = next(x for x in text.splitlines() if x.strip().startswith("steps:"))
+    return int(line.split(":")[1].split("#")[0])
+
+
+def replay_separation(sol: Solution, eps: tuple[float, float, float] = EPS) -> list[str]:
+    """Every pair and coarse step with both airborne where no axis keeps ``ε``."""
+    bad = []
+    per = sol.time_grid.fine_steps + 1
+    for i, a in enumerate(sol.uavs):
+        for b in sol.uavs[i + 1 :]:
+            for t in range(len(a.t)):
+                k = t // per
+                if not (a.airborne[k] and b.airborne[k]):
+                    continue
+                d = (abs(a.x[t] - b.x[t]), abs(a.y[t] - b.y[t]), abs(a.z[t] - b.z[t]))
+                if all(d[ax] < eps[ax] - 1e-6 for ax in range(3)):
+                    bad.append(f"{a.id}/{b.id} t={t} {d}")
+    return bad
+
+
+def end_errors(sol: Solution, path: Path) -> list[float]:
+    """Distance of every UAV's last position from 2C − R⁰ (recomputed from the mission file)."""
+    mission = load_mission(path)
+    out = []
+    for u in sol.uavs:
+        s = mission.uavs[u.id].start
+        end = (2 * CENTER[0] - s[0], 2 * CENTER[1] - s[1], s[2])
+        out.append(math.dist((u.x[-1], u.y[-1], u.z[-1]), end))
+    return out
+
+
+# --- bounds -----------------------------------------------------------------------------------
+
+
+def test_lower_bound_is_39_steps() -> None:
+    assert bounds.t_lower(90, 232, 0.02) == 39
+
+
+@pytest.mark.parametrize(("n", "expected"), [(2, 41), (4, 42), (8, 44), (14, 47)])
+def test_corollary2_through_the_cli(tmp_path: Path, n: int, expected: int) -> None:
+    path = tmp_path / "even.yaml"
+    code, _ = cli("rcp", "generate", "--uavs", n, "--even", "-o", path)
+    assert code == 0
+    code, text = cli("rcp", "bounds", path, "--json")
+    assert code == 0
+    data = json.loads(text)
+    assert data["t_lower"] == 39
+    assert data["t_corollary2"] == expected
+    assert bounds.corollary2(n, 90, EPS[:2], 232, 0.02) == expected
+    # the simulated Proposition 4 is never below Corollary 2's closed form minus a step
+    assert expected - 1 <= data["t_upper"] <= expected + 1
+
+
+def test_proposition5_fits_two_layers() -> None:
+    """⌊(10.972 − 9)/1⌋ + 1 = 2 layers (the paper's n^l = 1 is off by one)."""
+    assert bounds.layer_count(9.0, 10.972, 1.0) == 2
+    assert bounds.layer_count(9.0, 9.5, 1.0) == 1
+
+
+def test_random_fleet_has_no_corollary2(tmp_path: Path) -> None:
+    path = write(tmp_path, RcpFamily(uavs=5, seed=3))
+    code, text = cli("rcp", "bounds", path, "--json")
+    data = json.loads(text)
+    assert code == 0 and data["t_corollary2"] is None
+    assert data["t_lower"] <= data["t_upper"] <= data["t_construction"]
+
+
+# --- generator --------------------------------------------------------------------------------
+
+
+def test_generator_is_deterministic_per_seed() -> None:
+    a = generate(RcpFamily(uavs=6, seed=11))
+    assert a == generate(RcpFamily(uavs=6, seed=11))
+    assert a != generate(RcpFamily(uavs=6, seed=12))
+
+
+@pytest.mark.parametrize("n", [2, 9, 16, 30])
+def test_generator_keeps_the_safety_box(n: int) -> None:
+    for seed in range(5):
+        pts = starts(RcpFamily(uavs=n, seed=seed))
+        assert len(pts) == n
+        for p in pts:
+            assert math.dist(p, CENTER) == pytest.approx(90, abs=1e-5)
+        for i, p in enumerate(pts):
+            for q in pts[:i]:
+                assert abs(p[0] - q[0]) >= EPS[0] or abs(p[1] - q[1]) >= EPS[1]
+
+
+def test_generated_mission_loads_with_opposite_end_points() -> None:
+    mission = load_mission_text(generate(RcpFamily(uavs=4, seed=2, dim=3)))
+    for u in mission.uavs.values():
+        assert u.end[0] == pytest.approx(2 * CENTER[0] - u.start[0], abs=1e-6)
+        assert u.end[1] == pytest.approx(2 * CENTER[1] - u.start[1], abs=1e-6)
+        assert u.start[2] == 10
+    assert mission.configs["rcp"].altitude == (9, 10.972)
+    assert mission.grid.dt == 0.02 and mission.grid.fine_steps == 0
+
+
+def test_crowded_even_ring_is_refused() -> None:
+    with pytest.raises(GenerateError, match="do not fit"):
+        starts(RcpFamily(uavs=70, seed=1, even=True))
+
+
+def test_existing_file_is_not_overwritten(tmp_path: Path) -> None:
+    path = tmp_path / "m.yaml"
+    path.write_text("mine", encoding="utf-8")
+    code, _ = cli("rcp", "generate", "--uavs", 2, "-o", path)
+    assert code == 2 and path.read_text(encoding="utf-8") == "mine"
+
+
+# --- validation -------------------------------------------------------------------------------
+
+
+def test_condition_15_states_the_largest_step() -> None:
+    text = generate(RcpFamily(uavs=2, seed=1)).replace("dt: 0.02 ", "dt: 0.05 ")
+    with pytest.raises(MissionError) as info:
+        load_mission_text(text)
+    message = str([p.message for p in info.value.problems])
+    assert "condition (15)" in message
+    assert f"{9.26 / 232:.6g}" in message
+
+
+def test_rcp_solve_refuses_a_mission_without_rcp(tmp_path: Path) -> None:
+    code, text = cli("rcp", "solve", "missions/quickstart.yaml", "-o", tmp_path / "o")
+    assert code == 2 and "not a Random Circle Problem" in text
+
+
+# --- warm start and plans ---------------------------------------------------------------------
+
+
+def _warm(tmp_path: Path, family: RcpFamily) -> tuple[Path, Solution]:
+    path = write(tmp_path, family)
+    solved = solve_file(path, SolveSettings(time_limit=120, gap=1.0))
+    return path, solved.solution
+
+
+SHIPPED = Path(__file__).resolve().parents[1] / "missions" / "rcp-2d-n4-s3.yaml"
+
+
+def test_shipped_mission_is_the_generators() -> None:
+    assert SHIPPED.read_text(encoding="utf-8") == generate(RcpFamily(uavs=4, seed=3))
+
+
+@pytest.mark.parametrize("family", [None, RcpFamily(uavs=3, seed=1)], ids=["shipped", "n3"])
+def test_construction_is_a_feasible_warm_start_2d(tmp_path: Path, family: RcpFamily | None) -> None:
+    """The shipped mission solves at its horizon from the construction in ~10 s."""
+    if family is None:
+        path = SHIPPED
+        sol = solve_file(path, SolveSettings(time_limit=120, gap=1.0)).solution
+    else:
+        path, sol = _warm(tmp_path, family)
+    assert sol.status in ("optimal", "feasible")
+    assert sol.solver["start_used"] == "plugin"
+    assert sol.time_grid.steps == model_steps(load_mission(path)).steps
+    assert replay_separation(sol) == []
+    assert max(end_errors(sol, path)) < 1e-4
+    assert verify_solution(sol).ok
+
+
+@pytest.mark.slow
+def test_construction_is_a_feasible_warm_start_3d(tmp_path: Path) -> None:
+    path, sol = _warm(tmp_path, RcpFamily(uavs=4, seed=5, dim=3))
+    assert sol.status in ("optimal", "feasible")
+    assert sol.solver["start_used"] == "plugin"
+    assert replay_separation(sol) == []
+    assert max(end_errors(sol, path)) < 1e-4
+    assert all(9 - 1e-6 <= z <= 10.972 + 1e-6 for u in sol.uavs for z in u.z)
+    assert verify_solution(sol).ok
+
+
+def test_construction_needs_its_steps(tmp_path: Path) -> None:
+    """One step short of the construction's horizon there is no warm start to offer."""
+    from uavdsl.assembly.builder import build_model
+    from uavdsl_plugins.rcp.construct import fixings
+
+    family = RcpFamily(uavs=3, seed=1)
+    need = model_steps(load_mission(write(tmp_path, family))).steps
+    built = build_model(load_mission(write(tmp_path, family, steps=need - 1)))
+    assert fixings(built.ctx, []) == []
+
+
+def test_verifier_catches_a_collision_and_a_restart(tmp_path: Path) -> None:
+    _, sol = _warm(tmp_path, RcpFamily(uavs=3, seed=1))
+    data = sol.model_dump()
+    a, b = data["uavs"][0], data["uavs"][1]
+    t = len(a["t"]) // 2
+    b["x"][t], b["y"][t] = a["x"][t] + 1.0, a["y"][t] + 1.0
+    report = verify_solution(Solution.model_validate(data))
+    assert not report.ok
+    assert any(v.check.startswith("collision") for v in report.violations)
+    data = sol.model_dump()
+    data["uavs"][0]["airborne"][-1] = 0
+    data["uavs"][0]["airborne"][-2] = 1
+    data["uavs"][0]["airborne"][-3] = 0
+    report = verify_solution(Solution.model_validate(data))
+    assert any(v.check == "rcp_stop" for v in report.violations)
+
+
+# --- sequential method ------------------------------------------------------------------------
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "family", [RcpFamily(uavs=2, seed=1, even=True), RcpFamily(uavs=2, seed=4, dim=3)]
+)
+def test_sequential_method_finds_t_min(tmp_path: Path, family: RcpFamily) -> None:
+    path = write(tmp_path, family)
+    res = solve_sequential(path, time_limit=240, keep_going=True)
+    assert res.t_best is not None and res.solution is not None
+    assert res.t_lower <= res.t_best <= max(res.t_upper, res.t_construction)
+    assert res.iterations[0].t == res.t_lower
+    assert [it.t for it in res.iterations] == list(range(res.t_lower, res.t_best + 1))
+    assert all(it.status == "infeasible" for it in res.iterations[:-1]) == (res.t_min is not None)
+    if res.t_min is not None:
+        assert res.corollary1
+    sol = res.solution
+    assert sol.time_grid.steps == res.t_best
+    assert replay_separation(sol) == []
+    assert max(end_errors(sol, path)) < 1e-4
+    assert verify_solution(sol).ok
+
+
+@pytest.mark.slow
+def test_rcp_solve_cli_writes_the_plan(tmp_path: Path) -> None:
+    path = write(tmp_path, RcpFamily(uavs=2, seed=1, even=True))
+    out = tmp_path / "plan"
+    code, text = cli("rcp", "solve", path, "-o", out, "--time-limit", 120, "--json", "--keep-going")
+    data = json.loads(text.splitlines()[-1])
+    assert code in (0, 3)
+    assert set(data) >= {"t_min", "t_lower", "t_upper", "iterations"}
+    sol = Solution.model_validate_json((out / "solution.json").read_text(encoding="utf-8"))
+    assert sol.time_grid.steps == data["t_best"]
+    assert (out / "trajectory.csv").exists()
+
+
+# --- batch runner -----------------------------------------------------------------------------
+
+
+def _square(x: int) -> int:
+    if x == 3:
+        raise ValueError("three")
+    return x * x
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_batch_runner_reports_every_job(workers: int) -> None:
+    done = {d.key: d for d in run_batch([Job(x, _square, (x,)) for x in range(6)], workers)}
+    assert sorted(done) == list(range(6))
+    assert [done[x].value for x in (0, 1, 2, 4, 5)] == [0, 1, 4, 16, 25]
+    assert done[3].error == "ValueError: three" and not done[3].ok
