@@ -5,9 +5,13 @@ that horizon and asks HiGHS for any feasible plan. The first feasible ``T`` is `
 smaller one was proven infeasible); an iteration that exhausts its time limit leaves ``T^min``
 unknown and ends the search — or, with ``keep_going``, the search goes on to the first feasible
 ``T`` (``t_best``, an upper bound of ``T^min``; the construction guarantees one at
-``t_construction``). Before the full model, the model without collision avoidance (a
-relaxation: every UAV alone) is tried briefly; infeasible there means infeasible, and is much
-quicker to prove for the horizons below a single UAV's crossing time.
+``t_construction``).
+
+Each iteration is one ``uavdsl solve`` of the horizon
+(:func:`uavdsl.solver.start.solve_with_start`): from ``t_construction`` on the construction is
+the start; below it the speed relaxation (:mod:`uavdsl.solver.relaxed`) either proves the
+horizon infeasible — far quicker than the full model, which HiGHS rarely settles below
+``T^min`` — or hands HiGHS a completed plan.
 """
 
 from __future__ import annotations
@@ -28,8 +32,6 @@ from uavdsl_plugins.rcp import bounds
 from uavdsl_plugins.rcp.construct import model_steps
 from uavdsl_plugins.rcp.instance import Instance, paper_bounds
 
-#: Share of an iteration's time limit the collision-free relaxation may use.
-RELAXATION_SHARE = 0.2
 #: Horizons tried beyond the larger of the paper's bound and the construction's before giving up.
 BEYOND_BOUNDS = 3
 
@@ -44,7 +46,7 @@ class Iteration:
     status: IterationStatus
     seconds: float
     proof: str | None = None
-    """How infeasibility was shown: ``relaxation`` (without collisions) or ``model``."""
+    """How infeasibility was shown: ``speed relaxation`` or ``model``."""
     start: str | None = None
     """The starting solution HiGHS got (``plugin``: the construction)."""
 
@@ -102,13 +104,6 @@ def _settings(time_limit: float, threads: int | None) -> SolveSettings:
     return SolveSettings(time_limit=time_limit, gap=1.0, threads=threads, start="routes")
 
 
-def _relaxation_infeasible(path: Path, t: int, time_limit: float, threads: int | None) -> bool:
-    """The model of horizon ``t`` without collision avoidance is proven infeasible."""
-    mission = load_mission(path, disabled=("collision",), steps=t)
-    outcome = solve_with_start(build_model(mission), _settings(time_limit, threads))
-    return outcome.status == "infeasible"
-
-
 def solve_sequential(
     path: Path,
     time_limit: float,
@@ -127,25 +122,21 @@ def solve_sequential(
     last = max(result.t_upper, result.t_construction) + BEYOND_BOUNDS
     for t in range(result.t_lower, last + 1):
         t0 = time.perf_counter()
-        it: Iteration
-        if _relaxation_infeasible(path, t, RELAXATION_SHARE * time_limit, threads):
-            it = Iteration(t, "infeasible", time.perf_counter() - t0, proof="relaxation")
-        else:
-            mission = load_mission(path, steps=t)
-            built = build_model(mission)
-            left = max(1.0, time_limit - (time.perf_counter() - t0))
-            settings = _settings(left, threads)
-            outcome = solve_with_start(built, settings)
-            it = Iteration(t, _status(outcome), time.perf_counter() - t0, "model", outcome.start)
-            if it.status == "feasible":
-                it.proof = None
-                result.t_best = t
-                if all(i.status == "infeasible" for i in result.iterations):
-                    result.t_min = t
-                result.solution = extract_solution(built, outcome, settings)
-                result.log = outcome.log
-            elif it.status == "unknown":
-                it.proof = None
+        built = build_model(load_mission(path, steps=t))
+        settings = _settings(max(1.0, time_limit - (time.perf_counter() - t0)), threads)
+        outcome = solve_with_start(built, settings)
+        status = _status(outcome)
+        proof = None
+        if status == "infeasible":
+            relaxed = outcome.termination.endswith("(speed relaxation)")
+            proof = "speed relaxation" if relaxed else "model"
+        it = Iteration(t, status, time.perf_counter() - t0, proof, outcome.start)
+        if status == "feasible":
+            result.t_best = t
+            if all(i.status == "infeasible" for i in result.iterations):
+                result.t_min = t
+            result.solution = extract_solution(built, outcome, settings)
+            result.log = outcome.log
         it.seconds = round(it.seconds, 3)
         result.iterations.append(it)
         if on_iteration is not None:

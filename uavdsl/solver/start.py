@@ -8,6 +8,9 @@ choices rarely fit. Two starts help:
   the construction of Proposition 4 for a Random Circle Problem;
 * ``grounded``: nobody takes off — feasible whenever every UAV may stay at its start; an
   incumbent from the first second, so a time limit always returns a valid plan.
+* ``relaxed`` (after ``routes``, for missions without waypoints): the speed relaxation's plan
+  completed (:mod:`uavdsl.solver.relaxed`); when the relaxation is infeasible so is the model,
+  and the solve ends there;
 * ``routes`` (default): a greedy team-orienteering plan (:mod:`uavdsl.solver.routes`) fixes which
   UAV visits which waypoint around which step; with the assignment given, HiGHS finds the
   trajectories in seconds. Waypoints the plan cannot fly are dropped one by one; if nothing
@@ -28,6 +31,7 @@ import pyomo.environ as pyo
 from uavdsl.assembly.builder import BuiltModel
 from uavdsl.contract.plugin import PlanningHints, call
 from uavdsl.solver.highs import Progress, SolveOutcome, SolveSettings, solve_model
+from uavdsl.solver.relaxed import complete, solve_relaxed
 from uavdsl.solver.routes import PLANNING_SPEED_SHARE, PlanningUav, Route, plan_routes
 from uavdsl.timegrid import TimeGrid
 
@@ -67,20 +71,25 @@ def plugin_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]
         fixings += call(p, "warm_start", built.ctx, built.ctx.block(p.name), cfg)
     if not fixings:
         return None
-    fixed = []
-    for var, value in fixings:
-        if not var.fixed:
-            var.fix(value)
-            fixed.append(var)
-    try:
-        outcome = solve_model(
-            model,
-            SolveSettings(time_limit=time_limit, gap=1.0, options={"mip_max_improving_sols": 1}),
-        )
-    finally:
-        for var in fixed:
-            var.unfix()
+    outcome = complete(built, fixings, time_limit, None)
     return _values(model) if outcome.has_solution else None
+
+
+def relaxed_start(
+    built: BuiltModel, time_limit: float
+) -> tuple[list[tuple[Any, float]] | None, SolveOutcome | None]:
+    """The speed relaxation's plan completed into a solution (:mod:`uavdsl.solver.relaxed`):
+    ``(values, None)``; ``(None, outcome)`` when the relaxation proves the model infeasible;
+    ``(None, None)`` when it finds nothing usable within ``time_limit``."""
+    deadline = time.perf_counter() + time_limit
+    relaxed = solve_relaxed(built, 0.8 * time_limit)
+    if relaxed.status == "infeasible":
+        return None, relaxed.outcome
+    if relaxed.status != "feasible":
+        return None, None
+    left = max(1.0, deadline - time.perf_counter())
+    outcome = complete(built, relaxed.fixings, left, None)
+    return (_values(built.model) if outcome.has_solution else None), None
 
 
 def planning_hints(built: BuiltModel) -> dict[str, PlanningHints]:
@@ -295,12 +304,25 @@ def solve_with_start(
     t0 = time.perf_counter()
     start, used = None, None
     if settings.start in ("routes", "grounded"):
-        share = 0.5 if settings.start == "routes" else 0.2
+        # without waypoints the start is the speed relaxation, which also settles infeasibility:
+        # most of the time goes there
+        share = 0.2 if settings.start == "grounded" else 0.5
+        if settings.start == "routes" and not built.mission.spec.waypoints:
+            share = 0.9
         budget = 60.0 if settings.time_limit is None else max(1.0, share * settings.time_limit)
         start, used = plugin_start(built, budget), "plugin"
         if start is None and settings.start == "routes":
             left = max(1.0, budget - (time.perf_counter() - t0))
             start, used = route_start(built, left), "routes"
+        if start is None and settings.start == "routes" and not built.mission.spec.waypoints:
+            left = max(1.0, budget - (time.perf_counter() - t0))
+            start, proof = relaxed_start(built, left)
+            used = "relaxed"
+            if proof is not None:  # infeasible already without the speed disjunction
+                proof.seconds = time.perf_counter() - t0
+                proof.termination += " (speed relaxation)"
+                proof.start_seconds = proof.seconds
+                return proof
         if start is None:
             left = max(1.0, budget - (time.perf_counter() - t0))
             start, used = grounded_start(model, left), "grounded"
