@@ -91,7 +91,8 @@ def run_bench(
 
 
 def _failed(done: Done, dim: int) -> dict[str, Any]:
-    n, s = done.key  # type: ignore[misc]
+    key: tuple[int, int] = done.key  # type: ignore[assignment]
+    n, s = key
     row: dict[str, Any] = dict.fromkeys(COLUMNS, "")
     row.update(uavs=n, seed=s, dim=dim, status="error", error=done.error)
     return row

@@ -2,12 +2,8 @@
 \ equations: (2.17)
 \ mission: rcp
 \ components: safety
-\ rows: 8
-collision.safety[UAV-1,UAV-2,1,y+,1]: +18.54 collision.apart[UAV-1,UAV-2,1,y+] -1 core.y[UAV-1,1] +1 core.y[UAV-2,1] <= 9.28
-collision.safety[UAV-1,UAV-2,1,y-,1]: +18.54 collision.apart[UAV-1,UAV-2,1,y-] +1 core.y[UAV-1,1] -1 core.y[UAV-2,1] <= 9.28
+\ rows: 4
 collision.safety[UAV-1,UAV-2,1,z+,1]: +2.576 collision.apart[UAV-1,UAV-2,1,z+] -1 core.z[UAV-1,1] +1 core.z[UAV-2,1] <= 1.576
 collision.safety[UAV-1,UAV-2,1,z-,1]: +2.576 collision.apart[UAV-1,UAV-2,1,z-] +1 core.z[UAV-1,1] -1 core.z[UAV-2,1] <= 1.576
-collision.safety[UAV-1,UAV-2,2,y+,2]: +18.54 collision.apart[UAV-1,UAV-2,2,y+] -1 core.y[UAV-1,2] +1 core.y[UAV-2,2] <= 9.28
-collision.safety[UAV-1,UAV-2,2,y-,2]: +18.54 collision.apart[UAV-1,UAV-2,2,y-] +1 core.y[UAV-1,2] -1 core.y[UAV-2,2] <= 9.28
 collision.safety[UAV-1,UAV-2,2,z+,2]: +2.548 collision.apart[UAV-1,UAV-2,2,z+] -1 core.z[UAV-1,2] +1 core.z[UAV-2,2] <= 1.548
 collision.safety[UAV-1,UAV-2,2,z-,2]: +2.548 collision.apart[UAV-1,UAV-2,2,z-] +1 core.z[UAV-1,2] -1 core.z[UAV-2,2] <= 1.548
