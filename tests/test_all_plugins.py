@@ -1,4 +1,8 @@
-"""Every built-in plugin in one mission: they compose, solve and pass the physics replay."""
+"""Every built-in mission plugin in one mission: they compose, solve and pass the physics replay.
+
+``rcp`` is a problem class of its own (no waypoints, UAVs start in the air) and is left out
+here; tests/test_rcp.py composes it with collision, flight and mass dynamics and range.
+"""
 
 from __future__ import annotations
 
@@ -14,7 +18,7 @@ MISSION = Path(__file__).parent / "data" / "all-plugins.yaml"
 
 def test_all_builtin_plugins_compose() -> None:
     mission = load_mission(MISSION)
-    assert set(mission.active) == set(builtin_registry().names())
+    assert set(mission.active) == set(builtin_registry().names()) - {"rcp"}
     solved = solve_loaded(mission)
     sol = solved.solution
     assert sol.status == "optimal"

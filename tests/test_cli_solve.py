@@ -234,8 +234,10 @@ def test_mission_and_time_grid_are_recorded(small: Run) -> None:
 def test_solver_section_of_the_yaml_is_used_without_flags(small: Run) -> None:
     import highspy
 
-    solver = small.sol["solver"]
+    solver = dict(small.sol["solver"])
     log = (small.folder / "solver.log").read_text(encoding="utf-8")
+    assert solver.pop("start_used") == "routes"  # the start that HiGHS got
+    assert 0 < solver.pop("start_seconds") < 60
     assert solver == {
         "name": "highs",
         "version": highspy.Highs().version(),

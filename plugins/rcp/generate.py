@@ -106,6 +106,7 @@ def mission_text(family: RcpFamily, steps: int) -> str:
     c, r, eps = family.center, family.radius, family.safety
     z = family.altitude
     lines = [
+        "# yaml-language-server: $schema=../schemas/mission.schema.json",
         "# Random Circle Problem (Schmidt & Fügenschuh 2023, Sect. "
         f"3.{1 if family.dim == 2 else 2} and 4.3): {family.uavs} {family.uav_type} on a",
         f"# circle of radius {r:g} km around ({c[0]:g}, {c[1]:g}) km, each flying to the opposite "
@@ -115,7 +116,6 @@ def mission_text(family: RcpFamily, steps: int) -> str:
         f"{' --even' if family.even else ''}`;",
         "# `uavdsl rcp solve` searches the fewest steps, `uavdsl rcp bounds` prints the paper's "
         "bounds.",
-        "# yaml-language-server: $schema=../schemas/mission.schema.json",
         f"name: {family.name}",
         f"description: Random Circle Problem, {family.dim}-D, {family.uavs} UAVs "
         f"({'evenly spaced' if family.even else f'seed {family.seed}'})",
