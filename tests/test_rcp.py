@@ -250,7 +250,13 @@ def test_verifier_catches_a_collision_and_a_restart(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 @pytest.mark.parametrize(
-    "family", [RcpFamily(uavs=2, seed=1, even=True), RcpFamily(uavs=2, seed=4, dim=3)]
+    "family",
+    [
+        RcpFamily(uavs=2, seed=1, even=True),
+        RcpFamily(uavs=3, seed=1),
+        RcpFamily(uavs=2, seed=4, dim=3),
+    ],
+    ids=lambda f: f.name,
 )
 def test_sequential_method_finds_t_min(tmp_path: Path, family: RcpFamily) -> None:
     path = write(tmp_path, family)
@@ -262,6 +268,7 @@ def test_sequential_method_finds_t_min(tmp_path: Path, family: RcpFamily) -> Non
     assert all(it.status == "infeasible" for it in res.iterations[:-1]) == (res.t_min is not None)
     if res.t_min is not None:
         assert res.corollary1
+        assert res.t_min <= res.t_upper  # within [T_lower, Proposition 4/5]
     sol = res.solution
     assert sol.time_grid.steps == res.t_best
     assert replay_separation(sol) == []

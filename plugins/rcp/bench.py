@@ -134,7 +134,7 @@ def summary(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
                 "t_upper_median": statistics.median(
                     int(r["t_upper"]) for r in group if r["t_upper"] != ""
                 ),
-                "t_lower": group[0]["t_lower"],
+                "t_lower": int(group[0]["t_lower"]) if group[0]["t_lower"] != "" else None,
             }
         )
     return out
@@ -169,6 +169,7 @@ def figures(rows: Sequence[dict[str, Any]], folder: Path, dim: int) -> list[Path
     ax.plot(sizes, [t["t_upper_median"] for t in table], "s--", label="median bound (Prop. 4/5)")
     ax.plot(sizes, [t["t_lower"] for t in table], ":", color="grey", label="T_lower")
     ax.set_xlabel("UAVs")
+    ax.set_xticks(sizes)
     ax.set_ylabel("coarse steps")
     ax.legend()
     fig.tight_layout()
