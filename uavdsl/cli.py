@@ -319,12 +319,10 @@ def export(
 ) -> None:
     """Write the model as LP or MPS with readable names (for HiGHS, SCIP, Gurobi, CPLEX)."""
     from uavdsl.assembly.builder import build_model
-    from uavdsl.results.files import OutputExistsError, cannot_write, refuse_symlink
+    from uavdsl.results.files import cannot_write, check_new_file, refuse_symlink
     from uavdsl.solver.export import write_model
 
-    refuse_symlink(output)
-    if os.path.lexists(output) and not force:
-        raise OutputExistsError(f"{output} exists; pass --force to overwrite it")
+    check_new_file(output, force)
     loaded = _load(mission, disable)
     built = build_model(loaded)
     kind = fmt.value if fmt else ("mps" if output.suffix.lower() == ".mps" else "lp")
@@ -552,7 +550,7 @@ def plot(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Plot ground tracks, waypoints, airspaces and the altitude / speed / fuel profiles."""
-    from uavdsl.results.files import OutputExistsError, cannot_write, read_solution, refuse_symlink
+    from uavdsl.results.files import cannot_write, check_new_file, read_solution
 
     try:
         import matplotlib  # noqa: F401
@@ -563,9 +561,7 @@ def plot(
         raise typer.Exit(EXIT_INVALID) from None
     sol = read_solution(solution)
     target = output or (solution if solution.is_dir() else solution.parent) / "plot.png"
-    refuse_symlink(target)
-    if os.path.lexists(target) and not force:
-        raise OutputExistsError(f"{target} exists; pass --force to overwrite it")
+    check_new_file(target, force)
     try:
         written = plot_solution(sol, target)
     except OSError as exc:

@@ -55,9 +55,7 @@ def generate(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Write an RCP mission: N heron-tp on a circle, each bound for the opposite point."""
-    import os
-
-    from uavdsl.results.files import OutputExistsError, refuse_symlink, write_text_atomic
+    from uavdsl.results.files import check_new_file, write_text_atomic
     from uavdsl_plugins.rcp.generate import GenerateError, RcpFamily
     from uavdsl_plugins.rcp.generate import generate as make
 
@@ -65,9 +63,7 @@ def generate(
     if uavs < 1 or seed < 0:
         err.print("error: --uavs must be >= 1 and --seed >= 0")
         raise typer.Exit(EXIT_INVALID)
-    refuse_symlink(output)
-    if os.path.lexists(output) and not force:
-        raise OutputExistsError(f"{output} exists; pass --force to overwrite it")
+    check_new_file(output, force)
     try:
         text = make(RcpFamily(uavs=uavs, seed=seed, dim=dim, even=even))
     except GenerateError as exc:

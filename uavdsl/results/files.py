@@ -67,6 +67,13 @@ def refuse_symlink(path: Path) -> None:
         raise OutputExistsError(f"{path} is a symbolic link; refusing to write through it")
 
 
+def check_new_file(path: Path, force: bool) -> None:
+    """Refuse a symbolic link, and an existing file unless ``force`` (single-file outputs)."""
+    refuse_symlink(path)
+    if os.path.lexists(path) and not force:
+        raise OutputExistsError(f"{path} exists; pass --force to overwrite it")
+
+
 def _lock_path(path: Path) -> Path:
     return path.parent / f".{path.name}.lock"
 
