@@ -304,3 +304,43 @@ def test_batch_runner_reports_every_job(workers: int) -> None:
     assert sorted(done) == list(range(6))
     assert [done[x].value for x in (0, 1, 2, 4, 5)] == [0, 1, 4, 16, 25]
     assert done[3].error == "ValueError: three" and not done[3].ok
+
+
+# --- hostile input ----------------------------------------------------------------------------
+
+
+def test_absurd_fleet_is_refused_at_once() -> None:
+    with pytest.raises(GenerateError, match="at most 61"):
+        starts(RcpFamily(uavs=100_000, seed=1))
+
+
+def test_threads_and_workers_beyond_the_cores_are_refused(tmp_path: Path) -> None:
+    code, text = cli("rcp", "solve", SHIPPED, "-o", tmp_path / "o", "--threads", 10_000)
+    assert code == 2 and "--threads" in text
+    code, text = cli("rcp", "bench", "-o", tmp_path / "b", "--workers", 10_000)
+    assert code == 2 and "--workers" in text
+    assert not (tmp_path / "o").exists() and not (tmp_path / "b").exists()
+
+
+@pytest.mark.slow
+def test_sigterm_ends_the_search_without_a_half_written_folder(tmp_path: Path) -> None:
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    path = write(tmp_path, RcpFamily(uavs=3, seed=1))
+    out = tmp_path / "plan"
+    proc = subprocess.Popen(
+        [str(Path(sys.executable).parent / "uavdsl"), "rcp", "solve", str(path), "-o", str(out)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(12)  # T = 39 is settled in seconds; T = 40 takes ~40 s
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 143
+    assert "interrupted by SIGTERM" in err
+    assert not out.exists()
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []

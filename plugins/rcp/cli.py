@@ -6,6 +6,7 @@ Registered through the ``uavdsl.commands`` entry-point group, like any third-par
 from __future__ import annotations
 
 import json
+import signal
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -16,6 +17,7 @@ from uavdsl.cli import (
     EXIT_INVALID,
     EXIT_NO_SOLUTION,
     EXIT_OK,
+    available_cores,
     err,
     handled,
     out,
@@ -130,10 +132,14 @@ def solve(
     iteration exhausts --time-limit (unknown, exit 5; with --keep-going: on to the first plan,
     exit 3). Writes the plan into the folder."""
     from uavdsl.results.files import OutputFolder
+    from uavdsl.solver.highs import InterruptGuard
     from uavdsl_plugins.rcp.sequential import Iteration, solve_sequential
 
-    if time_limit <= 0:
-        err.print(f"error: --time-limit must be > 0, got {time_limit}")
+    cores = available_cores()
+    if time_limit <= 0 or (threads is not None and not 1 <= threads <= cores):
+        err.print(
+            f"error: --time-limit must be > 0 and --threads within 1..{cores} (the cores here)"
+        )
         raise typer.Exit(EXIT_INVALID)
     _rcp_mission(mission)
 
@@ -142,7 +148,8 @@ def solve(
         start = f", start {it.start}" if it.start else ""
         err.print(f"T = {it.t}: {it.status}{how} in {it.seconds:.1f} s{start}", markup=False)
 
-    with OutputFolder(output, force) as target:
+    # inside deferred() a signal stops HiGHS (keeping its plan) and ends the search
+    with InterruptGuard() as guard, OutputFolder(output, force) as target, guard.deferred():
         result = solve_sequential(
             mission, time_limit, threads, None if as_json else show, keep_going
         )
@@ -163,6 +170,10 @@ def solve(
             + (f"; plan in {output}" if result.solution is not None else ""),
             markup=False,
         )
+    if guard.signum is not None:
+        kept = f"kept the plan of T = {result.t_best} in {output}" if result.solution else "no plan"
+        err.print(f"interrupted by {signal.Signals(guard.signum).name}: {kept}", markup=False)
+        raise typer.Exit(128 + guard.signum)
     if result.corollary1 is False:
         err.print("warning: T^min outside Corollary 1's [T_lower, π/2 T_lower]", markup=False)
     codes = {"solved": EXIT_OK, "feasible": EXIT_FEASIBLE, "unknown": EXIT_NO_SOLUTION}
@@ -187,8 +198,11 @@ def bench(
 
     _check_dim(dim)
     sizes = _sizes(uavs)
-    if instances < 1 or time_limit <= 0:
-        err.print("error: --instances must be >= 1 and --time-limit > 0")
+    cores = available_cores()
+    if instances < 1 or time_limit <= 0 or (workers is not None and not 1 <= workers <= cores):
+        err.print(
+            f"error: --instances must be >= 1, --time-limit > 0 and --workers within 1..{cores}"
+        )
         raise typer.Exit(EXIT_INVALID)
 
     def show(row: dict[str, object]) -> None:

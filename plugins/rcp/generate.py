@@ -27,7 +27,7 @@ UAV_TYPE = "heron-tp"
 #: at most 1.9 % of the top speed (one step at most), and HiGHS finds plans where 32 stalls.
 DIRECTIONS = 16
 #: Redraws before giving up (only a ring too crowded for the safety box gets there).
-MAX_DRAWS = 100_000
+MAX_DRAWS = 10_000
 DECIMALS = 6
 #: km/h: the mission that sizes the horizon is first loaded with time for half a circle at this
 #: speed (slower than any fixed-wing UAV of the type library flies).
@@ -78,6 +78,13 @@ def starts(family: RcpFamily) -> list[tuple[float, float]]:
         raise GenerateError("at least one UAV")
     rng = random.Random(family.seed)
     n, c, r = family.uavs, family.center, family.radius
+    # neighbours on the circle are at least min(ε) apart along the arc
+    most = math.floor(2 * math.pi * r / min(family.safety[0], family.safety[1]))
+    if n > most:
+        raise GenerateError(
+            f"{n} UAVs do not fit on a circle of radius {r:g} km with safety box "
+            f"{family.safety[0]:g} × {family.safety[1]:g} km (at most {most})"
+        )
     for _ in range(MAX_DRAWS if family.even else 1):
         if family.even:
             offset = rng.random() * 2 * math.pi / n

@@ -26,7 +26,7 @@ from uavdsl.assembly.builder import build_model
 from uavdsl.mission.loader import load_mission
 from uavdsl.results.extract import extract_solution
 from uavdsl.results.solution import Solution
-from uavdsl.solver.highs import SolveOutcome, SolveSettings
+from uavdsl.solver.highs import SolveOutcome, SolveSettings, active_guard
 from uavdsl.solver.start import solve_with_start
 from uavdsl_plugins.rcp import bounds
 from uavdsl_plugins.rcp.construct import model_steps
@@ -143,6 +143,9 @@ def solve_sequential(
             on_iteration(it)
         if it.status == "feasible" or (it.status == "unknown" and not keep_going):
             break
+        guard = active_guard()
+        if guard is not None and guard.signum is not None:
+            break  # SIGINT/SIGTERM: the caller keeps what was found
     return result
 
 
