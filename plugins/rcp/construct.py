@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -111,35 +111,43 @@ def layer_radii(
     return radii
 
 
-def construct(
-    inst: Instance,
-    steps: int,
-    layers: Sequence[int] | None,
-    speed: float,
-    distance: Callable[[int, float], list[float]] | None = None,
-) -> Construction:
-    """The construction flown in ``steps`` coarse steps; ``r^ub`` from the straight flight at
-    ``speed``. ``distance(u, length)`` gives UAV ``u``'s arc length flown at every step
-    ``0..T`` of its path of ``length`` km (default: uniform speed over all ``T`` steps)."""
-    n = len(inst.starts)
-    layer_of = list(layers) if layers is not None else [0] * n
+@dataclass(frozen=True)
+class Leg:
+    """One UAV's path in the construction: its layer and altitude, inner radius and length."""
+
+    layer: int
+    level: float
+    r_ub: float
+    length: float
+
+
+def legs(inst: Instance, layers: Sequence[int] | None, speed: float) -> list[Leg]:
+    """Every UAV's path: ``r^ub`` of its layer from the straight flight at ``speed``; in 3-D the
+    altitude ``h̲ + i ε^z`` of layer ``i``, else the start altitude."""
+    layer_of = list(layers) if layers is not None else [0] * len(inst.starts)
     radii = layer_radii(inst, layer_of, speed)
-    tracks = []
+    out = []
     for u, start in enumerate(inst.starts):
-        r_ub = radii[layer_of[u]]
-        length = path_length(start[:2], inst.center, r_ub)
-        flown = (
-            distance(u, length)
-            if distance is not None
-            else [length * k / steps for k in range(steps + 1)]
-        )
+        level = start[2]
         if layers is not None and inst.altitude is not None:
             level = inst.altitude[0] + layer_of[u] * inst.safety[2]
-        else:
-            level = start[2]
+        r_ub = radii[layer_of[u]]
+        out.append(Leg(layer_of[u], level, r_ub, path_length(start[:2], inst.center, r_ub)))
+    return out
+
+
+def construct(
+    inst: Instance, steps: int, paths: Sequence[Leg], flown: Sequence[Sequence[float]]
+) -> Construction:
+    """Positions at every coarse step ``0..T``: UAV ``u`` has flown ``flown[u][k]`` km of its
+    path at step ``k``; it changes altitude to its layer's as early as its rates allow and back
+    as late as they allow."""
+    tracks = []
+    for u, start in enumerate(inst.starts):
+        leg, level = paths[u], paths[u].level
         track = []
         for k in range(steps + 1):
-            x, y = _along(start[:2], inst.center, r_ub, flown[k])
+            x, y = _along(start[:2], inst.center, leg.r_ub, flown[u][k])
             hours = k * inst.dt
             left = (steps - k) * inst.dt
             gap = abs(start[2] - level)
@@ -149,7 +157,10 @@ def construct(
             track.append((x, y, z))
         tracks.append(tuple(track))
     return Construction(
-        steps, tuple(tracks), tuple(layer_of), tuple(radii[i] for i in sorted(radii))
+        steps,
+        tuple(tracks),
+        tuple(leg.layer for leg in paths),
+        tuple(sorted({leg.r_ub for leg in paths})),
     )
 
 
@@ -219,26 +230,19 @@ def fixings(ctx: BuildContext, pairs: Sequence[tuple[str, str]]) -> list[tuple[A
     ids = list(mission.uavs)
     c = ctx.polygon.factor
     plans: dict[str, tuple[int, Schedule]] = {}
-    layer_of = list(size.layers) if size.layers is not None else [0] * len(ids)
-    radii = layer_radii(inst, layer_of, size.speed)
+    paths = legs(inst, size.layers, size.speed)
     for idx, uid in enumerate(ids):
         u = ctx.uavs[uid]
-        level = inst.starts[idx][2]
-        if size.layers is not None and inst.altitude is not None:
-            level = inst.altitude[0] + layer_of[idx] * inst.safety[2]
-        band = _band_at(ctx, uid, level)
+        band = _band_at(ctx, uid, paths[idx].level)
         if band is None:
             return []
         theta = ctx.slots.band_speed[uid][band]
         speeds = [max(c * th, u.min_speed) for th in theta]
-        length = path_length(inst.starts2d[idx], inst.center, radii[layer_of[idx]])
-        plan = schedule(length, speeds, steps, inst.dt)
+        plan = schedule(paths[idx].length, speeds, steps, inst.dt)
         if plan is None:
             return []
         plans[uid] = (band, plan)
-    built = construct(
-        inst, steps, size.layers, size.speed, lambda u, _length: list(plans[ids[u]][1].flown)
-    )
+    built = construct(inst, steps, paths, [plans[uid][1].flown for uid in ids])
     core = model.core
     out: list[tuple[Any, float]] = []
 
