@@ -27,7 +27,7 @@ from uavdsl.mission.loader import load_mission
 from uavdsl.results.extract import extract_solution
 from uavdsl.results.solution import Solution
 from uavdsl.solver.highs import SolveOutcome, SolveSettings, active_guard
-from uavdsl.solver.start import solve_with_start
+from uavdsl.solver.start import RELAXATION_PROOF, solve_with_start
 from uavdsl_plugins.rcp import bounds
 from uavdsl_plugins.rcp.construct import model_steps
 from uavdsl_plugins.rcp.instance import Instance, paper_bounds
@@ -128,7 +128,7 @@ def solve_sequential(
         status = _status(outcome)
         proof = None
         if status == "infeasible":
-            relaxed = outcome.termination.endswith("(speed relaxation)")
+            relaxed = outcome.termination.endswith(RELAXATION_PROOF)
             proof = "speed relaxation" if relaxed else "model"
         it = Iteration(t, status, time.perf_counter() - t0, proof, outcome.start)
         if status == "feasible":

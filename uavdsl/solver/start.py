@@ -36,6 +36,10 @@ from uavdsl.solver.routes import PLANNING_SPEED_SHARE, PlanningUav, Route, plan_
 from uavdsl.timegrid import TimeGrid
 
 
+#: Appended to the termination of a solve the speed relaxation proved infeasible.
+RELAXATION_PROOF = " (speed relaxation)"
+
+
 def grounded_start(model: Any, time_limit: float = 30.0) -> list[tuple[Any, float]] | None:
     """A feasible solution with every UAV on the ground all the time, or ``None``.
 
@@ -320,7 +324,7 @@ def solve_with_start(
             used = "relaxed"
             if proof is not None:  # infeasible already without the speed disjunction
                 proof.seconds = time.perf_counter() - t0
-                proof.termination += " (speed relaxation)"
+                proof.termination += RELAXATION_PROOF
                 proof.start_seconds = proof.seconds
                 return proof
         if start is None:
