@@ -35,7 +35,6 @@ from uavdsl.solver.relaxed import complete, solve_relaxed
 from uavdsl.solver.routes import PLANNING_SPEED_SHARE, PlanningUav, Route, plan_routes
 from uavdsl.timegrid import TimeGrid
 
-
 #: Appended to the termination of a solve the speed relaxation proved infeasible.
 RELAXATION_PROOF = " (speed relaxation)"
 
