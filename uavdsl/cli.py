@@ -97,6 +97,24 @@ err = _console(stderr=True)
 F = TypeVar("F", bound=Callable[..., Any])
 
 MissionArg = Annotated[Path, typer.Argument(help="Mission YAML file.", show_default=False)]
+
+
+class Formulation(StrEnum):
+    strong = "strong"
+    paper = "paper"
+
+
+FormulationOpt = Annotated[
+    Formulation | None,
+    typer.Option(
+        "--formulation",
+        help="strong (pruned by reach, valid inequalities, a start) or paper (the paper's "
+        "model as stated, no start); default: the mission's `formulation`.",
+        show_default=False,
+    ),
+]
+
+
 DisableOpt = Annotated[
     list[str] | None,
     typer.Option("--disable", help="Turn off a plugin (repeatable).", show_default=False),
@@ -162,10 +180,12 @@ def handled(fn: F) -> F:
     return wrapper  # type: ignore[return-value]
 
 
-def _load(path: Path, disable: list[str] | None) -> Any:
+def _load(path: Path, disable: list[str] | None, formulation: Formulation | None = None) -> Any:
     from uavdsl.mission.loader import load_mission
 
-    mission = load_mission(path, disabled=disable or ())
+    mission = load_mission(
+        path, disabled=disable or (), formulation=formulation.value if formulation else None
+    )
     for w in mission.warnings:
         err.print(w.format(mission.file), markup=False, soft_wrap=True)
     return mission
@@ -237,12 +257,13 @@ def build(
         bool, typer.Option("--stats", help="Rows/columns/binaries/nonzeros per family.")
     ] = False,
     disable: DisableOpt = None,
+    formulation: FormulationOpt = None,
 ) -> None:
     """Build the model and report its size and build time."""
     from uavdsl.assembly.builder import build_model
     from uavdsl.results.extract import model_size
 
-    loaded = _load(mission, disable)
+    loaded = _load(mission, disable, formulation)
     built = build_model(loaded)
     size = model_size(built)
     out.print(
@@ -316,6 +337,7 @@ def export(
     ] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
     disable: DisableOpt = None,
+    formulation: FormulationOpt = None,
 ) -> None:
     """Write the model as LP or MPS with readable names (for HiGHS, SCIP, Gurobi, CPLEX)."""
     from uavdsl.assembly.builder import build_model
@@ -323,7 +345,7 @@ def export(
     from uavdsl.solver.export import write_model
 
     check_new_file(output, force)
-    loaded = _load(mission, disable)
+    loaded = _load(mission, disable, formulation)
     built = build_model(loaded)
     kind = fmt.value if fmt else ("mps" if output.suffix.lower() == ".mps" else "lp")
     refuse_symlink(output)  # again: the build took a while
@@ -391,6 +413,7 @@ def solve(
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing outputs.")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress display.")] = False,
     disable: DisableOpt = None,
+    formulation: FormulationOpt = None,
 ) -> None:
     """Build and solve with HiGHS; write solution.json, trajectory.csv and solver.log.
 
@@ -418,7 +441,7 @@ def solve(
             err.print(f"error: {name} must be {rule}, got {value}")
             raise typer.Exit(EXIT_INVALID)
     with InterruptGuard() as guard:
-        loaded = _load(mission, disable)
+        loaded = _load(mission, disable, formulation)
         folder = output if output is not None else default_output_dir(loaded.name)
         # checks and the lock come before solving: never lose a solve to a refused write
         with OutputFolder(folder, force) as target:
@@ -598,6 +621,124 @@ def docs(
 COMMANDS_GROUP = "uavdsl.commands"
 """Entry-point group of command groups (name → ``typer.Typer``): ``uavdsl rcp`` comes from
 ``rcp = "uavdsl_plugins.rcp.cli:app"``; a third-party package adds its own the same way."""
+
+
+# --- generate / bench ----------------------------------------------------------------------
+
+
+@app.command()
+@handled
+def generate(
+    output: Annotated[
+        Path, typer.Option("-o", "--output", help="Mission file to write.", show_default=False)
+    ],
+    seed: Annotated[int, typer.Option("--seed", help="Instance seed (same file everywhere).")] = 1,
+    fine_steps: Annotated[int, typer.Option("--fine-steps", help="n_f (paper: 0..9).")] = 1,
+    uavs: Annotated[int, typer.Option("--uavs", help="UAVs at the hub.")] = 1,
+    steps: Annotated[int, typer.Option("--steps", help="Coarse steps T of 0.1 h.")] = 40,
+    waypoints: Annotated[int, typer.Option("--waypoints")] = 15,
+    airspaces: Annotated[int, typer.Option("--airspaces")] = 2,
+    types: Annotated[
+        str, typer.Option("--types", help="UAV types, comma-separated, cycled over the fleet.")
+    ] = "heron-tp",
+    force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
+) -> None:
+    """Write an instance of the paper's Sect. 4.1.1 family (docs/performance.md)."""
+    from uavdsl.bench.family import Family, FamilyError, mission_text
+    from uavdsl.results.files import check_new_file, write_text_atomic
+
+    family = Family(seed, fine_steps, uavs, steps, waypoints, airspaces, tuple(types.split(",")))
+    try:
+        text = mission_text(family)
+    except FamilyError as exc:
+        err.print(f"error: {exc}", markup=False)
+        raise typer.Exit(EXIT_INVALID) from None
+    check_new_file(output, force)
+    write_text_atomic(output, text)
+    out.print(f"wrote {output} ({family.name})", markup=False)
+
+
+@app.command()
+@handled
+def bench(
+    spec: Annotated[Path, typer.Argument(help="Bench spec YAML.", show_default=False)],
+    output: Annotated[
+        Path, typer.Option("-o", "--output", help="Results folder.", show_default=False)
+    ],
+    workers: Annotated[
+        int | None,
+        typer.Option(
+            "--workers", help="Runs at once (default: cores / threads per run).", show_default=False
+        ),
+    ] = None,
+    dask: Annotated[
+        str | None,
+        typer.Option(
+            "--dask", help="Address of a dask.distributed scheduler to run on.", show_default=False
+        ),
+    ] = None,
+    resume: Annotated[
+        bool, typer.Option("--resume", help="Keep the finished runs, run only the rest.")
+    ] = False,
+    force: Annotated[bool, typer.Option("--force", help="Discard earlier results.")] = False,
+    report_only: Annotated[
+        bool, typer.Option("--report-only", help="Only rewrite the summary and figures.")
+    ] = False,
+    doc: Annotated[
+        Path | None,
+        typer.Option(
+            "--doc",
+            help="Also fill this page's bench table (docs/performance.md).",
+            show_default=False,
+        ),
+    ] = None,
+) -> None:
+    """Run every mission of SPEC with every setting; write results.csv, summary.md, figures.
+
+    Each run is one process (a dask task with --dask); the CSV is rewritten after every run, so
+    an interrupted bench keeps what finished (--resume continues it).
+    """
+    from uavdsl.bench.report import write_report
+    from uavdsl.bench.run import run_bench
+    from uavdsl.bench.spec import load_spec
+
+    bench_spec, missions = load_spec(spec)
+    results = output / "results.csv"
+    if report_only:
+        if not results.is_file():
+            err.print(f"error: {results}: no results to report", markup=False)
+            raise typer.Exit(EXIT_INVALID)
+    else:
+        if results.exists() and not (resume or force):
+            err.print(
+                f"error: {output} holds earlier results; --resume continues them, "
+                "--force starts over",
+                markup=False,
+            )
+            raise typer.Exit(EXIT_INVALID)
+        cores = available_cores()
+        if workers is not None and not 1 <= workers <= (10_000 if dask else cores):
+            err.print(f"error: --workers must be >= 1 and <= {cores} (the cores here)")
+            raise typer.Exit(EXIT_INVALID)
+        if workers is None and dask is None:
+            workers = max(1, cores // bench_spec.threads)
+        output.mkdir(parents=True, exist_ok=True)
+        if force and results.exists():
+            results.unlink()
+        failed = 0
+        for result in run_bench(bench_spec, missions, output, workers, dask):
+            failed += not result.ok
+            line = f"{result.key}: " + (
+                f"{result.value['status']} objective {result.value['objective']}"
+                f" in {result.value['solve_seconds']:.1f} s"
+                if result.ok
+                else f"error: {result.error}"
+            )
+            out.print(line, markup=False)
+        if failed:
+            err.print(f"{failed} run(s) failed; results.csv names them", markup=False)
+    summary = write_report(bench_spec, output, doc)
+    out.print(summary, markup=False)
 
 
 def add_command_groups(target: typer.Typer) -> None:

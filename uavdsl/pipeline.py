@@ -23,8 +23,11 @@ def settings_for(
     seed: int | None = None,
     start: str | None = None,
 ) -> SolveSettings:
-    """The mission's ``solver`` section with command-line values winning."""
+    """The mission's ``solver`` section with command-line values winning; ``formulation:
+    paper`` starts from nothing unless a start is asked for."""
     s = mission.spec.solver
+    if start is None and mission.spec.formulation == "paper":
+        start = "none"
     return SolveSettings(
         time_limit=time_limit if time_limit is not None else s.time_limit,
         gap=gap if gap is not None else s.gap,

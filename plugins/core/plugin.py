@@ -114,10 +114,15 @@ class CorePlugin(Plugin):
     # --- variables ---------------------------------------------------------------------------
     def declare(self, ctx: BuildContext, block: Any, cfg: Any) -> None:
         grid, m = ctx.grid, block
+        paper = ctx.mission.spec.formulation == "paper"
         for uid, u in ctx.uavs.items():
-            boxes = reach_boxes(u, ctx.envelopes[uid], grid)
+            env = ctx.envelopes[uid]
+            boxes = reach_boxes(u, env, grid)
             if isinstance(boxes, str):
                 raise BuildError(boxes)
+            if paper:  # the paper prunes nothing by reachability: every box is the static one
+                static = ((env.lo[0], env.lo[1], env.lo[2]), (env.hi[0], env.hi[1], env.hi[2]))
+                boxes = [static] * len(boxes)
             ctx.reach[uid] = boxes
         U = list(ctx.uavs)
         ut = [(u, t) for u in U for t in grid.T_f]

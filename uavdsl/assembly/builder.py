@@ -13,6 +13,9 @@ from uavdsl.contract.plugin import Member, Plugin, PluginError, call, call_membe
 from uavdsl.contract.registry import Registry, discover, replacements
 from uavdsl.mission.loader import LoadedMission
 
+#: Why a valid inequality is not built under ``formulation: paper``.
+PAPER_SKIPS_CUTS = "formulation: paper builds no valid inequality"
+
 
 @dataclass
 class FamilyRecord:
@@ -83,10 +86,14 @@ def build_model(mission: LoadedMission, registry: Registry | None = None) -> Bui
 
     records: list[FamilyRecord] = []
     t_fam = time.perf_counter()
+    paper = mission.spec.formulation == "paper"
     for p in plugins:
         block = ctx.block(p.name)
         for member in p.families:
-            rec = FamilyRecord(p.name, member, replaced_by=replaced.get(member.full_name(p.name)))
+            instead = replaced.get(member.full_name(p.name))
+            if instead is None and paper and member.is_cut:
+                instead = PAPER_SKIPS_CUTS
+            rec = FamilyRecord(p.name, member, replaced_by=instead)
             records.append(rec)
             if rec.replaced_by:
                 continue

@@ -70,6 +70,12 @@ class Member:
     replaces: tuple[str, ...] = ()
     """Full names of other plugins' members this one builds instead (they are not built)."""
 
+    @property
+    def is_cut(self) -> bool:
+        """A valid inequality (``eq`` says so): it only tightens the relaxation, so
+        ``formulation: paper`` leaves it out."""
+        return self.kind == "family" and "valid inequality" in self.equations
+
     def full_name(self, plugin: str) -> str:
         return (
             f"{plugin}.objective.{self.name}"

@@ -114,14 +114,19 @@ def load_mission(
     registry: Registry | None = None,
     disabled: Sequence[str] = (),
     steps: int | None = None,
+    formulation: str | None = None,
 ) -> LoadedMission:
     """Read, validate and resolve a mission file; raises :class:`MissionError` with all problems.
     ``steps`` replaces ``time.steps`` (a search over the horizon ``T``, e.g. ``uavdsl rcp
-    solve``); problems are still placed in the file."""
+    solve``), ``formulation`` the mission's (``uavdsl solve --formulation``); problems are
+    still placed in the file."""
     doc = read_document(path)
-    if steps is not None and isinstance(doc.data, dict) and isinstance(doc.data.get("time"), dict):
+    if isinstance(doc.data, dict) and (steps is not None or formulation is not None):
         data = dict(doc.data)
-        data["time"] = {**data["time"], "steps": steps}
+        if steps is not None and isinstance(data.get("time"), dict):
+            data["time"] = {**data["time"], "steps": steps}
+        if formulation is not None:
+            data["formulation"] = formulation
         doc = YamlDocument(data, doc.source, doc.file, doc.problems)
     return _load(doc, registry, disabled, to_solve=True)
 

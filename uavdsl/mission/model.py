@@ -304,3 +304,8 @@ class CoreMission(Section):
     """Solver settings."""
     linearization: Linearization = Field(default_factory=Linearization)
     """Norm linearisation."""
+    formulation: Literal["strong", "paper"] = "strong"
+    """``strong``: index sets and big-Ms from per-step reach boxes, valid inequalities, a
+    starting solution. ``paper``: the paper's model as stated (every reach box is the mission
+    box, no valid inequality, no start): the same optimum, the baseline every gain is measured
+    against (docs/performance.md)."""

@@ -129,6 +129,10 @@ def extract_solution(built: BuiltModel, outcome: SolveOutcome, settings: SolveSe
             **settings.as_dict(),
             "start_used": outcome.start,
             "start_seconds": round(outcome.start_seconds, 3),
+            "first_plan_seconds": (
+                None if outcome.first_plan_seconds is None else round(outcome.first_plan_seconds, 3)
+            ),
+            "formulation": mission.spec.formulation,
         },
         model_size=model_size(built),
         time_grid=TimeGridData(

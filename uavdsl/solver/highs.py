@@ -191,6 +191,13 @@ class SolveOutcome:
     """Which starting solution HiGHS got: ``plugin``, ``routes``, ``grounded`` or none."""
     start_seconds: float = 0.0
     """Seconds spent finding it (included in ``seconds``)."""
+    nonzeros: int | None = None
+    """Nonzeros of the matrix HiGHS solved (the last solve's)."""
+    load_seconds: float | None = None
+    """Seconds of that solve spent outside HiGHS's run: Pyomo handing the model over."""
+    first_plan_seconds: float | None = None
+    """Seconds from the start of the solve (its starting heuristic included) to the first
+    feasible plan: the start's, else HiGHS's first incumbent; ``None`` without any."""
 
     @property
     def has_solution(self) -> bool:
@@ -216,6 +223,8 @@ class LogStream(io.TextIOBase):
             except OSError as exc:
                 self.error = exc
         self.progress = Progress()
+        self.first_incumbent: float | None = None
+        """``time.perf_counter()`` when the log first showed an incumbent."""
         self.on_progress = on_progress
         self._partial = ""
 
@@ -234,8 +243,12 @@ class LogStream(io.TextIOBase):
         self._partial += s
         *lines, self._partial = self._partial.split("\n")
         for line in lines:
-            if parse_progress(line, self.progress) and self.on_progress:
-                self.on_progress(self.progress)
+            if parse_progress(line, self.progress):
+                found = self.progress.incumbent
+                if self.first_incumbent is None and found is not None and abs(found) < 1e300:
+                    self.first_incumbent = time.perf_counter()
+                if self.on_progress:
+                    self.on_progress(self.progress)
         return len(s)
 
     def flush(self) -> None:
@@ -364,6 +377,13 @@ def solve_model(
     finally:
         stream.close()
     outcome.seconds = time.perf_counter() - t0
+    h = getattr(opt, "_solver_model", None)
+    if h is not None:
+        outcome.nonzeros = int(h.getNumNz())
+        outcome.load_seconds = max(0.0, outcome.seconds - float(h.getRunTime()))
+    if outcome.has_solution:
+        first = stream.first_incumbent
+        outcome.first_plan_seconds = outcome.seconds if first is None else first - t0
     return outcome
 
 

@@ -336,4 +336,8 @@ def solve_with_start(
     outcome.seconds += spent
     outcome.start = used if start is not None else None
     outcome.start_seconds = spent
+    if start is not None:
+        outcome.first_plan_seconds = spent
+    elif outcome.first_plan_seconds is not None:
+        outcome.first_plan_seconds += spent
     return outcome

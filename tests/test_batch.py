@@ -1,0 +1,120 @@
+"""The batch runner: local process pool, in-process path, a dask cluster, per-job peak memory."""
+
+from __future__ import annotations
+
+import itertools
+import os
+import sys
+import time
+from collections.abc import Iterator
+
+import pytest
+
+from uavdsl.batch import Done, Job, peak_rss_mb, run_batch
+
+# Jobs are module-level so that worker processes can unpickle them by reference.
+
+
+def _square(x: int) -> int:
+    if x == 3:
+        raise ValueError("three")
+    return x * x
+
+
+def _pid(_: int) -> int:
+    return os.getpid()
+
+
+def _peak_after(mib: int) -> float:
+    """Peak RSS of the job's process after holding ``mib`` MiB (0: nothing)."""
+    ballast = bytearray(mib * 2**20)  # zero-filled, so every page is touched
+    peak = peak_rss_mb()
+    del ballast
+    return peak
+
+
+def _interval(seconds: float) -> tuple[float, float]:
+    start = time.monotonic()
+    time.sleep(seconds)
+    return start, time.monotonic()
+
+
+SQUARES = [Job(x, _square, (x,)) for x in range(6)]
+
+
+def _check_squares(done: list[Done]) -> None:
+    by_key = {d.key: d for d in done}
+    assert len(done) == 6 and set(by_key) == set(range(6))
+    assert [by_key[x].value for x in (0, 1, 2, 4, 5)] == [0, 1, 4, 16, 25]
+    assert all(by_key[x].ok for x in (0, 1, 2, 4, 5))
+    assert by_key[3].error == "ValueError: three"
+    assert by_key[3].value is None and not by_key[3].ok
+
+
+# --- local ------------------------------------------------------------------------------------
+
+
+def test_pool_reports_every_job_and_the_error() -> None:
+    _check_squares(list(run_batch(SQUARES, 2)))
+
+
+def test_pool_runs_each_job_in_a_fresh_process() -> None:
+    pids = [d.value for d in run_batch([Job(i, _pid, (i,)) for i in range(4)], 2)]
+    assert len(set(pids)) == 4 and os.getpid() not in pids
+
+
+def test_one_worker_runs_in_this_process_in_order() -> None:
+    done = list(run_batch(SQUARES, 1))
+    assert [d.key for d in done] == list(range(6))
+    _check_squares(done)
+    assert [d.value for d in run_batch([Job("a", _pid, (0,))], 1)] == [os.getpid()]
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="no resource module")
+def test_peak_rss_is_the_jobs_own() -> None:
+    parent_ballast = bytearray(100 * 2**20)  # a big parent must not inflate the jobs' peaks
+    assert peak_rss_mb() > 100
+    done = {
+        d.key: d.value
+        for d in run_batch([Job(0, _peak_after, (0,)), Job(50, _peak_after, (50,))], 2)
+    }
+    del parent_ballast
+    assert 45 < done[50] - done[0] < 60
+    assert done[0] < peak_rss_mb() - 90
+
+
+# --- dask -------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def scheduler() -> Iterator[str]:
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        yield cluster.scheduler_address
+
+
+def test_dask_reports_every_job_and_the_error(scheduler: str) -> None:
+    _check_squares(list(run_batch(SQUARES, dask=scheduler)))
+
+
+def test_dask_keeps_job_keys_and_runs_identical_jobs(scheduler: str) -> None:
+    jobs = [Job(("same", i), _square, (4,)) for i in range(3)]
+    done = list(run_batch(jobs, dask=scheduler))
+    assert {d.key for d in done} == {("same", 0), ("same", 1), ("same", 2)}
+    assert [d.value for d in done] == [16, 16, 16]
+
+
+def test_dask_workers_limits_the_jobs_running_at_once(scheduler: str) -> None:
+    done = list(run_batch([Job(i, _interval, (0.3,)) for i in range(3)], 1, dask=scheduler))
+    spans = sorted(d.value for d in done)
+    assert len(spans) == 3
+    # Both cluster workers are on this machine, so their monotonic clocks agree.
+    assert all(end <= next_start for (_, end), (next_start, _) in itertools.pairwise(spans))
+
+
+def test_dask_missing_says_how_to_install(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, "distributed", None)  # makes `import distributed` fail
+    with pytest.raises(RuntimeError, match=r"pip install 'uavdsl\[dask\]'"):
+        list(run_batch(SQUARES, dask="tcp://127.0.0.1:1"))
