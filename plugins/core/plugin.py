@@ -38,7 +38,9 @@ from uavdsl.mission.problems import Problem
 from uavdsl.verify.context import VerifyContext
 from uavdsl.verify.report import Violation
 from uavdsl_plugins.core.checks import check_core
+from uavdsl_plugins.core.conflicts import conflict_cliques, pair_gaps
 from uavdsl_plugins.core.reach import box_distance, reach_boxes
+from uavdsl_plugins.core.routing import SOURCE, route_graph
 
 
 def visit_polyhedron(mission: LoadedMission) -> NormPolytope:
@@ -459,6 +461,86 @@ class CorePlugin(Plugin):
             sorted(needs),
             rule=lambda _m, u, w, kk: sum(m.d[u, w, k] for k in needs[(u, w, kk)]) <= m.b[u, kk],
             doc="(2.13) valid inequality: a visit needs the UAV airborne long enough",
+        )
+
+    @family("(2.13)-(2.14) valid inequality")
+    def visit_conflicts(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """Σ_{w ∈ C} Σ_{k ∈ window} d_{u,w}(k) ≤ 1: visits no flight can join (cliques).
+
+        Two visits of one UAV conflict when the waypoints' sensor balls are farther apart than
+        the UAV can fly between the two steps (:mod:`uavdsl_plugins.core.conflicts`); with
+        (2.14) every clique of such visits holds at most one. Cuts the LP relaxation's
+        fractional visits of waypoints no route can join.
+        """
+        rows: list[list[tuple[str, str, int]]] = []
+        for uid, p in ctx.uavs.items():
+            visits = [(w, k) for u, w, k in ctx.index.visits if u == uid]
+            gaps = self._gaps(ctx, uid, p)
+            cliques = conflict_cliques(visits, gaps)
+            rows += [[(uid, w, k) for w, k in c] for c in cliques]
+            ctx.record("core", uid, visit_conflict_rows=len(cliques))
+        m.visit_conflicts = pyo.Constraint(
+            range(len(rows)),
+            rule=lambda _m, r: sum(m.d[key] for key in rows[r]) <= 1,
+            doc="(2.13)-(2.14) valid inequality: at most one of visits no flight can join",
+        )
+
+    @family("(2.13)-(2.14) valid inequality")
+    def visit_routes(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """A unit flow per UAV through its visits on a time-expanded DAG (extended formulation).
+
+        Every flyable plan routes its unit through its visits in time order
+        (:mod:`uavdsl_plugins.core.routing`), so the LP relaxation counts at most the visits of a
+        chain the UAV can fly between, not visits spread over waypoints no route joins.
+        """
+        g = ctx.grid
+        arcs: list[tuple[str, Any, Any]] = []
+        for uid, p in ctx.uavs.items():
+            visits = [(w, k) for u, w, k in ctx.index.visits if u == uid]
+            if not visits:
+                continue
+            graph = route_graph(visits, self._gaps(ctx, uid, p), g.steps)
+            arcs += [(uid, a, b) for a, b in graph.arcs]
+            ctx.record("core", uid, route_arcs=len(graph.arcs))
+        m.route_flow = pyo.Var(range(len(arcs)), bounds=(0, 1), doc="routing-layer arc flow")
+        into: dict[tuple[str, Any], list[int]] = {}
+        out: dict[tuple[str, Any], list[int]] = {}
+        for i, (uid, a, b) in enumerate(arcs):
+            out.setdefault((uid, a), []).append(i)
+            into.setdefault((uid, b), []).append(i)
+        inner = sorted(k for k in into.keys() | out.keys() if k[1][0] in ("v", "s"))
+        f = m.route_flow
+        m.route_balance = pyo.Constraint(
+            inner,
+            rule=lambda _m, u, kind, w, k: (
+                sum(f[i] for i in into.get((u, (kind, w, k)), ()))
+                == sum(f[i] for i in out.get((u, (kind, w, k)), ()))
+            ),
+            doc="(2.13)-(2.14) valid inequality: routing-layer flow balance",
+        )
+        m.route_visit = pyo.Constraint(
+            [key for key in inner if key[1][0] == "v"],
+            rule=lambda _m, u, kind, w, k: (
+                sum(f[i] for i in into[(u, (kind, w, k))]) == m.d[u, w, k]
+            ),
+            doc="(2.13)-(2.14) valid inequality: a visit carries the UAV's route",
+        )
+        m.route_source = pyo.Constraint(
+            sorted({uid for uid, _, _ in arcs}),
+            rule=lambda _m, u: sum(f[i] for i in out[(u, SOURCE)]) == 1,
+            doc="(2.13)-(2.14) valid inequality: one route per UAV",
+        )
+
+    @staticmethod
+    def _gaps(ctx: BuildContext, uid: str, p: UavParams) -> dict[tuple[str, str], int]:
+        """Fewest coarse steps between visits of two waypoints by UAV ``uid``."""
+        wps = {w.id: (i, w) for i, w in enumerate(ctx.mission.spec.waypoints)}
+        ids = {w for u, w, _ in ctx.index.visits if u == uid}
+        return pair_gaps(
+            {w: (wps[w][1].position[0], wps[w][1].position[1]) for w in ids},
+            {w: sensor_radius(ctx.mission, wps[w][0], p) for w in ids},
+            ctx.envelopes[uid].max_ground_speed,
+            ctx.grid.dt,
         )
 
     @family("(2.19)")

@@ -32,9 +32,12 @@ from uavdsl.assembly.builder import BuiltModel
 from uavdsl.contract.plugin import PlanningHints, call
 from uavdsl.solver.highs import Progress, SolveOutcome, SolveSettings, solve_model
 from uavdsl.solver.relaxed import complete, solve_relaxed
+from uavdsl.solver.route_mip import plan_routes_exact
 from uavdsl.solver.routes import PLANNING_SPEED_SHARE, PlanningUav, Route, plan_routes
 from uavdsl.timegrid import TimeGrid
 
+#: Share of the route start's budget the exact route plan may take (it usually needs < 2 s).
+EXACT_PLAN_SHARE = 0.2
 #: Appended to the termination of a solve the speed relaxation proved infeasible.
 RELAXATION_PROOF = " (speed relaxation)"
 
@@ -159,16 +162,20 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
             candidates.setdefault((u, w), []).append(k)
     scores = {w.id: w.score for w in wps}
     uavs = {u.id: u for u in _planning_uavs(built)}
-    routes = plan_routes(
-        list(uavs.values()),
-        positions,
-        scores,
-        {key: sorted(ks) for key, ks in candidates.items()},
-        ctx.grid.dt,
+    deadline = time.perf_counter() + time_limit
+    steps = {key: sorted(ks) for key, ks in candidates.items()}
+    routes = plan_routes(list(uavs.values()), positions, scores, steps, ctx.grid.dt)
+    exact = plan_routes_exact(
+        list(uavs.values()), positions, scores, steps, ctx.grid.dt, EXACT_PLAN_SHARE * time_limit
     )
+
+    def planned(rs: list[Route]) -> float:
+        return sum(scores[s.waypoint] for r in rs for s in r.stops)
+
+    if exact is not None and planned(exact) > planned(routes):
+        routes = exact
     if not any(r.stops for r in routes):
         return None
-    deadline = time.perf_counter() + time_limit
     per_attempt = max(3.0, time_limit / (2 * len(routes)))
     owners = _owners(m, set(uavs))
     fixed_here: list[Any] = []  # everything this function fixes, to be released at the end
