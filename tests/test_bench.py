@@ -275,12 +275,12 @@ BAD_SPECS = {
     "duplicate-settings": (
         "name: bad\nmissions:\n  - family: {seeds: [1]}\n"
         "settings:\n  - {name: a}\n  - {name: a, formulation: paper}\n",
-        None,  # placed, but on the root: see the report
-        "setting names must be unique",
+        6,
+        "settings[1].name: setting 'a' appears twice",
     ),
     "duplicate-missions": (
         "name: bad\nmissions:\n  - family: {seeds: [1, 1]}\n",
-        2,
+        3,
         "mission 'toptw-s1-f1-u1-t40' appears twice",
     ),
 }

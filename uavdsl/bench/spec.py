@@ -112,13 +112,6 @@ class BenchSpec(Section):
     settings: list[Setting] = Field(default_factory=lambda: [Setting(name="default")])
     """The settings every mission is run with."""
 
-    @model_validator(mode="after")
-    def _unique(self) -> BenchSpec:
-        names = [s.name for s in self.settings]
-        if len(set(names)) != len(names):
-            raise ValueError("setting names must be unique")
-        return self
-
 
 @dataclass(frozen=True)
 class MissionRef:
@@ -146,19 +139,27 @@ def load_spec(path: str | Path) -> tuple[BenchSpec, list[MissionRef]]:
     base = Path(path).resolve().parent
     refs: list[MissionRef] = []
     problems: list[Problem] = []
+    seen: set[str] = set()
+    for i, s in enumerate(spec.settings):
+        if s.name in seen:
+            problems.append(Problem(("settings", i, "name"), f"setting {s.name!r} appears twice"))
+        seen.add(s.name)
+    seen.clear()
     for i, entry in enumerate(spec.missions):
         if entry.file is not None:
             file = (base / entry.file).resolve()
             if not file.is_file():
                 problems.append(Problem(("missions", i, "file"), f"no such file: {file}"))
                 continue
-            refs.append(MissionRef(file.stem, path=str(file)))
+            entry_refs = [MissionRef(file.stem, path=str(file))]
         elif entry.family is not None:
-            refs += [MissionRef(f.name, family=f) for f in entry.family.instances()]
-    names = [r.name for r in refs]
-    if len(set(names)) != len(names) and not problems:
-        dup = next(n for n in names if names.count(n) > 1)
-        problems.append(Problem(("missions",), f"mission {dup!r} appears twice"))
+            entry_refs = [MissionRef(f.name, family=f) for f in entry.family.instances()]
+        for ref in entry_refs:
+            if ref.name in seen:
+                problems.append(Problem(("missions", i), f"mission {ref.name!r} appears twice"))
+                break
+            seen.add(ref.name)
+        refs += entry_refs
     if problems:
         raise MissionError(doc.file, [doc.source.place(p) for p in problems])
     return spec, refs

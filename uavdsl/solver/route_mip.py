@@ -38,8 +38,8 @@ def plan_routes_exact(
         ids = sorted(w for (uid, w) in candidates if uid == u.id)
         steps: dict[str, list[int]] = {}
         for w in ids:
-            here = positions[w]
-            out_h, back_h = u.hours(u.start, here), u.hours(here, u.end)
+            at = positions[w]
+            out_h, back_h = u.hours(u.start, at), u.hours(at, u.end)
             ok = [
                 k
                 for k in candidates[(u.id, w)]
@@ -106,9 +106,9 @@ def plan_routes_exact(
     if not outcome.has_solution:
         return None
     routes = {u.id: Route(u.id) for u in uavs}
-    for u, w, k in visits:
-        if (m.d[u, w, k].value or 0.0) > 0.5:
-            routes[u].stops.append(Stop(w, k))
+    for uid, w, k in visits:
+        if (m.d[uid, w, k].value or 0.0) > 0.5:
+            routes[uid].stops.append(Stop(w, k))
     for r in routes.values():
         r.stops.sort(key=lambda s: s.step)
     return [routes[u.id] for u in uavs]

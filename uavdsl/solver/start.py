@@ -169,10 +169,10 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
         list(uavs.values()), positions, scores, steps, ctx.grid.dt, EXACT_PLAN_SHARE * time_limit
     )
 
-    def planned(rs: list[Route]) -> float:
+    def plan_score(rs: list[Route]) -> float:
         return sum(scores[s.waypoint] for r in rs for s in r.stops)
 
-    if exact is not None and planned(exact) > planned(routes):
+    if exact is not None and plan_score(exact) > plan_score(routes):
         routes = exact
     if not any(r.stops for r in routes):
         return None
