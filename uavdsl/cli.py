@@ -410,6 +410,12 @@ def solve(
         StartKind | None,
         typer.Option("--start", help="Starting solution: routes (default), grounded or none."),
     ] = None,
+    race: Annotated[
+        int | None,
+        typer.Option(
+            "--race", help="Differently seeded HiGHS searches, one per core.", show_default=False
+        ),
+    ] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing outputs.")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress display.")] = False,
     disable: DisableOpt = None,
@@ -436,6 +442,12 @@ def solve(
             f">= 1 and <= {cores} (the cores available here)",
         ),
         ("--seed", seed, seed is None or seed >= 0, ">= 0"),
+        (
+            "--race",
+            race,
+            race is None or 1 <= race <= cores,
+            f">= 1 and <= {cores} (the cores available here)",
+        ),
     ):
         if not ok:
             err.print(f"error: {name} must be {rule}, got {value}")
@@ -446,7 +458,7 @@ def solve(
         # checks and the lock come before solving: never lose a solve to a refused write
         with OutputFolder(folder, force) as target:
             settings = settings_for(
-                loaded, time_limit, gap, threads, seed, start.value if start else None
+                loaded, time_limit, gap, threads, seed, start.value if start else None, race
             )
             built = build_model(loaded)
             with guard.deferred():  # from here a signal stops HiGHS, never our own writing

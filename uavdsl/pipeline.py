@@ -22,6 +22,7 @@ def settings_for(
     threads: int | None = None,
     seed: int | None = None,
     start: str | None = None,
+    race: int | None = None,
 ) -> SolveSettings:
     """The mission's ``solver`` section with command-line values winning; ``formulation:
     paper`` starts from nothing unless a start is asked for."""
@@ -35,6 +36,7 @@ def settings_for(
         seed=seed if seed is not None else s.seed,
         options=dict(s.options),
         start=s.start if start is None else start,
+        race=s.race if race is None else race,
     )
 
 

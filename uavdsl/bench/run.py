@@ -30,6 +30,7 @@ COLUMNS = (
     "steps",
     "formulation",
     "start",
+    "race",
     "time_limit",
     "status",
     "objective",
@@ -98,6 +99,7 @@ def run_one(args: RunArgs) -> dict[str, Any]:
         threads=s.threads or args.threads,
         seed=s.seed,
         start=s.start,
+        race=s.race,
     )
     if s.options:
         settings = dataclasses.replace(settings, options={**settings.options, **s.options})
@@ -127,6 +129,7 @@ def run_one(args: RunArgs) -> dict[str, Any]:
         "steps": mission.grid.steps,
         "formulation": mission.spec.formulation,
         "start": outcome.start or "none",
+        "race": settings.race,
         "time_limit": settings.time_limit,
         "status": solution.status,
         "objective": solution.objective,

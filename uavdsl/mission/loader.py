@@ -324,6 +324,14 @@ def solver_problems(solver: SolverOptions) -> list[Problem]:
                 f"got {solver.threads}",
             )
         )
+    if solver.race > cores:
+        out.append(
+            error(
+                ("solver", "race"),
+                f"must be at most {cores} (one racer per CPU core available on this machine); "
+                f"got {solver.race}",
+            )
+        )
     for name, value in solver.options.items():
         path = ("solver", "options", name)
         if name in RESERVED_OPTIONS:

@@ -245,6 +245,9 @@ class SolverOptions(Section):
     """Starting solution handed to HiGHS: ``routes`` (a greedy route plan flown by the model
     with the visits fixed), ``grounded`` (every UAV stays on the ground) or ``none``; see
     docs/model.md."""
+    race: int = Field(default=1, ge=1, le=64)
+    """Racers: that many HiGHS searches with seeds ``seed``, ``seed + 1``, … on as many cores,
+    the first to settle the model wins (``uavdsl.solver.race``); 1 solves in this process."""
     options: dict[str, bool | int | float | str] = Field(default_factory=dict)
     """Further raw HiGHS options, e.g. ``{mip_heuristic_effort: 0.2}``, checked against HiGHS's own
     list (name, type, range). ``time_limit``, ``mip_rel_gap``, ``threads`` and ``random_seed``

@@ -147,6 +147,7 @@ class SolveSettings:
     seed: int = 0
     options: dict[str, Any] = field(default_factory=dict)
     start: str = "routes"
+    race: int = 1
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -155,6 +156,7 @@ class SolveSettings:
             "threads": self.threads,
             "seed": self.seed,
             "start": self.start,
+            "race": self.race,
             "options": dict(self.options),
         }
 

@@ -339,7 +339,12 @@ def solve_with_start(
     spent = time.perf_counter() - t0
     if settings.time_limit is not None:
         settings = dataclasses.replace(settings, time_limit=max(1.0, settings.time_limit - spent))
-    outcome = solve_model(model, settings, log_path, on_progress, start)
+    if settings.race > 1:
+        from uavdsl.solver.race import race
+
+        outcome = race(built.mission.normalised(), model, settings, start, settings.race)
+    else:
+        outcome = solve_model(model, settings, log_path, on_progress, start)
     outcome.seconds += spent
     outcome.start = used if start is not None else None
     outcome.start_seconds = spent
