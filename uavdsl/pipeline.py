@@ -37,6 +37,7 @@ def settings_for(
         options=dict(s.options),
         start=s.start if start is None else start,
         race=s.race if race is None else race,
+        method=s.method,
     )
 
 

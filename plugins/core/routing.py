@@ -6,7 +6,8 @@ DAG over coarse steps: a visit node ``v(w, k)`` carries exactly ``d_{u,w}(k)``, 
 ``s(w, k) → s(w, k+1)``), and a travel arc ``s(w₁, k) → v(w₂, k + gap)`` needs the fewest
 steps that cover ``‖p₁ − p₂‖ − δ₁ − δ₂`` at the envelope's ground speed (the same bound as the
 visit conflicts, :mod:`uavdsl_plugins.core.conflicts`). Visits at one step (gap 0) are ordered
-by id, so the graph has no cycle.
+by id, so the graph has no cycle; against that order such a pair travels in one step (which
+loitering extends to any later step).
 
 Every flyable plan sends its unit through its visits in time order, so the rows cut no plan;
 with integral visits the unit passes through every visited node, so the visits are one chain
@@ -58,7 +59,7 @@ def route_graph(
                     continue
                 gap = gaps.get((min(w, w2), max(w, w2)), 0)
                 if gap == 0 and w2 < w:
-                    continue  # same-step visits in id order only: no cycle
+                    gap = 1  # same-step visits in id order only (no cycle); later ones freely
                 if k + gap in steps[w2]:
                     arcs.append((here, ("v", w2, k + gap)))
     return RouteGraph(arcs, list(visits))

@@ -148,6 +148,7 @@ class SolveSettings:
     options: dict[str, Any] = field(default_factory=dict)
     start: str = "routes"
     race: int = 1
+    method: str = "auto"
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -157,6 +158,7 @@ class SolveSettings:
             "seed": self.seed,
             "start": self.start,
             "race": self.race,
+            "method": self.method,
             "options": dict(self.options),
         }
 

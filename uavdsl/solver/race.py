@@ -41,7 +41,8 @@ def _racer(
 
     from uavdsl.assembly.builder import build_model
     from uavdsl.mission.loader import load_mission_data
-    from uavdsl.solver.highs import InterruptGuard, solve_model
+    from uavdsl.solver.highs import InterruptGuard
+    from uavdsl.solver.lexicographic import solve_prepared
 
     with InterruptGuard():
         built = build_model(load_mission_data(mission))
@@ -52,7 +53,7 @@ def _racer(
                 for v in built.model.component_data_objects(pyo.Var)
                 if v.name in start
             ]
-        outcome = solve_model(built.model, settings, start=pairs)
+        outcome = solve_prepared(built, settings, start=pairs)
     values = None
     if outcome.has_solution:
         values = {

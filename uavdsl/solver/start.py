@@ -31,6 +31,7 @@ import pyomo.environ as pyo
 from uavdsl.assembly.builder import BuiltModel
 from uavdsl.contract.plugin import PlanningHints, call
 from uavdsl.solver.highs import Progress, SolveOutcome, SolveSettings, solve_model
+from uavdsl.solver.lexicographic import solve_prepared
 from uavdsl.solver.relaxed import complete, solve_relaxed
 from uavdsl.solver.route_mip import plan_routes_exact
 from uavdsl.solver.routes import PLANNING_SPEED_SHARE, PlanningUav, Route, plan_routes
@@ -344,7 +345,7 @@ def solve_with_start(
 
         outcome = race(built.mission.normalised(), model, settings, start, settings.race)
     else:
-        outcome = solve_model(model, settings, log_path, on_progress, start)
+        outcome = solve_prepared(built, settings, log_path, on_progress, start)
     outcome.seconds += spent
     outcome.start = used if start is not None else None
     outcome.start_seconds = spent
