@@ -7,7 +7,8 @@ and the subordinate terms can change the objective by less than ``q`` in all, th
 objective HiGHS knows to be integral (in units of ``q``), so it prunes every node whose bound
 does not reach the incumbent plus ``q`` and proves the score far sooner than the weighted
 objective's 1e-4 gap. Phase 2 fixes the score at that value (a valid row: no plan scores more)
-and optimises (3) itself from phase 1's plan.
+and optimises (3) itself from phase 1's plan: a row valid for every plan of that score, which
+also keeps the LP from counting the visits phase 1 proved impossible.
 
 Bounds stay valid for (3): after phase 1 alone (time up), ``q ⌊B₁/q⌋`` plus the largest the
 subordinate terms can add; after phase 2, its own bound (the model it solved holds every plan
@@ -128,7 +129,8 @@ def solve_lexicographic(
     left = None if settings.time_limit is None else settings.time_limit - (time.perf_counter() - t0)
     if not proven or (left is not None and left < 1.0) or first.interrupted:
         return _phase_one_only(model, first, score_bound + split.subordinate_max)
-    model.lexicographic_floor = pyo.Constraint(expr=split.score >= score - q / 2)
+    # equality: no plan scores more (phase 1 proved it), and the LP must not pretend otherwise
+    model.lexicographic_floor = pyo.Constraint(expr=split.score == round(score / q) * q)
     try:
         second = solve_model(
             model, dataclasses.replace(settings, time_limit=left), log_path, on_progress, plan
@@ -140,8 +142,11 @@ def solve_lexicographic(
             v.set_value(x, skip_validation=True)
         return _phase_one_only(model, first, score_bound + split.subordinate_max)
     second.log = f"{first.log}\n===== phase 2: score fixed at {score:g}\n{second.log}"
-    second.termination = f"{second.termination} (score {score:g} proven in phase 1)"
+    second.termination = (
+        f"{second.termination} (score {score:g} proven in phase 1, {first.seconds:.1f} s)"
+    )
     second.first_plan_seconds = first.first_plan_seconds
+    second.seconds = time.perf_counter() - t0
     return second
 
 

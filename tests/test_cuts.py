@@ -1,0 +1,127 @@
+"""The valid inequalities of the strong formulation never cut a flyable plan.
+
+Plans here are visit sequences that satisfy the travel-time bound between every pair of
+visits (what any flyable plan satisfies); the routing layer must route each of them and no
+conflict clique may hold two of its visits. End to end, strong and paper formulation reach the
+same optimum on a mission whose waypoints lie within each other's sensor range.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+
+import pytest
+
+from uavdsl.mission.loader import load_mission_text
+from uavdsl.pipeline import settings_for, solve_loaded
+from uavdsl_plugins.core.conflicts import conflict_cliques, pair_gaps
+from uavdsl_plugins.core.routing import SINK, SOURCE, route_graph
+
+SPEED, DT, RADIUS = 200.0, 0.1, 10.0
+
+
+def _instance(rng: random.Random, n: int, steps: int) -> tuple[list[str], dict, list]:
+    ids = [f"WP-{i + 1}" for i in range(n)]  # "WP-1" < "WP-10" < "WP-2": id order ≠ number
+    # clustered, so that many pairs may be visited at one step (gap 0)
+    positions = {w: (rng.uniform(0, 60), rng.uniform(0, 60)) for w in ids}
+    gaps = pair_gaps(positions, dict.fromkeys(ids, RADIUS), SPEED, DT)
+    visits = [(w, k) for w in ids for k in range(1, steps) if rng.random() < 0.6]
+    return ids, gaps, visits
+
+
+def _gap(gaps: dict, a: str, b: str) -> int:
+    return gaps.get((min(a, b), max(a, b)), 0)
+
+
+def _random_plan(rng: random.Random, gaps: dict, visits: list) -> list[tuple[str, int]]:
+    """A random plan: each visit respects the travel bound to every earlier one."""
+    plan: list[tuple[str, int]] = []
+    for w, k in sorted(visits, key=lambda _: rng.random()):
+        if any(w == v for v, _ in plan):
+            continue
+        if all(abs(k - kk) >= _gap(gaps, w, v) for v, kk in plan):
+            plan.append((w, k))
+    return sorted(plan, key=lambda x: (x[1], x[0]))
+
+
+def _routes(arcs: list, plan: list[tuple[str, int]]) -> bool:
+    """Is there a source–sink path through exactly the plan's visit nodes, in order?"""
+    succ: dict = {}
+    for a, b in arcs:
+        succ.setdefault(a, []).append(b)
+    targets = [("v", w, k) for w, k in plan] + [SINK]
+    here = SOURCE
+    for goal in targets:
+        seen, stack, found = {here}, [here], False
+        while stack and not found:
+            node = stack.pop()
+            for nxt in succ.get(node, ()):
+                if nxt == goal:
+                    found = True
+                    break
+                if nxt[0] == "s" and nxt not in seen:  # only loiter/state nodes in between
+                    seen.add(nxt)
+                    stack.append(nxt)
+        if not found:
+            return False
+        here = ("s", goal[1], goal[2]) if goal != SINK else goal
+    return True
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_routing_layer_routes_every_plan(seed: int) -> None:
+    rng = random.Random(seed)
+    _, gaps, visits = _instance(rng, 12, 14)
+    graph = route_graph(visits, gaps, 14)
+    for _ in range(20):
+        plan = _random_plan(rng, gaps, visits)
+        assert _routes(graph.arcs, plan), plan
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_conflict_cliques_hold_at_most_one_visit_of_a_plan(seed: int) -> None:
+    rng = random.Random(seed)
+    _, gaps, visits = _instance(rng, 12, 14)
+    rows = conflict_cliques(visits, gaps)
+    assert rows, "clustered waypoints still have far pairs"
+    for _ in range(20):
+        plan = set(_random_plan(rng, gaps, visits))
+        assert all(sum(v in plan for v in row) <= 1 for row in rows)
+
+
+def test_routing_layer_refuses_a_too_fast_hop() -> None:
+    """The layer is not empty: a hop faster than the ground speed has no route."""
+    positions = {"A": (0.0, 0.0), "B": (100.0, 0.0)}
+    gaps = pair_gaps(positions, {"A": RADIUS, "B": RADIUS}, SPEED, DT)
+    assert gaps == {("A", "B"): math.ceil(80 / 20)}
+    graph = route_graph([("A", 1), ("B", 3), ("B", 5)], gaps, 8)
+    assert not _routes(graph.arcs, [("A", 1), ("B", 3)])
+    assert _routes(graph.arcs, [("A", 1), ("B", 5)])
+
+
+CLOSE = """
+name: close-waypoints
+time: {steps: 10, dt: 0.1, fine_steps: 1}
+area: {min: [0, 0, 0], max: [150, 150, 14]}
+uavs:
+  - {id: UAV-1, type: heron-tp, start: [20, 20, 0]}
+waypoints:   # WP-1 and WP-11 within one sensor radius; WP-2 far; id order WP-1 < WP-11 < WP-2
+  - {id: WP-11, position: [62, 40, 0], window: [0.3, 0.4]}
+  - {id: WP-1, position: [66, 43, 0], window: [0.4, 0.5]}
+  - {id: WP-2, position: [45, 85, 0], window: [0.5, 0.8]}
+  - {id: WP-3, position: [100, 60, 0], window: [0.2, 0.6]}
+"""
+
+
+@pytest.mark.slow
+def test_strong_and_paper_formulation_reach_the_same_optimum() -> None:
+    objectives = {}
+    for formulation in ("strong", "paper"):
+        mission = load_mission_text(CLOSE + f"formulation: {formulation}\n")
+        solved = solve_loaded(mission, settings_for(mission, time_limit=120))
+        assert solved.solution.status == "optimal", formulation
+        objectives[formulation] = solved.solution.objective
+        if formulation == "strong":
+            assert {"WP-11", "WP-1"} <= set(solved.solution.visited())
+    assert objectives["strong"] == pytest.approx(objectives["paper"], rel=2e-4)
