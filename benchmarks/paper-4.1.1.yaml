@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/bench.schema.json
 # The paper's Sect. 4.1.1 experiment (Fig. 6): 41 instances, n_f = 0..9, one Heron TP, 15
 # windowed waypoints, 40 steps, two airspaces; the strong formulation against the paper's, one
 # hour per run as in the paper. 820 runs: about 2 weeks on 2 cores, so spread it:

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/bench.schema.json
 # The table of docs/performance.md: four Sect. 4.1.1 instances at n_f = 1 and 3, the strong
 # formulation against the paper's at 120 s, and the strong one at 30 s (the anytime target).
 # About 25 min on 2 cores:

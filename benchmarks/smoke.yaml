@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/bench.schema.json
 # Smoke benchmark: two small instances of the Sect. 4.1.1 family (5 waypoints, 16 steps of
 # 0.1 h, one airspace, n_f = 1) with the strong and the paper formulation, 30 s per run.
 # The test suite runs it end to end, on a local process pool and on a dask LocalCluster:

@@ -238,6 +238,10 @@ def test_solver_section_of_the_yaml_is_used_without_flags(small: Run) -> None:
     log = (small.folder / "solver.log").read_text(encoding="utf-8")
     assert solver.pop("start_used") == "routes"  # the start that HiGHS got
     assert 0 < solver.pop("start_seconds") < 60
+    assert 0 < solver.pop("first_plan_seconds") <= small.sol["solve_seconds"]
+    assert solver.pop("method_used") == "lexicographic"  # every score is 1: (3) is lexicographic
+    score_proof = solver.pop("score_proof_seconds")
+    assert score_proof is None or 0 < score_proof <= small.sol["solve_seconds"]
     assert solver == {
         "name": "highs",
         "version": highspy.Highs().version(),
@@ -246,6 +250,9 @@ def test_solver_section_of_the_yaml_is_used_without_flags(small: Run) -> None:
         "threads": None,
         "seed": 3,
         "start": "routes",
+        "race": 1,
+        "method": "auto",
+        "formulation": "strong",
         "options": {},
     }
     assert "(tolerance: 0.005%)" in log  # the YAML gap reached HiGHS
@@ -282,9 +289,9 @@ def test_solver_log_is_the_highs_log(small: Run) -> None:
     # HiGHS only in the legend of the B&B table
     assert "HiGHS" in log
     assert "Solving report" in log
-    primal = re.search(r"Primal bound\s+(\S+)", log)
-    assert primal
-    assert float(primal.group(1)) == pytest.approx(small.sol["objective"], rel=1e-8)
+    primal = re.findall(r"Primal bound\s+(\S+)", log)
+    assert primal  # the last search is the one reported (lexicographic: phase 2)
+    assert float(primal[-1]) == pytest.approx(small.sol["objective"], rel=1e-8)
     assert "solving cli-small" not in log  # the live display does not end up in the log
     assert "Running HiGHS" not in small.result.output  # …and the log not on the terminal
 
@@ -443,7 +450,8 @@ def test_force_overwrites(small: Run, tmp_path: Path) -> None:
     sol = assert_consistent(result, folder)
     assert sol["status"] == "optimal"
     log = (folder / "solver.log").read_text(encoding="utf-8")
-    assert log.count("Solving report") == 1  # rewritten, not appended
+    # rewritten, not appended: one report per search (lexicographic: two phases)
+    assert log.count("Solving report") == 1 + log.count("===== phase 2")
     assert f"MIP has {sol['model_size']['rows']} rows" in log  # the tiny mission's model
 
 
@@ -884,6 +892,8 @@ def test_solve_settings_as_dict() -> None:
         "threads": 2,
         "seed": 4,
         "start": "routes",
+        "race": 1,
+        "method": "auto",
         "options": {"a": 1},
     }
     d["options"]["b"] = 2

@@ -213,7 +213,8 @@ def schema(
         Path, typer.Option("-o", "--output", help="Folder for the schema files.")
     ] = Path("schemas"),
 ) -> None:
-    """Write mission.schema.json and solution.schema.json (core plus every registered plugin)."""
+    """Write mission.schema.json, solution.schema.json (core plus every registered plugin) and
+    bench.schema.json."""
     from uavdsl.schema import write_schemas
 
     for path in write_schemas(output):

@@ -54,6 +54,17 @@ def solution_schema() -> dict[str, Any]:
     }
 
 
+def bench_schema() -> dict[str, Any]:
+    from uavdsl.bench.spec import BenchSpec
+
+    schema = _standard(BenchSpec.model_json_schema())
+    return {
+        "$schema": DRAFT,
+        "title": "uavdsl bench spec",
+        **{k: v for k, v in schema.items() if k != "title"},
+    }
+
+
 def schema_texts(registry: Registry | None = None) -> dict[str, str]:
     """File name → text, deterministic (sorted keys), for writing and for staleness tests."""
     return {
@@ -63,6 +74,10 @@ def schema_texts(registry: Registry | None = None) -> dict[str, str]:
         + "\n",
         "solution.schema.json": json.dumps(
             solution_schema(), indent=2, sort_keys=True, ensure_ascii=False
+        )
+        + "\n",
+        "bench.schema.json": json.dumps(
+            bench_schema(), indent=2, sort_keys=True, ensure_ascii=False
         )
         + "\n",
     }

@@ -497,37 +497,34 @@ class CorePlugin(Plugin):
         arcs: list[tuple[str, Any, Any]] = []
         for uid, p in ctx.uavs.items():
             visits = [(w, k) for u, w, k in ctx.index.visits if u == uid]
-            if not visits:
-                continue
+            if len({w for w, _ in visits}) < 2:
+                continue  # one waypoint: (2.14) says it all
             graph = route_graph(visits, self._gaps(ctx, uid, p), g.steps)
             arcs += [(uid, a, b) for a, b in graph.arcs]
             ctx.record("core", uid, route_arcs=len(graph.arcs))
-        m.route_flow = pyo.Var(range(len(arcs)), bounds=(0, 1), doc="routing-layer arc flow")
-        into: dict[tuple[str, Any], list[int]] = {}
-        out: dict[tuple[str, Any], list[int]] = {}
-        for i, (uid, a, b) in enumerate(arcs):
-            out.setdefault((uid, a), []).append(i)
-            into.setdefault((uid, b), []).append(i)
+        keys = [(uid, *a, *b) for uid, a, b in arcs]  # (u, from kind/w/k, to kind/w/k)
+        m.route_flow = pyo.Var(keys, bounds=(0, 1), doc="routing-layer arc flow")
+        into: dict[tuple[str, Any], list[Any]] = {}
+        out: dict[tuple[str, Any], list[Any]] = {}
+        for key, (uid, a, b) in zip(keys, arcs, strict=True):
+            out.setdefault((uid, a), []).append(m.route_flow[key])
+            into.setdefault((uid, b), []).append(m.route_flow[key])
         inner = sorted(k for k in into.keys() | out.keys() if k[1][0] in ("v", "s"))
-        f = m.route_flow
         m.route_balance = pyo.Constraint(
-            inner,
+            [(u, *node) for u, node in inner],
             rule=lambda _m, u, kind, w, k: (
-                sum(f[i] for i in into.get((u, (kind, w, k)), ()))
-                == sum(f[i] for i in out.get((u, (kind, w, k)), ()))
+                sum(into.get((u, (kind, w, k)), ())) == sum(out.get((u, (kind, w, k)), ()))
             ),
             doc="(2.13)-(2.14) valid inequality: routing-layer flow balance",
         )
         m.route_visit = pyo.Constraint(
-            [key for key in inner if key[1][0] == "v"],
-            rule=lambda _m, u, kind, w, k: (
-                sum(f[i] for i in into[(u, (kind, w, k))]) == m.d[u, w, k]
-            ),
+            [(u, w, k) for u, (kind, w, k) in inner if kind == "v"],
+            rule=lambda _m, u, w, k: sum(into[(u, ("v", w, k))]) == m.d[u, w, k],
             doc="(2.13)-(2.14) valid inequality: a visit carries the UAV's route",
         )
         m.route_source = pyo.Constraint(
             sorted({uid for uid, _, _ in arcs}),
-            rule=lambda _m, u: sum(f[i] for i in out[(u, SOURCE)]) == 1,
+            rule=lambda _m, u: sum(out[(u, SOURCE)]) == 1,
             doc="(2.13)-(2.14) valid inequality: one route per UAV",
         )
 

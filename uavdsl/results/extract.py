@@ -133,6 +133,12 @@ def extract_solution(built: BuiltModel, outcome: SolveOutcome, settings: SolveSe
                 None if outcome.first_plan_seconds is None else round(outcome.first_plan_seconds, 3)
             ),
             "formulation": mission.spec.formulation,
+            "method_used": outcome.method,
+            "score_proof_seconds": (
+                None
+                if outcome.score_proof_seconds is None
+                else round(outcome.score_proof_seconds, 3)
+            ),
         },
         model_size=model_size(built),
         time_grid=TimeGridData(

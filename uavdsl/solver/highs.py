@@ -199,6 +199,10 @@ class SolveOutcome:
     """Nonzeros of the matrix HiGHS solved (the last solve's)."""
     load_seconds: float | None = None
     """Seconds of that solve spent outside HiGHS's run: Pyomo handing the model over."""
+    method: str = "direct"
+    """``direct`` (one search on (3)) or ``lexicographic`` (:mod:`uavdsl.solver.lexicographic`)."""
+    score_proof_seconds: float | None = None
+    """Lexicographic: seconds until the highest score was proven (``None``: not proven)."""
     first_plan_seconds: float | None = None
     """Seconds from the start of the solve (its starting heuristic included) to the first
     feasible plan: the start's, else HiGHS's first incumbent; ``None`` without any."""

@@ -115,6 +115,7 @@ def solve_lexicographic(
     finally:
         model.del_component("lexicographic_score")
         model.objective.activate()
+    first.method = "lexicographic"
     if not first.has_solution:
         if first.bound is not None:
             first.bound = q * math.floor(first.bound / q + 1e-5) + split.subordinate_max
@@ -128,7 +129,7 @@ def solve_lexicographic(
     ]
     left = None if settings.time_limit is None else settings.time_limit - (time.perf_counter() - t0)
     if not proven or (left is not None and left < 1.0) or first.interrupted:
-        return _phase_one_only(model, first, score_bound + split.subordinate_max)
+        return _phase_one_only(model, first, score_bound + split.subordinate_max, proven)
     # equality: no plan scores more (phase 1 proved it), and the LP must not pretend otherwise
     model.lexicographic_floor = pyo.Constraint(expr=split.score == round(score / q) * q)
     try:
@@ -140,22 +141,21 @@ def solve_lexicographic(
     if not second.has_solution:  # cannot happen (phase 1's plan is feasible): keep phase 1's
         for v, x in plan:
             v.set_value(x, skip_validation=True)
-        return _phase_one_only(model, first, score_bound + split.subordinate_max)
+        return _phase_one_only(model, first, score_bound + split.subordinate_max, proven)
     second.log = f"{first.log}\n===== phase 2: score fixed at {score:g}\n{second.log}"
-    second.termination = (
-        f"{second.termination} (score {score:g} proven in phase 1, {first.seconds:.1f} s)"
-    )
+    second.method = "lexicographic"
+    second.score_proof_seconds = first.seconds
     second.first_plan_seconds = first.first_plan_seconds
     second.seconds = time.perf_counter() - t0
     return second
 
 
-def _phase_one_only(model: Any, first: SolveOutcome, bound: float) -> SolveOutcome:
+def _phase_one_only(model: Any, first: SolveOutcome, bound: float, proven: bool) -> SolveOutcome:
     """Phase 1's plan reported against (3): its value there, the bound for (3)."""
     value = float(pyo.value(model.objective))
     first.objective = value
     first.bound = max(bound, value)
     first.gap = relative_gap(value, first.bound)
     first.status = "feasible"
-    first.termination = f"{first.termination} (phase 1: score only)"
+    first.score_proof_seconds = first.seconds if proven else None
     return first
