@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-dev
 
-.PHONY: demo test test-fast lint format docs schema snapshots install clean
+.PHONY: demo test test-fast lint format docs schema snapshots performance install clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -49,6 +49,13 @@ schema: $(STAMP)
 ## snapshots: rewrite the formulation snapshots tests/snapshots/<mission>/*.lp (review the diff)
 snapshots: $(STAMP)
 	$(BIN)/python -m uavdsl.snapshot tests/snapshots
+
+## performance: run (or --resume) the benchmarks of docs/performance.md and refill its tables
+## (about 50 min on 2 cores; the runs stay in out/bench-*)
+performance: $(STAMP)
+	$(BIN)/uavdsl bench benchmarks/quick.yaml -o out/bench-quick --resume --doc docs/performance.md
+	$(BIN)/uavdsl bench benchmarks/medium.yaml -o out/bench-medium --resume --doc docs/performance.md
+	$(BIN)/uavdsl bench benchmarks/race.yaml -o out/bench-race --workers 1 --resume --doc docs/performance.md
 
 clean:
 	rm -rf $(VENV) build out .pytest_cache .mypy_cache .ruff_cache

@@ -680,3 +680,23 @@ def test_cli_solve_paper_formulation(tmp_path: Path) -> None:
     assert isinstance(first, int | float) and not isinstance(first, bool)
     assert 0 < first <= sol["solve_seconds"]
     assert sol["mission"]["formulation"] == "paper"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("method", ["lexicographic", "direct"])
+def test_short_runs_report_bounds_valid_for_the_longer_runs(
+    local_bench: BenchRun, tmp_path: Path, method: str
+) -> None:
+    """A run stopped early (either solve method) reports a bound that no plan can beat: never
+    below the best verified objective the longer smoke runs found for the same mission."""
+    from uavdsl.bench.run import RunArgs, run_one
+    from uavdsl.bench.spec import Setting
+
+    spec, missions = load_spec(SMOKE)
+    setting = Setting(name=f"short-{method}", time_limit=3.0, method=method)
+    for ref in missions:
+        row = run_one(RunArgs(ref, setting, 3.0, spec.gap, 1, str(tmp_path / "runs")))
+        assert row["method"] == method
+        assert row["bound"] is not None, row
+        cells = {k: "" if v is None else str(v) for k, v in row.items()}
+        assert bound_violations([*local_bench.rows, cells]) == [], row

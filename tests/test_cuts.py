@@ -1,9 +1,10 @@
 """The valid inequalities of the strong formulation never cut a flyable plan.
 
 Plans here are visit sequences that satisfy the travel-time bound between every pair of
-visits (what any flyable plan satisfies); the routing layer must route each of them and no
-conflict clique may hold two of its visits. End to end, strong and paper formulation reach the
-same optimum on a mission whose waypoints lie within each other's sensor range.
+visits (what any flyable plan satisfies); no conflict clique may hold two of its visits. End to
+end, strong and paper formulation reach the same optimum on a mission whose waypoints lie
+within each other's sensor range. The exact route plan of the start obeys the planner's own
+notion of a flyable plan.
 """
 
 from __future__ import annotations
@@ -15,8 +16,9 @@ import pytest
 
 from uavdsl.mission.loader import load_mission_text
 from uavdsl.pipeline import settings_for, solve_loaded
+from uavdsl.solver.route_mip import plan_routes_exact
+from uavdsl.solver.routes import PlanningUav, feasible, plan_routes
 from uavdsl_plugins.core.conflicts import conflict_cliques, pair_gaps
-from uavdsl_plugins.core.routing import SINK, SOURCE, route_graph
 
 SPEED, DT, RADIUS = 200.0, 0.1, 10.0
 
@@ -45,40 +47,6 @@ def _random_plan(rng: random.Random, gaps: dict, visits: list) -> list[tuple[str
     return sorted(plan, key=lambda x: (x[1], x[0]))
 
 
-def _routes(arcs: list, plan: list[tuple[str, int]]) -> bool:
-    """Is there a source–sink path through exactly the plan's visit nodes, in order?"""
-    succ: dict = {}
-    for a, b in arcs:
-        succ.setdefault(a, []).append(b)
-    targets = [("v", w, k) for w, k in plan] + [SINK]
-    here = SOURCE
-    for goal in targets:
-        seen, stack, found = {here}, [here], False
-        while stack and not found:
-            node = stack.pop()
-            for nxt in succ.get(node, ()):
-                if nxt == goal:
-                    found = True
-                    break
-                if nxt[0] == "s" and nxt not in seen:  # only loiter/state nodes in between
-                    seen.add(nxt)
-                    stack.append(nxt)
-        if not found:
-            return False
-        here = ("s", goal[1], goal[2]) if goal != SINK else goal
-    return True
-
-
-@pytest.mark.parametrize("seed", range(40))
-def test_routing_layer_routes_every_plan(seed: int) -> None:
-    rng = random.Random(seed)
-    _, gaps, visits = _instance(rng, 12, 14)
-    graph = route_graph(visits, gaps, 14)
-    for _ in range(20):
-        plan = _random_plan(rng, gaps, visits)
-        assert _routes(graph.arcs, plan), plan
-
-
 @pytest.mark.parametrize("seed", range(40))
 def test_conflict_cliques_hold_at_most_one_visit_of_a_plan(seed: int) -> None:
     rng = random.Random(seed)
@@ -90,14 +58,36 @@ def test_conflict_cliques_hold_at_most_one_visit_of_a_plan(seed: int) -> None:
         assert all(sum(v in plan for v in row) <= 1 for row in rows)
 
 
-def test_routing_layer_refuses_a_too_fast_hop() -> None:
-    """The layer is not empty: a hop faster than the ground speed has no route."""
-    positions = {"A": (0.0, 0.0), "B": (100.0, 0.0)}
-    gaps = pair_gaps(positions, {"A": RADIUS, "B": RADIUS}, SPEED, DT)
-    assert gaps == {("A", "B"): math.ceil(80 / 20)}
-    graph = route_graph([("A", 1), ("B", 3), ("B", 5)], gaps, 8)
-    assert not _routes(graph.arcs, [("A", 1), ("B", 3)])
-    assert _routes(graph.arcs, [("A", 1), ("B", 5)])
+def test_gaps_count_the_steps_a_hop_needs() -> None:
+    positions = {"A": (0.0, 0.0), "B": (100.0, 0.0), "C": (15.0, 0.0)}
+    gaps = pair_gaps(positions, dict.fromkeys(positions, RADIUS), SPEED, DT)
+    assert gaps == {("A", "B"): math.ceil(80 / 20), ("B", "C"): math.ceil(65 / 20)}  # A, C: 0
+    rows = conflict_cliques([("A", 1), ("B", 3), ("B", 5), ("C", 2)], gaps)
+    assert sorted(map(sorted, rows)) == [[("A", 1), ("B", 3)], [("B", 3), ("B", 5), ("C", 2)]]
+
+
+@pytest.mark.parametrize("seed", range(15))
+def test_exact_route_plan_is_a_plan_and_beats_greedy(seed: int) -> None:
+    rng = random.Random(seed)
+    uavs = [PlanningUav(f"U{i}", (50.0, 50.0), (50.0, 50.0), 180.0, 1, 23, ()) for i in range(2)]
+    positions = {f"W{i}": (rng.uniform(0, 100), rng.uniform(0, 100)) for i in range(9)}
+    scores = {w: float(rng.randint(1, 3)) for w in positions}
+    windows = {w: sorted(rng.sample(range(1, 24), 2)) for w in positions}
+    steps = {(u.id, w): list(range(lo, hi + 1)) for u in uavs for w, (lo, hi) in windows.items()}
+    exact = plan_routes_exact(uavs, positions, scores, steps, 0.1, 20.0)
+    greedy = plan_routes(uavs, positions, scores, steps, 0.1)
+    assert exact is not None
+    seen: list[str] = []
+    for u, route in zip(uavs, exact, strict=True):
+        assert feasible(u, route.stops, positions, 0.1), route
+        assert all(s.step in steps[(u.id, s.waypoint)] for s in route.stops)
+        seen += [s.waypoint for s in route.stops]
+    assert len(seen) == len(set(seen))  # every waypoint at most once
+
+    def total(rs: list) -> float:
+        return sum(scores[s.waypoint] for r in rs for s in r.stops)
+
+    assert total(exact) >= total(greedy) - 1e-9
 
 
 CLOSE = """

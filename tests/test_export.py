@@ -33,7 +33,7 @@ CORE_FAMILIES = {
     "start", "end", "altitude_limits", "motion_horizontal", "velocity_update", "motion_vertical",
     "speed_limits", "acceleration_limits", "airborne_definition", "landing_once", "takeoff_once",
     "visit_distance", "visit_once", "visit_airborne", "fuel_start", "fuel_balance",
-    "band_choice", "speed_definition", "altitude_bands",
+    "band_choice", "speed_definition", "altitude_bands", "visit_conflicts",
 }  # fmt: skip
 SIZE_RE = re.compile(r"(?P<rows>\d+) rows, (?P<columns>\d+) columns, (?P<binaries>\d+) binaries")
 
@@ -333,14 +333,16 @@ def test_build_stats_lists_every_family_with_rows(wall_stats: Result) -> None:
     families = {
         (c[0], c[1]): c for c in built if not c[1].startswith("objective.") and c[2] != "slot"
     }
-    assert {f for p, f in families if p == "core"} == CORE_FAMILIES
+    # one waypoint: no pair of visits can conflict
+    assert {f for p, f in families if p == "core"} == CORE_FAMILIES - {"visit_conflicts"}
     assert {f for p, f in families if p == "airspaces"} == {"sides", "arc_sides", "outside"}
     assert {f for p, f in families if p == "operating_range"} == {"range_limit"}
     for (plugin, family), cells in families.items():
         assert int(cells[3]) > 0, (plugin, family)  # rows
         assert int(cells[4]) >= int(cells[3]), (plugin, family)  # nonzeros
         assert cells[6] == "built"
-        assert re.fullmatch(r"\(\d+\.\d+'?\)( valid inequality)?", cells[2]), cells[2]
+        label = r"\(\d+\.\d+'?\)(-\(\d+\.\d+'?\))?( valid inequality)?"
+        assert re.fullmatch(label, cells[2]), cells[2]
     assert families[("core", "fuel_balance")][2] == "(2.20)"
     assert families[("core", "speed_definition")][2] == "(2.22)"
     assert families[("airspaces", "sides")][2] == "(2.15')"

@@ -23,6 +23,7 @@ def settings_for(
     seed: int | None = None,
     start: str | None = None,
     race: int | None = None,
+    method: str | None = None,
 ) -> SolveSettings:
     """The mission's ``solver`` section with command-line values winning; ``formulation:
     paper`` starts from nothing unless a start is asked for."""
@@ -37,7 +38,7 @@ def settings_for(
         options=dict(s.options),
         start=s.start if start is None else start,
         race=s.race if race is None else race,
-        method=s.method,
+        method=s.method if method is None else method,
     )
 
 

@@ -40,7 +40,6 @@ from uavdsl.verify.report import Violation
 from uavdsl_plugins.core.checks import check_core
 from uavdsl_plugins.core.conflicts import conflict_cliques, pair_gaps
 from uavdsl_plugins.core.reach import box_distance, reach_boxes
-from uavdsl_plugins.core.routing import SOURCE, route_graph
 
 
 def visit_polyhedron(mission: LoadedMission) -> NormPolytope:
@@ -483,49 +482,6 @@ class CorePlugin(Plugin):
             range(len(rows)),
             rule=lambda _m, r: sum(m.d[key] for key in rows[r]) <= 1,
             doc="(2.13)-(2.14) valid inequality: at most one of visits no flight can join",
-        )
-
-    @family("(2.13)-(2.14) valid inequality")
-    def visit_routes(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
-        """A unit flow per UAV through its visits on a time-expanded DAG (extended formulation).
-
-        Every flyable plan routes its unit through its visits in time order
-        (:mod:`uavdsl_plugins.core.routing`), so the LP relaxation counts at most the visits of a
-        chain the UAV can fly between, not visits spread over waypoints no route joins.
-        """
-        g = ctx.grid
-        arcs: list[tuple[str, Any, Any]] = []
-        for uid, p in ctx.uavs.items():
-            visits = [(w, k) for u, w, k in ctx.index.visits if u == uid]
-            if len({w for w, _ in visits}) < 2:
-                continue  # one waypoint: (2.14) says it all
-            graph = route_graph(visits, self._gaps(ctx, uid, p), g.steps)
-            arcs += [(uid, a, b) for a, b in graph.arcs]
-            ctx.record("core", uid, route_arcs=len(graph.arcs))
-        keys = [(uid, *a, *b) for uid, a, b in arcs]  # (u, from kind/w/k, to kind/w/k)
-        m.route_flow = pyo.Var(keys, bounds=(0, 1), doc="routing-layer arc flow")
-        into: dict[tuple[str, Any], list[Any]] = {}
-        out: dict[tuple[str, Any], list[Any]] = {}
-        for key, (uid, a, b) in zip(keys, arcs, strict=True):
-            out.setdefault((uid, a), []).append(m.route_flow[key])
-            into.setdefault((uid, b), []).append(m.route_flow[key])
-        inner = sorted(k for k in into.keys() | out.keys() if k[1][0] in ("v", "s"))
-        m.route_balance = pyo.Constraint(
-            [(u, *node) for u, node in inner],
-            rule=lambda _m, u, kind, w, k: (
-                sum(into.get((u, (kind, w, k)), ())) == sum(out.get((u, (kind, w, k)), ()))
-            ),
-            doc="(2.13)-(2.14) valid inequality: routing-layer flow balance",
-        )
-        m.route_visit = pyo.Constraint(
-            [(u, w, k) for u, (kind, w, k) in inner if kind == "v"],
-            rule=lambda _m, u, w, k: sum(into[(u, ("v", w, k))]) == m.d[u, w, k],
-            doc="(2.13)-(2.14) valid inequality: a visit carries the UAV's route",
-        )
-        m.route_source = pyo.Constraint(
-            sorted({uid for uid, _, _ in arcs}),
-            rule=lambda _m, u: sum(out[(u, SOURCE)]) == 1,
-            doc="(2.13)-(2.14) valid inequality: one route per UAV",
         )
 
     @staticmethod

@@ -31,6 +31,7 @@ COLUMNS = (
     "formulation",
     "start",
     "race",
+    "method",
     "time_limit",
     "status",
     "objective",
@@ -101,6 +102,7 @@ def run_one(args: RunArgs) -> dict[str, Any]:
         seed=s.seed,
         start=s.start,
         race=s.race,
+        method=s.method,
     )
     if s.options:
         settings = dataclasses.replace(settings, options={**settings.options, **s.options})
@@ -131,6 +133,7 @@ def run_one(args: RunArgs) -> dict[str, Any]:
         "formulation": mission.spec.formulation,
         "start": outcome.start or "none",
         "race": settings.race,
+        "method": outcome.method,
         "time_limit": settings.time_limit,
         "status": solution.status,
         "objective": solution.objective,

@@ -90,6 +90,8 @@ class Setting(Section):
     """HiGHS random seed."""
     threads: int | None = Field(default=None, ge=1)
     """HiGHS threads per run (default: the spec's)."""
+    method: Literal["auto", "direct", "lexicographic"] | None = None
+    """Solve method (``solver.method``): score first, or one direct search on (3)."""
     race: int | None = Field(default=None, ge=1, le=64)
     """Racers per run (``solver.race``): each takes a core, so run fewer runs at once."""
     options: dict[str, bool | int | float | str] = Field(default_factory=dict)

@@ -1,18 +1,18 @@
-"""Solve objective (3) in two phases: the score first, then the subordinate terms.
+"""Solve objective (3) in two phases: prove the highest score, then optimise at that score.
 
 The weights of (3)/(3') are chosen ((29)–(30)) so that the subordinate terms never outweigh a
-waypoint: the objective is lexicographic. When every score is a multiple of a quantum ``q``
-and the subordinate terms can change the objective by less than ``q`` in all, the optimum of
-(3) is the best plan among those of the highest score. Phase 1 maximises the score alone — an
-objective HiGHS knows to be integral (in units of ``q``), so it prunes every node whose bound
-does not reach the incumbent plus ``q`` and proves the score far sooner than the weighted
-objective's 1e-4 gap. Phase 2 fixes the score at that value (a valid row: no plan scores more)
-and optimises (3) itself from phase 1's plan: a row valid for every plan of that score, which
-also keeps the LP from counting the visits phase 1 proved impossible.
+waypoint: the objective is lexicographic. When every score is a multiple of a quantum ``q`` and
+the subordinate terms stay within ``[−P, R]`` with ``P + R < q``, a plan of score ``S + q``
+has objective at least ``S + q − P``. Phase 1 solves (3) itself with HiGHS's absolute gap set
+to ``q − P − R``: it stops — and prunes every node — once its bound ``B`` is below the
+incumbent plus that, so ``B < S_inc + q − P`` and no plan scores more than the incumbent. (A
+pure score objective would prune by whole visits too, but its LPs are degenerate and guide the
+search badly: measured slower, e.g. the safe-physics U-turn mission 10 s direct against > 60 s.)
+Phase 2 fixes the score at ``S*`` (a valid row: no plan scores more; it also keeps the LP from
+counting visits phase 1 proved impossible) and continues on (3) from phase 1's plan.
 
-Bounds stay valid for (3): after phase 1 alone (time up), ``q ⌊B₁/q⌋`` plus the largest the
-subordinate terms can add; after phase 2, its own bound (the model it solved holds every plan
-of the highest score).
+Bounds stay valid for (3): phase 1's own bound, or phase 2's (its model holds every plan of the
+highest score).
 """
 
 from __future__ import annotations
@@ -30,7 +30,13 @@ import pyomo.environ as pyo
 from uavdsl.assembly.builder import BuiltModel
 from uavdsl.contract.plugin import call
 from uavdsl.contract.registry import replacements
-from uavdsl.solver.highs import Progress, SolveOutcome, SolveSettings, relative_gap, solve_model
+from uavdsl.solver.highs import (
+    Interrupted,
+    Progress,
+    SolveOutcome,
+    SolveSettings,
+    solve_model,
+)
 
 SCORE_TERM = "core.objective.score"
 
@@ -41,8 +47,14 @@ class ScoreSplit:
     """The score expression of (3)."""
     quantum: float
     """Every score is a multiple of it."""
-    subordinate_max: float
-    """The most the other terms can add."""
+    penalty_max: float
+    """The most the other terms can take away (``P``)."""
+    reward_max: float
+    """The most the other terms can add (``R``)."""
+
+    @property
+    def spread(self) -> float:
+        return self.penalty_max + self.reward_max
 
 
 def score_split(built: BuiltModel) -> ScoreSplit | None:
@@ -68,7 +80,12 @@ def score_split(built: BuiltModel) -> ScoreSplit | None:
     total = sum(spread[t][0] + spread[t][1] for t in others)
     if total >= quantum * (1 - 1e-6):
         return None
-    return ScoreSplit(terms[SCORE_TERM], quantum, sum(spread[t][1] for t in others))
+    return ScoreSplit(
+        terms[SCORE_TERM],
+        quantum,
+        sum(spread[t][0] for t in others),
+        sum(spread[t][1] for t in others),
+    )
 
 
 def solve_prepared(
@@ -100,48 +117,42 @@ def solve_lexicographic(
     model = built.model
     t0 = time.perf_counter()
     q = split.quantum
-    model.objective.deactivate()
-    model.lexicographic_score = pyo.Objective(expr=split.score, sense=pyo.maximize)
-    try:
-        first = solve_model(
-            model,
-            dataclasses.replace(
-                settings, options={**settings.options, "mip_abs_gap": q * (1 - 1e-4)}
-            ),
-            log_path,
-            on_progress,
-            start,
-        )
-    finally:
-        model.del_component("lexicographic_score")
-        model.objective.activate()
+    margin = (q - split.spread) * (1 - 1e-3)  # HiGHS's tolerances are far below 1e-3 q
+    first = solve_model(
+        model,
+        dataclasses.replace(settings, options={**settings.options, "mip_abs_gap": margin}),
+        log_path,
+        on_progress,
+        start,
+    )
     first.method = "lexicographic"
     if not first.has_solution:
-        if first.bound is not None:
-            first.bound = q * math.floor(first.bound / q + 1e-5) + split.subordinate_max
         return first
     score = pyo.value(split.score)
-    # a plan of score S + q would keep HiGHS's bound within its tolerances (≪ 1e-5 q) of S + q
-    score_bound = q * math.floor((first.bound if first.bound is not None else score) / q + 1e-5)
-    proven = score_bound <= score + 1e-6
+    bound = first.bound if first.bound is not None else math.inf
+    proven = bound < score + q - split.penalty_max - 1e-6 * q
     plan = [
         (v, float(v.value)) for v in model.component_data_objects(pyo.Var) if v.value is not None
     ]
     left = None if settings.time_limit is None else settings.time_limit - (time.perf_counter() - t0)
-    if not proven or (left is not None and left < 1.0) or first.interrupted:
-        return _phase_one_only(model, first, score_bound + split.subordinate_max, proven)
+    done = first.gap is not None and first.gap <= settings.gap  # the user's gap: optimal already
+    if not proven or done or (left is not None and left < 1.0) or first.interrupted:
+        return _phase_one_only(first, proven, settings.gap)
     # equality: no plan scores more (phase 1 proved it), and the LP must not pretend otherwise
     model.lexicographic_floor = pyo.Constraint(expr=split.score == round(score / q) * q)
     try:
         second = solve_model(
             model, dataclasses.replace(settings, time_limit=left), log_path, on_progress, plan
         )
+    except Interrupted:  # the signal came between the phases: phase 1's plan is the result
+        first.interrupted = True
+        return _phase_one_only(first, proven, settings.gap)
     finally:
         model.del_component("lexicographic_floor")
     if not second.has_solution:  # cannot happen (phase 1's plan is feasible): keep phase 1's
         for v, x in plan:
             v.set_value(x, skip_validation=True)
-        return _phase_one_only(model, first, score_bound + split.subordinate_max, proven)
+        return _phase_one_only(first, proven, settings.gap)
     second.log = f"{first.log}\n===== phase 2: score fixed at {score:g}\n{second.log}"
     second.method = "lexicographic"
     second.score_proof_seconds = first.seconds
@@ -150,12 +161,13 @@ def solve_lexicographic(
     return second
 
 
-def _phase_one_only(model: Any, first: SolveOutcome, bound: float, proven: bool) -> SolveOutcome:
-    """Phase 1's plan reported against (3): its value there, the bound for (3)."""
-    value = float(pyo.value(model.objective))
-    first.objective = value
-    first.bound = max(bound, value)
-    first.gap = relative_gap(value, first.bound)
-    first.status = "feasible"
+def _phase_one_only(first: SolveOutcome, proven: bool, gap: float) -> SolveOutcome:
+    """Phase 1's result as the result: a plan of (3) with its bound; optimal only within the
+    user's gap (phase 1 stops at the score's)."""
+    within = first.gap is not None and first.gap <= gap * (1 + 1e-6) + 1e-12
+    if first.status == "optimal" and not within:
+        first.status = "feasible"
+    if first.interrupted:
+        first.termination = "interrupted"
     first.score_proof_seconds = first.seconds if proven else None
     return first

@@ -2,10 +2,15 @@
 
 The same notion of a plan as :func:`uavdsl.solver.routes.feasible` (legs at the cautious
 planning speed, round the forbidden footprints, one stop per coarse step, take-off and landing
-delays), solved exactly on a time-expanded DAG per UAV (:mod:`uavdsl_plugins.core.routing`'s
-construction with these leg times): visit binaries, a unit flow per UAV through them, each
-waypoint at most once. On the Sect. 4.1.1 family greedy insertion plans 3–4 visits where this
-plans 8–10, and the full model flies most of them (the start then drops the rest one by one).
+delays), solved exactly on a time-expanded DAG per UAV: visit nodes ``v(w, k)``, state nodes
+``s(w, k)`` ("last visit ``w``, now step ``k``") with loiter arcs to ``k + 1`` and travel arcs to
+``v(w', k + leg)``, visit binaries, a unit flow per UAV through them, each waypoint at most
+once; with integral visits the unit passes every visited node, so the visits are one chain.
+
+With ``reach`` the legs count from part of the sensor radius: the optimistic plans the start
+tries first (:data:`uavdsl.solver.start.PLAN_SEQUENCE`). On the Sect. 4.1.1 family greedy
+insertion plans 3–5 visits, the cautious exact plan 4–8, the optimistic ones 9–10 that the
+model flies.
 """
 
 from __future__ import annotations
@@ -25,9 +30,13 @@ def plan_routes_exact(
     candidates: dict[tuple[str, str], list[int]],
     dt: float,
     time_limit: float,
+    reach: dict[tuple[str, str], float] | None = None,
 ) -> list[Route] | None:
     """The highest-scoring plan (within ``time_limit``, else the best found); ``None`` when
-    HiGHS finds none."""
+    HiGHS finds none. ``reach[(uav, waypoint)]`` (km) shortens every leg to or from that
+    waypoint: a visit counts from that close (an optimistic plan uses part of the sensor
+    radius)."""
+    near = reach or {}
     import pyomo.environ as pyo
 
     from uavdsl.solver.highs import SolveSettings, solve_model
@@ -37,9 +46,17 @@ def plan_routes_exact(
     for u in uavs:
         ids = sorted(w for (uid, w) in candidates if uid == u.id)
         steps: dict[str, list[int]] = {}
+
+        def hours(a: str | None, b: str | None, u: PlanningUav = u) -> float:
+            """Leg time between waypoints (``None``: start or end), shortened by ``reach``."""
+            pa = u.start if a is None else positions[a]
+            pb = u.end if b is None else positions[b]
+            cut = near.get((u.id, a), 0.0) if a else 0.0
+            cut += near.get((u.id, b), 0.0) if b else 0.0
+            return max(0.0, u.hours(pa, pb) - cut / u.speed)
+
         for w in ids:
-            at = positions[w]
-            out_h, back_h = u.hours(u.start, at), u.hours(at, u.end)
+            out_h, back_h = hours(None, w), hours(w, None)
             ok = [
                 k
                 for k in candidates[(u.id, w)]
@@ -52,13 +69,13 @@ def plan_routes_exact(
         src, snk = ("src", u.id, 0), ("snk", u.id, 0)
         arcs.append((u.id, src, snk))
         legs = {
-            (a, b): max(1, math.ceil(u.hours(positions[a], positions[b]) / dt - 1e-9))
+            (a, b): max(1, math.ceil(hours(a, b) / dt - 1e-9))
             for a in steps
             for b in steps
             if a != b
         }
         for w, ks in steps.items():
-            back = u.hours(positions[w], u.end)
+            back = hours(w, None)
             for k in ks:
                 visits.append((u.id, w, k))
                 arcs.append((u.id, src, ("v", w, k)))

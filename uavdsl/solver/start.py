@@ -37,8 +37,20 @@ from uavdsl.solver.route_mip import plan_routes_exact
 from uavdsl.solver.routes import PLANNING_SPEED_SHARE, PlanningUav, Route, plan_routes
 from uavdsl.timegrid import TimeGrid
 
-#: Share of the route start's budget the exact route plan may take (it usually needs < 2 s).
+#: Share of the route start's time left that one exact route plan may take (usually < 5 s).
 EXACT_PLAN_SHARE = 0.2
+#: Route plans the start tries, in order: (speed share of the polygon-reduced top speed or
+#: ``None`` for greedy insertion, share of the sensor radius a visit may count from, whether a
+#: plan that cannot be flown loses stops until it can). Measured on the Sect. 4.1.1 family:
+#: the cautious plan alone flies 4 visits where the model flies 7 (docs/model.md).
+#: Seconds HiGHS may try to fly one UAV's optimistic plan.
+OPTIMISTIC_ATTEMPT = 12.0
+PLAN_SEQUENCE: tuple[tuple[float | None, float, bool], ...] = (
+    (0.9, 0.75, False),
+    (0.85, 0.4, False),
+    (PLANNING_SPEED_SHARE, 0.0, True),
+    (None, 0.0, True),
+)
 #: Appended to the termination of a solve the speed relaxation proved infeasible.
 RELAXATION_PROOF = " (speed relaxation)"
 
@@ -145,15 +157,18 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
     """Plan routes, let HiGHS fly them one UAV after the other, return the solution; ``None``
     when no UAV's plan can be flown within ``time_limit``.
 
-    UAVs are handled in order of planned score, the others on the ground (not yet planned) or
-    fixed to the trajectory found for them (already planned), so each solve is a one-UAV
+    Plans come in the order of :data:`PLAN_SEQUENCE`, optimistic first (exact team-orienteering
+    plans that count a visit from part of the sensor radius), the best flown plan wins; a plan
+    that cannot beat it is not flown. UAVs are handled in order of planned score, the others on
+    the ground (not yet planned) or fixed to the trajectory found for them (already planned),
+    so each solve is a one-UAV
     problem that respects everything already decided (airspaces, collisions). An attempt fixes
     the UAV's visit binaries to its plan and first also its airborne block (take off just in
     time, land as soon as the way home allows), which HiGHS completes in seconds; failing that
     the block is freed; failing that too, the route loses its last visit.
     """
 
-    ctx, m = built.ctx, built.model
+    ctx = built.ctx
     wps = ctx.mission.spec.waypoints
     positions = {w.id: (w.position[0], w.position[1]) for w in wps}
     hints = planning_hints(built)
@@ -165,19 +180,66 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
     uavs = {u.id: u for u in _planning_uavs(built)}
     deadline = time.perf_counter() + time_limit
     steps = {key: sorted(ks) for key, ks in candidates.items()}
-    routes = plan_routes(list(uavs.values()), positions, scores, steps, ctx.grid.dt)
-    exact = plan_routes_exact(
-        list(uavs.values()), positions, scores, steps, ctx.grid.dt, EXACT_PLAN_SHARE * time_limit
-    )
+    radius = {
+        (uid, w.id): ctx.mission.sensor_radius(i, ctx.uavs[uid])
+        for i, w in enumerate(wps)
+        for uid in uavs
+    }
 
-    def plan_score(rs: list[Route]) -> float:
-        return sum(scores[s.waypoint] for r in rs for s in r.stops)
+    def plan_score(rs: list[Route] | None) -> float:
+        return -1.0 if rs is None else sum(scores[s.waypoint] for r in rs for s in r.stops)
 
-    if exact is not None and plan_score(exact) > plan_score(routes):
-        routes = exact
-    if not any(r.stops for r in routes):
-        return None
+    best: tuple[float, list[tuple[Any, float]]] | None = None
+    tried: list[list[tuple[str, str, int]]] = []
+    # optimistic plans first (visits counted from part of the sensor radius, closer to top
+    # speed), flown as planned or not at all; the cautious exact plan and greedy insertion last,
+    # losing stops until they fly
+    for share, slack, drop in PLAN_SEQUENCE:
+        left = deadline - time.perf_counter()
+        if left < 2.0:
+            break
+        if share is None:
+            routes: list[Route] | None = plan_routes(
+                list(uavs.values()), positions, scores, steps, ctx.grid.dt
+            )
+        else:
+            fast = [
+                dataclasses.replace(u, speed=u.speed * share / PLANNING_SPEED_SHARE)
+                for u in uavs.values()
+            ]
+            reach = {key: slack * r for key, r in radius.items()}
+            routes = plan_routes_exact(
+                fast, positions, scores, steps, ctx.grid.dt, EXACT_PLAN_SHARE * left, reach
+            )
+        if routes is None or not any(r.stops for r in routes):
+            continue
+        key = sorted((r.uav, s.waypoint, s.step) for r in routes for s in r.stops)
+        if key in tried or (best is not None and plan_score(routes) <= best[0]):
+            continue
+        tried.append(key)
+        flown = _fly_routes(built, routes, uavs, positions, scores, deadline, drop)
+        if flown is not None and (best is None or flown[0] > best[0]):
+            best = flown
+    return None if best is None else best[1]
+
+
+def _fly_routes(
+    built: BuiltModel,
+    routes: list[Route],
+    uavs: dict[str, PlanningUav],
+    positions: dict[str, tuple[float, float]],
+    scores: dict[str, float],
+    deadline: float,
+    drop: bool,
+) -> tuple[float, list[tuple[Any, float]]] | None:
+    """Let HiGHS fly ``routes`` one UAV after the other; ``(flown score, solution)`` or
+    ``None``. With ``drop``, a route that cannot be flown loses its last stop until it can;
+    without, the whole plan fails."""
+    ctx, m = built.ctx, built.model
+    time_limit = max(1.0, deadline - time.perf_counter())
     per_attempt = max(3.0, time_limit / (2 * len(routes)))
+    if not drop:  # an optimistic plan: HiGHS proves most unflyable ones within seconds
+        per_attempt = min(per_attempt, OPTIMISTIC_ATTEMPT)
     owners = _owners(m, set(uavs))
     fixed_here: list[Any] = []  # everything this function fixes, to be released at the end
 
@@ -228,7 +290,7 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
                     if ok:
                         break
                 if not ok:
-                    if not route.stops:
+                    if not route.stops or not drop:
                         return None
                     route.stops = route.stops[:-1]
             if not ok:
@@ -238,7 +300,10 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
             for v, who in owners:  # keep what is decided for the UAVs handled so far
                 if who <= done and v.value is not None:
                     fix(v, v.value)
-        return _values(m) if flown else None
+        if not flown:
+            return None
+        score = sum(scores[w] for (_, w, _), v in m.core.d.items() if (v.value or 0.0) > 0.5)
+        return score, _values(m)
     finally:
         for v in fixed_here:
             v.unfix()

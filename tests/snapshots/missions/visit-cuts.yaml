@@ -1,6 +1,5 @@
-# Formulation snapshot (tests/test_snapshots.py): the valid inequalities over the visits,
-# (2.13)-(2.14) visit_conflicts (cliques of visits no flight can join) and visit_routes (the
-# time-expanded routing layer). One Heron TP, three waypoints: W1 and W2 within each other's
+# Formulation snapshot (tests/test_snapshots.py): the valid inequality (2.13)-(2.14)
+# visit_conflicts (cliques of visits no flight can join). One Heron TP, three waypoints: W1 and W2 within each other's
 # sensor range (visitable at one step), W3 far enough that the flight needs two coarse steps.
 # T = 6 coarse steps, n_f = 0. Regenerate the snapshots with `make snapshots`.
 name: visit-cuts
