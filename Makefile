@@ -51,7 +51,7 @@ snapshots: $(STAMP)
 	$(BIN)/python -m uavdsl.snapshot tests/snapshots
 
 ## performance: run (or --resume) the benchmarks of docs/performance.md and refill its tables
-## (about 50 min on 2 cores; the runs stay in out/bench-*)
+## (about 35 min on 2 cores; the runs stay in out/bench-*)
 performance: $(STAMP)
 	$(BIN)/uavdsl bench benchmarks/quick.yaml -o out/bench-quick --resume --doc docs/performance.md
 	$(BIN)/uavdsl bench benchmarks/medium.yaml -o out/bench-medium --resume --doc docs/performance.md

@@ -1,7 +1,7 @@
 # yaml-language-server: $schema=../schemas/bench.schema.json
 # The table of docs/performance.md: four Sect. 4.1.1 instances at n_f = 1 and 3, the strong
 # formulation against the paper's at 120 s, and the strong one at 30 s (the anytime target).
-# About 25 min on 2 cores:
+# About 18 min on 2 cores:
 #     uavdsl bench benchmarks/quick.yaml -o out/bench-quick --doc docs/performance.md
 name: quick
 description: Four Sect. 4.1.1 instances, n_f 1 and 3; strong vs paper at 120 s, strong at 30 s.
