@@ -67,17 +67,22 @@ def peak_rss_mb() -> float:
 
 
 def run_batch(
-    jobs: Sequence[Job], workers: int | None = None, *, dask: str | None = None
+    jobs: Sequence[Job],
+    workers: int | None = None,
+    *,
+    dask: str | None = None,
+    isolate: bool = False,
 ) -> Iterator[Done]:
     """Run ``jobs`` on ``workers`` processes (default: one per core); ``workers == 1`` runs
-    them in this process, in order (debuggable, no pickling). With ``dask``, the address of a
-    ``dask.distributed`` scheduler, they run on that cluster instead, at most ``workers`` at
-    once if given (else all are submitted and the cluster schedules them)."""
+    them in this process, in order (debuggable, no pickling), unless ``isolate`` asks for a
+    fresh process per job anyway (e.g. to measure each job's memory). With ``dask``, the
+    address of a ``dask.distributed`` scheduler, they run on that cluster instead, at most
+    ``workers`` at once if given (else all are submitted and the cluster schedules them)."""
     if dask is not None:
         yield from _run_dask(jobs, workers, dask)
         return
     workers = max(1, min(workers or default_workers(), len(jobs) or 1))
-    if workers == 1:
+    if workers == 1 and not isolate:
         for job in jobs:
             yield _run(job)
         return

@@ -221,7 +221,8 @@ def run_bench(
     rows = [r for r in rows if run_key(r["mission"], r["setting"]) in done]
     jobs = jobs_of(spec, missions, out_dir / "runs", done)
     by_key = {j.key: j for j in jobs}
-    for result in run_batch(jobs, workers, dask=dask):
+    # a process per run, also with one worker: each run's peak memory is its own
+    for result in run_batch(jobs, workers, dask=dask, isolate=True):
         if result.ok:
             row = dict(result.value)
         else:

@@ -70,9 +70,11 @@ def race(
     settings: SolveSettings,
     start: list[tuple[Any, float]] | None,
     racers: int,
+    build_seconds: float = 0.0,
 ) -> SolveOutcome:
     """Race ``racers`` seeds (``settings.seed``, ``+1``, …) on ``mission`` (normalised); the
-    winner's values are loaded into ``model`` (the parent's build of the same mission)."""
+    winner's values are loaded into ``model`` (the parent's build of the same mission). Each
+    racer builds the model again first, about ``build_seconds``, taken off its time limit."""
     import pyomo.environ as pyo
 
     ctx = mp.get_context("forkserver")
@@ -80,7 +82,10 @@ def race(
     by_name = None if start is None else {v.name: x for v, x in start}
     procs = []
     for i in range(racers):
-        s = dataclasses.replace(settings, seed=settings.seed + i, threads=1)
+        limit = settings.time_limit
+        if limit is not None:
+            limit = max(1.0, limit - build_seconds)
+        s = dataclasses.replace(settings, seed=settings.seed + i, threads=1, time_limit=limit)
         p = ctx.Process(target=_racer, args=(mission, s, by_name, results, i), daemon=True)
         p.start()
         procs.append(p)

@@ -408,7 +408,9 @@ def solve_with_start(
     if settings.race > 1:
         from uavdsl.solver.race import race
 
-        outcome = race(built.mission.normalised(), model, settings, start, settings.race)
+        outcome = race(
+            built.mission.normalised(), model, settings, start, settings.race, built.seconds
+        )
     else:
         outcome = solve_prepared(built, settings, log_path, on_progress, start)
     outcome.seconds += spent

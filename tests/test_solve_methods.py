@@ -1,0 +1,106 @@
+"""Solve methods: the lexicographic two-phase solve and the race of seeded searches reach the
+optimum of the direct search, report valid bounds, and refuse what they cannot do."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from uavdsl.assembly.builder import build_model
+from uavdsl.cli import app
+from uavdsl.mission.loader import load_mission, load_mission_text
+from uavdsl.pipeline import Solved, settings_for, solve_loaded
+from uavdsl.solver.lexicographic import score_split
+from uavdsl.verify import verify_solution
+
+QUICKSTART = Path(__file__).resolve().parents[1] / "missions" / "quickstart.yaml"
+
+TWO_SITES = """
+name: two-sites
+time: {steps: 8, dt: 0.1, fine_steps: 1}
+area: {min: [0, 0, 0], max: [120, 120, 14]}
+uavs:
+  - {id: UAV-1, type: heron-tp, start: [20, 20, 0]}
+waypoints:
+  - {id: A, position: [50, 30, 0], window: [0.2, 0.4], score: SCORE_A}
+  - {id: B, position: [40, 60, 0], window: [0.3, 0.6]}
+"""
+
+
+def _solve(mission_text: str | None = None, **kw: object) -> Solved:
+    mission = load_mission(QUICKSTART) if mission_text is None else load_mission_text(mission_text)
+    return solve_loaded(mission, settings_for(mission, time_limit=60, **kw))  # type: ignore[arg-type]
+
+
+def test_score_split_needs_scores_in_steps_the_subordinate_terms_cannot_bridge() -> None:
+    whole = score_split(build_model(load_mission_text(TWO_SITES.replace("SCORE_A", "3"))))
+    assert whole is not None
+    assert whole.quantum == 1.0  # gcd(3, 1)
+    assert 0 < whole.spread < 1.0
+    assert whole.reward_max > 0 and whole.penalty_max > 0
+    even = score_split(
+        build_model(
+            load_mission_text(
+                TWO_SITES.replace("SCORE_A", "2").replace(
+                    "window: [0.3, 0.6]}", "window: [0.3, 0.6], score: 4}"
+                )
+            )
+        )
+    )
+    assert even is not None and even.quantum == 2.0
+    # a fractional score: scores are no multiples of one step, so (3) is solved directly
+    assert score_split(build_model(load_mission_text(TWO_SITES.replace("SCORE_A", "1.5")))) is None
+
+
+@pytest.mark.slow
+def test_lexicographic_and_direct_reach_the_same_optimum() -> None:
+    lex = _solve(method="lexicographic")
+    direct = _solve(method="direct")
+    for solved in (lex, direct):
+        assert solved.solution.status == "optimal"
+        report = verify_solution(solved.solution, solved.mission)
+        assert report.ok, report.lines()
+    assert lex.outcome.method == "lexicographic" and direct.outcome.method == "direct"
+    assert lex.solution.objective == pytest.approx(direct.solution.objective, rel=2e-4)
+    assert set(lex.solution.visited()) == set(direct.solution.visited())
+    proof = lex.solution.solver["score_proof_seconds"]
+    assert proof is not None and 0 < proof <= lex.solution.solve_seconds
+    assert "===== phase 2: score fixed at 3" in lex.outcome.log
+
+
+@pytest.mark.slow
+def test_a_race_of_two_returns_the_optimum_with_both_logs() -> None:
+    single = _solve(race=1)
+    raced = _solve(race=2)
+    assert raced.solution.status == single.solution.status == "optimal"
+    assert raced.solution.objective == pytest.approx(single.solution.objective, rel=2e-4)
+    assert raced.solution.solver["race"] == 2
+    assert raced.solution.bound is not None
+    assert raced.solution.bound >= raced.solution.objective - 1e-6
+    assert "===== racer 0 (seed 0)" in raced.outcome.log
+    assert "===== racer 1 (seed 1)" in raced.outcome.log
+    report = verify_solution(raced.solution, raced.mission)
+    assert report.ok, report.lines()
+
+
+def test_race_beyond_the_cores_is_refused(tmp_path: Path) -> None:
+    result = CliRunner().invoke(
+        app, ["solve", str(QUICKSTART), "--race", "999", "-o", str(tmp_path / "x")]
+    )
+    assert result.exit_code == 2
+    assert "--race must be >= 1 and <=" in result.output
+    assert not (tmp_path / "x").exists()
+    from uavdsl.mission.loader import available_cores
+
+    more = available_cores() + 1
+    if more > 64:
+        pytest.skip("more cores than the schema allows racers")
+    text = QUICKSTART.read_text(encoding="utf-8")
+    bad = text.replace("solver:\n", f"solver:\n  race: {more}\n")
+    (tmp_path / "m.yaml").write_text(bad, encoding="utf-8")
+    result = CliRunner().invoke(app, ["validate", str(tmp_path / "m.yaml")])
+    assert result.exit_code == 2
+    assert "solver.race: must be at most" in result.output
+    assert "m.yaml:" in result.output  # file and line of the value
