@@ -700,3 +700,20 @@ def test_short_runs_report_bounds_valid_for_the_longer_runs(
         assert row["bound"] is not None, row
         cells = {k: "" if v is None else str(v) for k, v in row.items()}
         assert bound_violations([*local_bench.rows, cells]) == [], row
+
+
+@pytest.mark.parametrize(
+    "spec_file", sorted((Path(__file__).resolve().parents[1] / "benchmarks").glob("*.yaml"))
+)
+def test_every_shipped_spec_loads_and_its_missions_validate(spec_file: Path) -> None:
+    """The shipped specs stay valid: the spec, and the first and last mission it names."""
+    spec, missions = load_spec(spec_file)
+    assert missions and spec.settings
+    for ref in (missions[0], missions[-1]):
+        if ref.family is not None:
+            mission = load_mission_text(mission_text(ref.family), file=f"{ref.name}.yaml")
+            assert mission.grid.fine_steps == ref.family.fine_steps
+            assert len(mission.uavs) == ref.family.uavs
+        else:
+            assert ref.path is not None
+            load_mission(ref.path)
