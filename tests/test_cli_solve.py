@@ -239,7 +239,7 @@ def test_solver_section_of_the_yaml_is_used_without_flags(small: Run) -> None:
     assert solver.pop("start_used") == "routes"  # the start that HiGHS got
     assert 0 < solver.pop("start_seconds") < 60
     assert 0 < solver.pop("first_plan_seconds") <= small.sol["solve_seconds"]
-    assert solver.pop("method_used") == "lexicographic"  # every score is 1: (3) is lexicographic
+    assert solver.pop("method_used") == "direct"  # auto
     score_proof = solver.pop("score_proof_seconds")
     assert score_proof is None or 0 < score_proof <= small.sol["solve_seconds"]
     assert solver == {

@@ -203,8 +203,12 @@ def write_figures(rows: list[Row], folder: Path, title: str) -> list[Path]:
     by: dict[str, dict[int, list[Row]]] = defaultdict(lambda: defaultdict(list))
     for r in fam:
         by[r["setting"]][int(r["fine_steps"])].append(r)
+    from matplotlib.ticker import MaxNLocator
+
     fig, (ax_t, ax_g) = plt.subplots(1, 2, figsize=(11, 4))
-    for setting, per_nf in sorted(by.items()):
+    styles = [("o", "-"), ("s", "--"), ("^", ":"), ("D", "-.")]
+    for n, (setting, per_nf) in enumerate(sorted(by.items())):
+        marker, line = styles[n % len(styles)]
         nfs = sorted(per_nf)
         med = []
         for nf in nfs:
@@ -218,16 +222,23 @@ def write_figures(rows: list[Row], folder: Path, title: str) -> list[Path]:
         gaps = [
             100 * statistics.mean([_float(r.get("gap")) or 0.0 for r in per_nf[nf]]) for nf in nfs
         ]
-        ax_t.plot(nfs, med, marker="o", label=setting)
-        ax_g.plot(nfs, gaps, marker="o", label=setting)
+        style = {"marker": marker, "linestyle": line, "label": setting, "alpha": 0.85}
+        ax_t.plot(nfs, med, **style)
+        ax_g.plot(nfs, gaps, **style)
     ax_t.set(
         xlabel="fine steps n_f",
-        ylabel="median time to proof (s; limit if unproven)",
+        ylabel="median time to proof (s; the limit if unproven)",
         yscale="log",
         title=f"{title}: solution time",
     )
-    ax_g.set(xlabel="fine steps n_f", ylabel="mean relative gap (%)", title=f"{title}: gap")
+    ax_g.set(
+        xlabel="fine steps n_f",
+        ylabel="mean relative gap (%)",
+        yscale="symlog",
+        title=f"{title}: gap",
+    )
     for ax in (ax_t, ax_g):
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.grid(alpha=0.3)
         ax.legend()
     fig.tight_layout()

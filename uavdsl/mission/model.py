@@ -246,10 +246,10 @@ class SolverOptions(Section):
     with the visits fixed), ``grounded`` (every UAV stays on the ground) or ``none``; see
     docs/model.md."""
     method: Literal["auto", "direct", "lexicographic"] = "auto"
-    """``lexicographic``: prove the highest score first, then optimise (3) at that score (the
-    same optimum whenever the subordinate terms cannot outweigh a score step, else ``direct``);
-    ``direct``: one search on (3); ``auto``: lexicographic, direct under ``formulation:
-    paper``."""
+    """``direct``: one search on (3). ``lexicographic``: prove the highest score first, then
+    optimise (3) at that score (the same optimum whenever the subordinate terms cannot outweigh
+    a score step, else ``direct``). ``auto``: ``direct`` (measured faster to full proof,
+    docs/performance.md)."""
     race: int = Field(default=1, ge=1, le=64)
     """Racers: that many HiGHS searches with seeds ``seed``, ``seed + 1``, … on as many cores,
     the first to settle the model wins (``uavdsl.solver.race``); 1 solves in this process."""

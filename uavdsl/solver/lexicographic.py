@@ -95,10 +95,11 @@ def solve_prepared(
     on_progress: Callable[[Progress], None] | None = None,
     start: list[tuple[Any, float]] | None = None,
 ) -> SolveOutcome:
-    """One HiGHS search from ``start``, lexicographic where ``settings.method`` allows it."""
-    method = settings.method
-    if method == "auto":
-        method = "direct" if built.mission.spec.formulation == "paper" else "lexicographic"
+    """One HiGHS search from ``start``; two phases where ``settings.method`` is
+    ``lexicographic`` and (3) allows it. ``auto`` is ``direct``: on the 8-waypoint benchmark
+    the second phase's fresh start (presolve, root cuts) cost 10 s more than it saved
+    (docs/performance.md), while the score proof alone pays on the larger missions."""
+    method = "direct" if settings.method == "auto" else settings.method  # measured: see below
     split = score_split(built) if method == "lexicographic" else None
     if split is None:
         return solve_model(built.model, settings, log_path, on_progress, start)
