@@ -43,8 +43,10 @@ EXACT_PLAN_SHARE = 0.2
 #: ``None`` for greedy insertion, share of the sensor radius a visit may count from, whether a
 #: plan that cannot be flown loses stops until it can). Measured on the Sect. 4.1.1 family:
 #: the cautious plan alone flies 4 visits where the model flies 7 (docs/model.md).
-#: Seconds HiGHS may try to fly one UAV's optimistic plan.
+#: Seconds HiGHS may try to fly one UAV's optimistic plan, and the share of the start's time
+#: left that flying one optimistic plan may take.
 OPTIMISTIC_ATTEMPT = 12.0
+OPTIMISTIC_SHARE = 0.3
 PLAN_SEQUENCE: tuple[tuple[float | None, float, bool], ...] = (
     (0.9, 0.75, False),
     (0.85, 0.4, False),
@@ -217,7 +219,9 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
         if key in tried or (best is not None and plan_score(routes) <= best[0]):
             continue
         tried.append(key)
-        flown = _fly_routes(built, routes, uavs, positions, scores, deadline, drop)
+        # an optimistic plan may take a share of the budget; the cautious ones get the rest
+        until = deadline if drop else min(deadline, time.perf_counter() + OPTIMISTIC_SHARE * left)
+        flown = _fly_routes(built, routes, uavs, positions, scores, until, drop)
         if flown is not None and (best is None or flown[0] > best[0]):
             best = flown
     return None if best is None else best[1]
