@@ -51,10 +51,11 @@ snapshots: $(STAMP)
 	$(BIN)/python -m uavdsl.snapshot tests/snapshots
 
 ## performance: run (or --resume) the benchmarks of docs/performance.md and refill its tables
-## (about 35 min on 2 cores; the runs stay in out/bench-*)
+## (about 55 min on 2 cores; the runs stay in out/bench-*)
 performance: $(STAMP)
 	$(BIN)/uavdsl bench benchmarks/quick.yaml -o out/bench-quick --resume --doc docs/performance.md
 	$(BIN)/uavdsl bench benchmarks/medium.yaml -o out/bench-medium --resume --doc docs/performance.md
+	$(BIN)/uavdsl bench benchmarks/paper-long.yaml -o out/bench-paper-long --resume --doc docs/performance.md
 	$(BIN)/uavdsl bench benchmarks/race.yaml -o out/bench-race --workers 1 --resume --doc docs/performance.md
 
 clean:

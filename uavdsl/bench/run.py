@@ -87,10 +87,9 @@ def run_one(args: RunArgs) -> dict[str, Any]:
         from uavdsl.bench.family import mission_text
 
         text = mission_text(ref.family)
-        mission = load_mission_text(text, file=f"{ref.name}.yaml")
         if s.formulation is not None:
-            data = text + f"formulation: {s.formulation}\n"
-            mission = load_mission_text(data, file=f"{ref.name}.yaml")
+            text += f"formulation: {s.formulation}\n"
+        mission = load_mission_text(text, file=f"{ref.name}.yaml")
     else:
         assert ref.path is not None
         mission = load_mission(ref.path, formulation=s.formulation)
