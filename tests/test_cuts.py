@@ -51,7 +51,7 @@ def _random_plan(rng: random.Random, gaps: dict, visits: list) -> list[tuple[str
 def test_conflict_cliques_hold_at_most_one_visit_of_a_plan(seed: int) -> None:
     rng = random.Random(seed)
     _, gaps, visits = _instance(rng, 12, 14)
-    rows = conflict_cliques(visits, gaps)
+    rows = conflict_cliques(visits, gaps, max_window=99)  # every window: the strongest rows
     assert rows, "clustered waypoints still have far pairs"
     for _ in range(20):
         plan = set(_random_plan(rng, gaps, visits))
@@ -62,8 +62,11 @@ def test_gaps_count_the_steps_a_hop_needs() -> None:
     positions = {"A": (0.0, 0.0), "B": (100.0, 0.0), "C": (15.0, 0.0)}
     gaps = pair_gaps(positions, dict.fromkeys(positions, RADIUS), SPEED, DT)
     assert gaps == {("A", "B"): math.ceil(80 / 20), ("B", "C"): math.ceil(65 / 20)}  # A, C: 0
-    rows = conflict_cliques([("A", 1), ("B", 3), ("B", 5), ("C", 2)], gaps)
+    visits = [("A", 1), ("B", 3), ("B", 5), ("C", 2)]
+    rows = conflict_cliques(visits, gaps, max_window=99)
     assert sorted(map(sorted, rows)) == [[("A", 1), ("B", 3)], [("B", 3), ("B", 5), ("C", 2)]]
+    # by default only windows of two steps: A@1 and B@3 lie in none together
+    assert sorted(map(sorted, conflict_cliques(visits, gaps))) == [[("B", 3), ("C", 2)]]
 
 
 @pytest.mark.parametrize("seed", range(15))

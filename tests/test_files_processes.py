@@ -288,6 +288,7 @@ def test_failed_resolve_leaves_the_old_result_intact(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, tiny_result: Path
 ) -> None:
     """The solver crashes after HiGHS ran (and its live log was written)."""
+    import uavdsl.solver.lexicographic as lexicographic
     import uavdsl.solver.start as start
     from uavdsl.solver.highs import solve_model
 
@@ -298,6 +299,7 @@ def test_failed_resolve_leaves_the_old_result_intact(
         return outcome
 
     monkeypatch.setattr(start, "solve_model", crashing_solve)
+    monkeypatch.setattr(lexicographic, "solve_model", crashing_solve)  # the main solve's home
     folder = old_result(tmp_path, tiny_result, "plot.png")
     before = snapshot(folder)
     result = invoke("solve", mission(tmp_path, "small.yaml"), "-o", folder, "-q", "--force")

@@ -44,11 +44,23 @@ def pair_gaps(
     return out
 
 
+#: Longest window (coarse steps) of a clique row. Longer windows tighten the root bound of the
+#: 15-waypoint benchmark further (12.6 → 11.7 → 10.7 visits for no / 4-step / all windows),
+#: but on a two-UAV mission (tests/data/cli/big.yaml) 4-step windows stalled HiGHS's root LP
+#: (> 80 s without a bound against 10 s), while 2-step windows kept it at 10 s and the
+#: quickstart's 7.1 s → 4.8 s of all windows.
+MAX_WINDOW = 2
+
+
 def conflict_cliques(
-    visits: Sequence[Visit], gaps: Mapping[tuple[str, str], int], max_rows: int = 20_000
+    visits: Sequence[Visit],
+    gaps: Mapping[tuple[str, str], int],
+    max_rows: int = 20_000,
+    max_window: int = MAX_WINDOW,
 ) -> list[list[Visit]]:
     """The undominated clique rows over one UAV's visit binaries (each a list of visits of
-    which at most one can be flown); at most ``max_rows`` of the largest."""
+    which at most one can be flown), windows of at most ``max_window`` steps; at most
+    ``max_rows`` of the largest."""
     steps: dict[str, set[int]] = {}
     for w, k in visits:
         steps.setdefault(w, set()).add(k)
@@ -56,7 +68,7 @@ def conflict_cliques(
         return []
     lo = min(k for _, k in visits)
     hi = max(k for _, k in visits)
-    longest = max(gaps.values())
+    longest = min(max(gaps.values()), max_window)
     rows: set[frozenset[Visit]] = set()
     for length in range(1, longest + 1):
         graph = nx.Graph()

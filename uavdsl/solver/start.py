@@ -277,6 +277,8 @@ def _fly_routes(
                 planned = {(route.uav, s.waypoint): s.step for s in route.stops}
                 block = _airborne_block(uavs[route.uav], route, positions, ctx.grid)
                 for fix_block in (True, False) if route.stops else (True,):
+                    if deadline - time.perf_counter() < 1.0:
+                        break  # out of time for this plan
                     attempt = _fix_plan(m, route.uav, planned, block if fix_block else None)
                     try:
                         outcome = solve_model(
