@@ -42,16 +42,17 @@ EXACT_PLAN_SHARE = 0.2
 #: Route plans the start tries, in order: (speed share of the polygon-reduced top speed or
 #: ``None`` for greedy insertion, share of the sensor radius a visit may count from, whether a
 #: plan that cannot be flown loses stops until it can). Measured on the Sect. 4.1.1 family:
-#: the cautious plan alone flies 4 visits where the model flies 7 (docs/model.md).
-#: Seconds HiGHS may try to fly one UAV's optimistic plan, and the share of the start's time
-#: left that flying one optimistic plan may take.
+#: the cautious plan alone flies 4 visits where the model flies 7 (docs/model.md); greedy
+#: insertion before the cautious exact plan, because its looser plans fly within the time left
+#: on the full-size wind mission where the exact one kept losing stops.
+#: Seconds HiGHS may try to fly one UAV's optimistic plan, and the share of the start's budget
+#: that the optimistic plans together may take (planning and flying).
 OPTIMISTIC_ATTEMPT = 12.0
-OPTIMISTIC_SHARE = 0.3
+OPTIMISTIC_SHARE = 0.35
 PLAN_SEQUENCE: tuple[tuple[float | None, float, bool], ...] = (
     (0.9, 0.75, False),
-    (0.85, 0.4, False),
-    (PLANNING_SPEED_SHARE, 0.0, True),
     (None, 0.0, True),
+    (PLANNING_SPEED_SHARE, 0.0, True),
 )
 #: Appended to the termination of a solve the speed relaxation proved infeasible.
 RELAXATION_PROOF = " (speed relaxation)"
@@ -196,10 +197,13 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
     # optimistic plans first (visits counted from part of the sensor radius, closer to top
     # speed), flown as planned or not at all; the cautious exact plan and greedy insertion last,
     # losing stops until they fly
+    # the optimistic plans together may take a share of the budget; the cautious ones the rest
+    optimistic_end = time.perf_counter() + OPTIMISTIC_SHARE * time_limit
     for share, slack, drop in PLAN_SEQUENCE:
-        left = deadline - time.perf_counter()
+        until = deadline if drop else optimistic_end
+        left = until - time.perf_counter()
         if left < 2.0:
-            break
+            continue
         if share is None:
             routes: list[Route] | None = plan_routes(
                 list(uavs.values()), positions, scores, steps, ctx.grid.dt
@@ -219,8 +223,6 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
         if key in tried or (best is not None and plan_score(routes) <= best[0]):
             continue
         tried.append(key)
-        # an optimistic plan may take a share of the budget; the cautious ones get the rest
-        until = deadline if drop else min(deadline, time.perf_counter() + OPTIMISTIC_SHARE * left)
         flown = _fly_routes(built, routes, uavs, positions, scores, until, drop)
         if flown is not None and (best is None or flown[0] > best[0]):
             best = flown
