@@ -127,6 +127,7 @@ def handled(fn: F) -> F:
     @functools.wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         from uavdsl.contract.plugin import BuildError, PluginCrash, PluginError
+        from uavdsl.exports.plan import ExportError
         from uavdsl.mission.problems import MissionError
         from uavdsl.results.files import FilesError
         from uavdsl.solver.highs import Interrupted
@@ -139,7 +140,7 @@ def handled(fn: F) -> F:
             n = sum(p.is_error for p in exc.problems)
             err.print(f"{exc.file}: {n} error{'s' if n != 1 else ''}", markup=False)
             raise typer.Exit(EXIT_INVALID) from None
-        except (PluginError, BuildError, FilesError) as exc:
+        except (PluginError, BuildError, FilesError, ExportError) as exc:
             err.print(f"error: {exc}", markup=False, soft_wrap=True)
             raise typer.Exit(EXIT_INVALID) from None
         except PluginCrash as exc:
@@ -417,6 +418,14 @@ def solve(
             "--race", help="Differently seeded HiGHS searches, one per core.", show_default=False
         ),
     ] = None,
+    export: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--export",
+            help="Also write the plan as qgc, wpl, geojson, kml, czml or netcdf (repeatable).",
+            show_default=False,
+        ),
+    ] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing outputs.")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress display.")] = False,
     disable: DisableOpt = None,
@@ -453,8 +462,16 @@ def solve(
         if not ok:
             err.print(f"error: {name} must be {rule}, got {value}")
             raise typer.Exit(EXIT_INVALID)
+    exports = [_export_format(f) for f in export or []]
     with InterruptGuard() as guard:
         loaded = _load(mission, disable, formulation)
+        if loaded.spec.origin is None and any(f.name != "netcdf" for f in exports):
+            err.print(
+                "error: --export "
+                + ", ".join(f.name for f in exports if f.name != "netcdf")
+                + " needs geographic coordinates: the mission has no `origin: {lat, lon, alt}`"
+            )
+            raise typer.Exit(EXIT_INVALID)
         folder = output if output is not None else default_output_dir(loaded.name)
         # checks and the lock come before solving: never lose a solve to a refused write
         with OutputFolder(folder, force) as target:
@@ -464,6 +481,8 @@ def solve(
             built = build_model(loaded)
             with guard.deferred():  # from here a signal stops HiGHS, never our own writing
                 solution = _solve_into(target, built, settings, guard, quiet)
+        if exports and solution.uavs:
+            _write_exports(solution, exports, target.target, None, force)
     raise typer.Exit(STATUS_EXIT[solution.status])
 
 
@@ -603,6 +622,70 @@ def plot(
     except OSError as exc:
         raise cannot_write(target, exc) from None
     out.print(f"wrote {written}", markup=False)
+
+
+def _export_format(name: str) -> Any:
+    from uavdsl.exports.formats import FORMATS
+
+    if name not in FORMATS:
+        err.print(f"error: unknown --format {name!r}; choose one of {', '.join(FORMATS)}")
+        raise typer.Exit(EXIT_INVALID)
+    return FORMATS[name]
+
+
+def _write_exports(
+    sol: Any, formats: list[Any], folder: Path, output: Path | None, force: bool
+) -> None:
+    """Write ``sol`` in every format (into ``folder``, or to ``output`` for a single format)."""
+    from uavdsl.exports.formats import default_output, format_notes, write_export
+    from uavdsl.exports.plan import geo_plan
+
+    plan = geo_plan(sol)
+    for fmt in formats:
+        target = output or default_output(folder, plan, fmt)
+        for note in format_notes(plan, fmt):
+            err.print(f"note: {note}", markup=False, soft_wrap=True)
+        for path in write_export(plan, fmt, target, force):
+            out.print(f"wrote {path}", markup=False)
+
+
+@app.command("export-plan")
+@handled
+def export_plan(
+    solution: Annotated[
+        Path, typer.Argument(help="solution.json or its folder.", show_default=False)
+    ],
+    fmt: Annotated[
+        list[str],
+        typer.Option(
+            "--format",
+            "-f",
+            help="qgc, wpl, geojson, kml, czml or netcdf (repeatable).",
+            show_default=False,
+        ),
+    ],
+    output: Annotated[
+        Path | None,
+        typer.Option(
+            "-o",
+            "--output",
+            help="Output file, with one --format (default: <mission><suffix> next to the "
+            "solution; per-UAV formats add -<uav> for a fleet).",
+            show_default=False,
+        ),
+    ] = None,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite existing files.")] = False,
+) -> None:
+    """Write a solved plan for ground stations and GIS tools (WGS84 needs the mission's origin)."""
+    from uavdsl.results.files import read_solution
+
+    formats = [_export_format(f) for f in fmt]
+    if output is not None and len(formats) > 1:
+        err.print("error: -o names one file; give one --format with it, or none for defaults")
+        raise typer.Exit(EXIT_INVALID)
+    sol = read_solution(solution)
+    folder = solution if solution.is_dir() else solution.parent
+    _write_exports(sol, formats, folder, output, force)
 
 
 @app.command()

@@ -43,7 +43,7 @@ from pydantic import Field
 
 from uavdsl.assembly.context import BuildContext
 from uavdsl.assembly.outside import OutsideOneFace, arc_control, flight_points, position
-from uavdsl.contract.plugin import BuildError, PlanningHints, Plugin, Views, family
+from uavdsl.contract.plugin import BuildError, MapZone, PlanningHints, Plugin, Views, family
 from uavdsl.mission.base import Km, Section
 from uavdsl.mission.fleet import given_endpoints
 from uavdsl.mission.loader import LoadedMission
@@ -55,6 +55,7 @@ from uavdsl.mission.shapes import (
     footprint,
     halfspaces_per_step,
     interior_volume,
+    shape_zone,
     signed_depth,
 )
 from uavdsl.verify.context import VerifyContext
@@ -300,6 +301,12 @@ class AirspacesPlugin(Plugin):
         from uavdsl_plugins.airspaces.draw import draw
 
         draw(mission, solution, cfg, views)
+
+    def map_zones(self, mission: LoadedMission, cfg: AirspacesConfig) -> list[MapZone]:
+        """Every airspace as a no-fly zone (a geofence exclusion for ground stations)."""
+        area = (mission.spec.area.min, mission.spec.area.max)
+        zones = (shape_zone(z, z.id, "airspace", area, exclusion=True) for z in cfg.zones)
+        return [z for z in zones if z is not None]
 
     # --- verification ------------------------------------------------------------------------
     def verify(self, vctx: VerifyContext, cfg: AirspacesConfig) -> list[Violation]:

@@ -44,7 +44,7 @@ from pydantic import Discriminator, Field, Tag, model_validator
 
 from uavdsl.assembly.context import BuildContext
 from uavdsl.assembly.outside import HeldPoint, OutsideOneFace
-from uavdsl.contract.plugin import Plugin, Views, family
+from uavdsl.contract.plugin import MapZone, Plugin, Views, family
 from uavdsl.linear import box_max_dot
 from uavdsl.mission.base import Km, Section, Speed
 from uavdsl.mission.fleet import UavParams
@@ -56,6 +56,7 @@ from uavdsl.mission.shapes import (
     ShapeSpec,
     halfspaces_per_step,
     interior_volume,
+    shape_zone,
 )
 from uavdsl.timegrid import TimeGrid
 from uavdsl.verify.context import VerifyContext
@@ -692,6 +693,15 @@ class WindPlugin(Plugin):
 
         draw(mission, solution, cfg, views)
 
+    def map_zones(self, mission: LoadedMission, cfg: WindConfig) -> list[MapZone]:
+        """Every wind zone, its wind as written (km/h vector, from-direction or series)."""
+        area = (mission.spec.area.min, mission.spec.area.max)
+        zones = (
+            shape_zone(z, z.id, "wind", area, properties={"wind": _plain(z.wind)})
+            for z in cfg.zones
+        )
+        return [z for z in zones if z is not None]
+
     # --- verification ------------------------------------------------------------------------
     def replay(self, vctx: VerifyContext, cfg: WindConfig) -> None:
         from uavdsl_plugins.wind import verify as checks
@@ -731,3 +741,12 @@ def _dot(ctx: BuildContext, n: Sequence[float], u: str, t: int) -> Any:
 def _value(var: Any) -> float:
     v = pyo.value(var, exception=False)
     return 0.0 if v is None else float(v)
+
+
+def _plain(value: Any) -> Any:
+    """A wind value as plain JSON (a pydantic section as its dict, tuples as lists)."""
+    if hasattr(value, "model_dump"):
+        return value.model_dump(mode="json")
+    if isinstance(value, tuple | list):
+        return [_plain(v) for v in value]
+    return value

@@ -154,6 +154,27 @@ class PlanningHints:
         )
 
 
+@dataclass(frozen=True)
+class MapZone:
+    """A region a feature puts on maps and into exports (``map_zones``): a convex footprint
+    (local ``x, y`` corners in km, counter-clockwise) between two altitudes above the origin's.
+    GeoJSON, KML, CZML and the geofence of a QGroundControl plan draw these; the core knows
+    no airspace or wind zone by name."""
+
+    id: str
+    kind: str
+    """What it is, e.g. ``airspace`` (a no-fly zone: geofence exclusion) or ``wind``."""
+    footprint: list[tuple[float, float]]
+    floor: float
+    ceiling: float
+    label: str = ""
+    """Short text for maps, e.g. ``"R-1 (0.5–1.2 h)"``."""
+    exclusion: bool = False
+    """A UAV must never enter it (restricted airspace): ground stations get it as a geofence."""
+    properties: dict[str, Any] = field(default_factory=dict)
+    """Plain JSON values for GIS attributes (a wind vector, a time window, ...)."""
+
+
 @dataclass
 class Views:
     """Where ``draw`` may draw (matplotlib ``Axes``): the top view ``map`` (x, y in km), the time
@@ -278,6 +299,11 @@ class Plugin:
         forbidden regions, range) — the starting heuristic knows no plugin by name."""
         return {}
 
+    def map_zones(self, mission: LoadedMission, cfg: Any) -> list[MapZone]:
+        """This feature's regions for maps and exports (restricted airspaces, wind zones), as
+        they are at ``t = 0`` and clipped to the mission area."""
+        return []
+
     def warm_start(self, ctx: BuildContext, block: Any, cfg: Any) -> list[tuple[Any, float]]:
         """Variables of the built model with the values a known plan gives them (e.g. the
         binaries of a construction): the solver fixes them, completes the rest in a short solve
@@ -353,6 +379,11 @@ HOOKS: dict[str, HookSpec] = {
     "draw": HookSpec(("mission", "solution", "cfg", "views"), "None", lambda v: v is None),
     "planning_hints": HookSpec(("mission", "cfg"), "dict[uav, PlanningHints]", _is_hints),
     "warm_start": HookSpec(("ctx", "block", "cfg"), "list[(variable, value)]", _is_fixings),
+    "map_zones": HookSpec(
+        ("mission", "cfg"),
+        "list[MapZone]",
+        lambda v: isinstance(v, list) and all(isinstance(z, MapZone) for z in v),
+    ),
 }
 """Every hook a plugin may implement."""
 

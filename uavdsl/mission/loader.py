@@ -30,6 +30,7 @@ from pydantic import BaseModel, ValidationError, create_model
 from uavdsl.contract.plugin import PluginError, call
 from uavdsl.contract.registry import Registry, discover, replacements
 from uavdsl.mission.fleet import UavParams, resolve_type_specs, resolve_uav
+from uavdsl.mission.geo import FRAME_KEY, frame_for
 from uavdsl.mission.model import CoreMission, SolverOptions
 from uavdsl.mission.problems import MissionError, Problem, YamlPath, error, warning
 from uavdsl.mission.source import SourceMap, YamlDocument, parse_document, read_document
@@ -232,12 +233,14 @@ def _validate(model: type[CoreMission], data: Any) -> CoreMission:
 
     Strict pydantic refuses lists for tuples in Python mode, so the data goes through JSON, where
     arrays are fine; data that is not JSON-like (a Python caller's) is validated leniently.
+    A valid ``origin`` goes into the context, so ``{lat, lon, alt}`` positions convert.
     """
+    context = {FRAME_KEY: frame_for(data)}
     try:
         text = json.dumps(data)
     except (TypeError, ValueError, RecursionError):
-        return model.model_validate(data)
-    return model.model_validate_json(text, strict=True)
+        return model.model_validate(data, context=context)
+    return model.model_validate_json(text, strict=True, context=context)
 
 
 def _non_finite(data: Any, path: YamlPath) -> list[Problem]:

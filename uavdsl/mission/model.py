@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import Field, field_validator, model_validator
+from pydantic import AwareDatetime, BeforeValidator, Field, field_validator, model_validator
 
 from uavdsl.mission.base import (
     Acceleration,
@@ -24,6 +24,7 @@ from uavdsl.mission.base import (
     Speed,
     Vec3,
 )
+from uavdsl.mission.geo import GeoBox, Origin, box
 from uavdsl.mission.units import LIMITS, MemorySize
 
 Identifier = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.\-]+$")]
@@ -57,7 +58,10 @@ class TimeSpec(Section):
 
 
 class Area(Section):
-    """The mission box; every position must lie inside it (km)."""
+    """The mission box; every position must lie inside it (km). In a mission with an
+    ``origin`` it may be written ``{south, west, north, east, floor, ceiling}`` (degrees and
+    altitudes above the origin's): the smallest local box that holds that latitude/longitude box.
+    """
 
     min: Vec3
     """Lower corner ``[x, y, z]``."""
@@ -298,8 +302,15 @@ class CoreMission(Section):
     """Free text."""
     time: TimeSpec
     """Time grid."""
-    area: Area
+    area: Annotated[Area, BeforeValidator(box, json_schema_input_type=Area | GeoBox)]
     """Mission box."""
+    origin: Origin | None = None
+    """Geodetic origin of the local frame (WGS84): with it, every position may be written
+    ``{lat, lon, alt}`` and the plan exports to ground stations and GIS (docs/geography.md)."""
+    start_time: AwareDatetime | None = None
+    """Date and time of ``t = 0`` (ISO 8601 with a zone, e.g. ``2026-06-01T08:00:00Z``): dates
+    the time-tagged exports (GeoJSON, KML, CZML, netCDF); without it they date ``t = 0``
+    1970-01-01T00:00Z and say so."""
     uav_types: dict[Identifier, UavTypeSpec] = Field(default_factory=dict)
     """User-defined UAV types, by name."""
     uavs: list[UavSpec] = Field(min_length=1)

@@ -18,12 +18,16 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from pydantic import Field, model_validator
 
 from uavdsl.mission.base import Hours, Km, Section, Speed, Vec2, Vec3
 from uavdsl.timegrid import TimeGrid
+
+if TYPE_CHECKING:
+    from uavdsl.contract.plugin import MapZone
 
 HalfSpace3 = tuple[tuple[float, float, float], float]
 
@@ -304,3 +308,31 @@ def footprint(
 
     lower, upper = half(pts), half(pts[::-1])
     return lower[:-1] + upper[:-1], min(zs), max(zs)
+
+
+def shape_zone(
+    shape: ShapeSpec,
+    zone_id: str,
+    kind: str,
+    area: tuple[Sequence[float], Sequence[float]],
+    exclusion: bool = False,
+    properties: dict[str, Any] | None = None,
+) -> MapZone | None:
+    """The shape as a :class:`~uavdsl.contract.plugin.MapZone` for maps and exports: its
+    footprint as given at ``t = 0`` inside the mission ``area`` (``None`` when nothing of it
+    is inside), its altitude range, and its time window and velocity as properties."""
+    from uavdsl.contract.plugin import MapZone
+
+    hull, floor, ceiling = footprint(shape.halfspaces_list(), area[0], area[1])
+    if len(hull) < 3:
+        return None
+    props = dict(properties or {})
+    if shape.active is not None:
+        props["active_h"] = list(shape.active)
+    if shape.velocity is not None:
+        props["velocity_kmh"] = list(shape.velocity)
+    moving = " (moves)" if shape.velocity else ""
+    timed = f" ({shape.active[0]:g}–{shape.active[1]:g} h)" if shape.active else ""
+    return MapZone(
+        zone_id, kind, hull, floor, ceiling, f"{zone_id}{moving}{timed}", exclusion, props
+    )

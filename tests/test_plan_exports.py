@@ -1,0 +1,227 @@
+"""Plan exports, each read back by a real reader: pymavlink (WPL), the geojson package and
+shapely (GeoJSON), JSON structure of QGroundControl's plan format."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+import pytest
+from typer.testing import CliRunner
+
+from uavdsl.cli import app
+from uavdsl.exports.mavlink import (
+    MAV_CMD_DO_CHANGE_SPEED,
+    MAV_CMD_NAV_LAND,
+    MAV_CMD_NAV_TAKEOFF,
+    MAV_CMD_NAV_WAYPOINT,
+    mission_items,
+)
+from uavdsl.exports.plan import GeoPlan, geo_plan
+from uavdsl.mission.geo import LocalFrame, distance_m
+from uavdsl.mission.loader import load_mission_text
+from uavdsl.pipeline import settings_for, solve_loaded
+from uavdsl.results.files import solution_json, write_text_atomic
+from uavdsl.results.solution import Solution
+
+MISSION = """\
+name: two-sites
+origin: {lat: 46.95, lon: 7.45, alt: 510 m}
+start_time: 2027-03-01T07:30:00+01:00
+time: {steps: 10, dt: 6 min, fine_steps: 1}
+area: {south: 46.5, west: 6.9, north: 47.4, east: 8.1, ceiling: 14}
+uavs:
+  - {id: A, type: heron-tp, start: {lat: 46.95, lon: 7.45}}
+  - {id: B, type: heron-tp, start: {lat: 46.95, lon: 7.46}}
+waypoints:
+  - {id: north, position: {lat: 47.25, lon: 7.45}, window: [0.2, 0.6]}
+  - {id: east, position: {lat: 46.95, lon: 7.85}, window: [0.2, 0.6]}
+airspaces:
+  zones:
+    - id: box
+      prism:
+        footprint: [{lat: 47.05, lon: 7.60}, {lat: 47.05, lon: 7.70}, {lat: 47.12, lon: 7.70},
+                    {lat: 47.12, lon: 7.60}]
+        floor: 0
+        ceiling: 4
+solver: {time_limit: 60 s}
+"""
+
+
+@pytest.fixture(scope="module")
+def solved(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Solution]:
+    mission = load_mission_text(MISSION)
+    sol = solve_loaded(mission, settings_for(mission, time_limit=60)).solution
+    assert sol.uavs and len(sol.visited()) == 2, "both sites are reachable in time"
+    folder = tmp_path_factory.mktemp("plan")
+    write_text_atomic(folder / "solution.json", solution_json(sol))
+    return folder, sol
+
+
+@pytest.fixture(scope="module")
+def plan(solved: tuple[Path, Solution]) -> GeoPlan:
+    return geo_plan(solved[1])
+
+
+def _export(folder: Path, *args: str) -> Any:
+    return CliRunner().invoke(app, ["export-plan", str(folder), *args])
+
+
+def test_tracks_convert_back_to_the_solved_positions(plan: GeoPlan, solved: Any) -> None:
+    sol: Solution = solved[1]
+    frame = LocalFrame(46.95, 7.45, 0.51)
+    for track, uav in zip(plan.tracks, sol.uavs, strict=True):
+        for lat, lon, alt, x, y, z in zip(
+            track.lat, track.lon, track.alt_m, uav.x, uav.y, uav.z, strict=True
+        ):
+            back = frame.to_local(lat, lon, alt / 1000.0)
+            assert abs(back[0] - x) < 1e-3 and abs(back[1] - y) < 1e-3  # 1 m
+            assert back[2] == pytest.approx(z, abs=1e-6)
+    assert plan.tracks[0].lat[0] == pytest.approx(46.95) and plan.tracks[0].lon[0] == pytest.approx(
+        7.45
+    )
+
+
+def test_wpl_is_read_back_by_pymavlink_item_by_item(plan: GeoPlan, solved: Any) -> None:
+    from pymavlink import mavwp
+
+    folder = solved[0]
+    result = _export(folder, "-f", "wpl", "-o", str(folder / "m.waypoints"))
+    assert result.exit_code == 0, result.output
+    for track in plan.tracks:
+        path = folder / f"m-{track.uav}.waypoints"
+        loader = mavwp.MAVWPLoader()
+        count = loader.load(str(path))
+        expected = mission_items(plan, track)
+        assert count == len(expected) + 1  # item 0 is home
+        home = loader.wp(0)
+        assert (home.x, home.y) == pytest.approx((track.lat[0], track.lon[0]), abs=1e-7)
+        for seq, item in enumerate(expected, start=1):
+            got = loader.wp(seq)
+            assert got.seq == seq and got.command == item.command and got.frame == item.frame
+            assert [got.param1, got.param2, got.param3, got.param4] == pytest.approx(
+                list(item.params), abs=1e-5
+            )
+            assert (got.x, got.y) == pytest.approx((item.lat, item.lon), abs=1e-7)
+            assert got.z == pytest.approx(item.alt, abs=1e-3)
+        commands = [i.command for i in expected]
+        if any(track.airborne):
+            assert commands[0] == MAV_CMD_NAV_TAKEOFF and commands[-1] == MAV_CMD_NAV_LAND
+            airborne = sum(track.airborne)
+            assert commands.count(MAV_CMD_NAV_WAYPOINT) == airborne - 1
+            assert MAV_CMD_DO_CHANGE_SPEED in commands
+
+
+def test_every_visit_lies_on_the_mission_leg_at_its_coarse_step(plan: GeoPlan) -> None:
+    """A visit happens at a coarse step: its waypoint item is at the track's position then."""
+    for track in plan.tracks:
+        nav = [i for i in mission_items(plan, track) if i.command == MAV_CMD_NAV_WAYPOINT]
+        for visit in track.visits:
+            i = track.coarse(visit["step"])
+            assert any(distance_m((n.lat, n.lon), (track.lat[i], track.lon[i])) < 1.0 for n in nav)
+
+
+def test_qgc_plan_has_the_mission_and_the_airspace_as_exclusion_fence(
+    plan: GeoPlan, solved: Any
+) -> None:
+    folder = solved[0]
+    result = _export(folder, "-f", "qgc")
+    assert result.exit_code == 0, result.output
+    assert "no floor or ceiling" in result.output
+    for track in plan.tracks:
+        doc = json.loads((folder / f"two-sites-{track.uav}.plan").read_text())
+        assert doc["fileType"] == "Plan" and doc["version"] == 1
+        mission = doc["mission"]
+        assert mission["version"] == 2 and mission["vehicleType"] == 1
+        expected = mission_items(plan, track)
+        assert [i["command"] for i in mission["items"]] == [i.command for i in expected]
+        assert [i["doJumpId"] for i in mission["items"]] == list(range(1, len(expected) + 1))
+        for got, item in zip(mission["items"], expected, strict=True):
+            assert got["params"][4:] == pytest.approx([item.lat, item.lon, item.alt], abs=1e-3)
+        assert mission["plannedHomePosition"][:2] == pytest.approx(
+            [track.lat[0], track.lon[0]], abs=1e-7
+        )
+        (fence,) = doc["geoFence"]["polygons"]
+        assert fence["inclusion"] is False
+        corners = {(round(a, 3), round(b, 3)) for a, b in fence["polygon"]}
+        assert corners == {(47.05, 7.6), (47.05, 7.7), (47.12, 7.7), (47.12, 7.6)}
+
+
+def test_geojson_is_valid_rfc7946(plan: GeoPlan, solved: Any) -> None:
+    import geojson
+    from shapely.geometry import LineString, Polygon, shape
+
+    folder = solved[0]
+    result = _export(folder, "-f", "geojson", "-o", str(folder / "p.geojson"))
+    assert result.exit_code == 0, result.output
+    text = (folder / "p.geojson").read_text()
+    collection = geojson.loads(text)
+    assert collection.is_valid, collection.errors()
+    kinds = [f["properties"]["kind"] for f in collection["features"]]
+    assert kinds.count("track") == 2 and kinds.count("waypoint") == 2
+    assert kinds.count("airspace") == 1
+    for feature in collection["features"]:
+        geom = shape(feature["geometry"])
+        props = feature["properties"]
+        if props["kind"] == "track":
+            assert isinstance(geom, LineString)
+            track = next(t for t in plan.tracks if t.uav == props["uav"])
+            coords = feature["geometry"]["coordinates"]
+            assert len(coords) == len(track.t) == len(props["coordTimes"])
+            assert coords[0][:2] == pytest.approx([track.lon[0], track.lat[0]])  # lon first
+            assert props["coordTimes"][0] == "2027-03-01T07:30:00+01:00"
+            assert max(c[2] for c in coords) == pytest.approx(max(track.alt_m), abs=0.01)
+        elif props["kind"] == "airspace":
+            assert isinstance(geom, Polygon) and geom.is_valid
+            assert geom.exterior.is_ccw  # the right-hand rule
+            assert props["floor_m"] == pytest.approx(510) and props["ceiling_m"] == pytest.approx(
+                4510
+            )
+        else:
+            w = next(w for w in plan.waypoints if w.id == props["id"])
+            assert feature["geometry"]["coordinates"][:2] == pytest.approx([w.lon, w.lat])
+            assert props["visited_by"] in ("A", "B") and props["visit_time_h"] is not None
+
+
+def test_an_export_never_overwrites_and_never_follows_a_link(solved: Any, tmp_path: Path) -> None:
+    folder = solved[0]
+    target = tmp_path / "x.geojson"
+    target.write_text("mine")
+    result = _export(folder, "-f", "geojson", "-o", str(target))
+    assert result.exit_code == 2 and "--force" in result.output
+    assert target.read_text() == "mine"
+    link = tmp_path / "link.geojson"
+    os.symlink(tmp_path / "elsewhere", link)
+    result = _export(folder, "-f", "geojson", "-o", str(link), "--force")
+    assert result.exit_code == 2 and "symbolic link" in result.output
+    assert not (tmp_path / "elsewhere").exists()
+    assert _export(folder, "-f", "geojson", "-o", str(target), "--force").exit_code == 0
+    assert json.loads(target.read_text())["type"] == "FeatureCollection"
+
+
+def test_unknown_format_and_two_formats_with_one_file_are_refused(solved: Any) -> None:
+    folder = solved[0]
+    bad = _export(folder, "-f", "gpx")
+    assert bad.exit_code == 2 and "qgc" in bad.output
+    two = _export(folder, "-f", "qgc", "-f", "wpl", "-o", str(folder / "one"))
+    assert two.exit_code == 2
+
+
+def test_a_mission_without_origin_is_refused_by_wgs84_formats(tmp_path: Path) -> None:
+    text = MISSION.split("origin:")[0] + "time:" + MISSION.split("time:", 1)[1]
+    text = text.replace("start_time: 2027-03-01T07:30:00+01:00\n", "")
+    local = (
+        text.split("area:")[0]
+        + "area: {min: [-50, -50, 0], max: [50, 50, 14]}\nuavs:\n"
+        + "  - {id: A, type: heron-tp, start: [0, 0, 0]}\n"
+        + "waypoints:\n  - {id: n, position: [0, 30, 0]}\n"
+    )
+    path = tmp_path / "local.yaml"
+    path.write_text(local)
+    result = CliRunner().invoke(
+        app, ["solve", str(path), "-o", str(tmp_path / "o"), "--export", "qgc"]
+    )
+    assert result.exit_code == 2 and "origin" in result.output
+    assert not (tmp_path / "o").exists()  # refused before solving

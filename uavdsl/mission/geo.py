@@ -1,0 +1,223 @@
+"""Geographic positions: WGS84 latitude/longitude/altitude ↔ the model's local km frame.
+
+A mission with a top-level ``origin: {lat, lon, alt}`` may write any position as
+``{lat, lon, alt}`` (degrees, altitude above mean sea level with a unit; default: the origin's
+altitude, i.e. on the ground of the mission). Positions are converted once, at load time:
+
+* horizontally by the azimuthal equidistant projection about the origin on the WGS84 ellipsoid
+  (pyproj/PROJ ``aeqd``): ``x`` east, ``y`` north, distance and bearing from the origin exact,
+  other distances within 1e-4 of the geodesic at 150 km (scale error ≈ (d/R)²/6);
+* vertically as altitude above the origin's altitude, ``z = alt − origin.alt``, so altitude
+  bands and ceilings keep their meaning (a tangent-plane "up" would sink 1.8 km at 150 km).
+
+The inverse, :meth:`LocalFrame.to_geodetic`, gives every export its coordinates back; the round
+trip is exact to well below a millimetre (tested within 1 m).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any, TypeVar
+
+from pydantic import Field, ValidationError, ValidationInfo
+
+from uavdsl.mission.base import GeoPoint, GeoPoint2, Km, Section
+
+_M = TypeVar("_M", bound=Section)
+
+#: Key of the validation context that carries the mission's :class:`LocalFrame`.
+FRAME_KEY = "uavdsl_frame"
+#: Points per edge when a latitude/longitude box is wrapped in a local box.
+_EDGE_SAMPLES = 64
+
+
+class Origin(Section):
+    """The geodetic origin of the local frame: ``x`` east, ``y`` north, ``z`` up from here."""
+
+    lat: float = Field(ge=-89.0, le=89.0)
+    """Latitude (degrees, WGS84); the poles are outside what a local frame can serve."""
+    lon: float = Field(ge=-180.0, le=180.0)
+    """Longitude (degrees, WGS84)."""
+    alt: Km = 0.0
+    """Altitude above mean sea level (km, or e.g. ``"430 m"``): ``z = 0`` of the mission, usually
+    the elevation of the airfield."""
+
+
+class GeoBox(Section):
+    """A latitude/longitude box; the mission area becomes the smallest local box holding it."""
+
+    south: float = Field(ge=-89.0, le=89.0)
+    """Southern edge (degrees latitude)."""
+    west: float = Field(ge=-180.0, le=180.0)
+    """Western edge (degrees longitude)."""
+    north: float = Field(ge=-89.0, le=89.0)
+    """Northern edge (degrees latitude)."""
+    east: float = Field(ge=-180.0, le=180.0)
+    """Eastern edge (degrees longitude); a box across the antimeridian is not supported."""
+    floor: Km = 0.0
+    """Lowest altitude above the origin's (km), usually 0 (the ground)."""
+    ceiling: Km
+    """Highest altitude above the origin's (km): caps every UAV's altitude."""
+
+
+@dataclass(frozen=True)
+class LocalFrame:
+    """The mission's local frame about an origin (see the module docstring)."""
+
+    lat: float
+    lon: float
+    alt: float
+    """Origin altitude above mean sea level (km)."""
+
+    @classmethod
+    def of(cls, origin: Origin) -> LocalFrame:
+        return cls(origin.lat, origin.lon, origin.alt)
+
+    @cached_property
+    def _transformer(self) -> Any:
+        try:
+            from pyproj import CRS, Transformer
+        except ImportError as exc:  # pragma: no cover - pyproj is a dependency
+            raise ImportError(
+                "geographic positions need pyproj: pip install 'uavdsl[geo]'"
+            ) from exc
+        local = CRS.from_proj4(
+            f"+proj=aeqd +lat_0={self.lat!r} +lon_0={self.lon!r} +x_0=0 +y_0=0 "
+            "+ellps=WGS84 +units=m +no_defs"
+        )
+        return Transformer.from_crs("EPSG:4326", local, always_xy=True)
+
+    def to_local(
+        self, lat: float, lon: float, alt: float | None = None
+    ) -> tuple[float, float, float]:
+        """``(x, y, z)`` in km of a WGS84 point (``alt`` km above mean sea level)."""
+        x, y = self._transformer.transform(lon, lat)
+        z = 0.0 if alt is None else alt - self.alt
+        return (_tidy(x / 1000.0), _tidy(y / 1000.0), _tidy(z))
+
+    def to_geodetic(self, x: float, y: float, z: float = 0.0) -> tuple[float, float, float]:
+        """``(lat, lon, alt)`` (degrees, km above mean sea level) of a local point in km."""
+        lon, lat = self._transformer.transform(x * 1000.0, y * 1000.0, direction="INVERSE")
+        return (float(lat), float(lon), z + self.alt)
+
+    def to_geodetic_many(self, xs: list[float], ys: list[float]) -> tuple[list[float], list[float]]:
+        """Latitudes and longitudes of many local points at once (exports of long tracks)."""
+        lon, lat = self._transformer.transform(
+            [x * 1000.0 for x in xs], [y * 1000.0 for y in ys], direction="INVERSE"
+        )
+        return [float(v) for v in lat], [float(v) for v in lon]
+
+    def wrap_box(
+        self, box: GeoBox
+    ) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+        """The smallest local box holding a latitude/longitude box (its edges are curves in the
+        local frame, so every edge is sampled)."""
+        xs: list[float] = []
+        ys: list[float] = []
+        for i in range(_EDGE_SAMPLES + 1):
+            f = i / _EDGE_SAMPLES
+            lat = box.south + f * (box.north - box.south)
+            lon = box.west + f * (box.east - box.west)
+            for la, lo in ((lat, box.west), (lat, box.east), (box.south, lon), (box.north, lon)):
+                x, y, _ = self.to_local(la, lo)
+                xs.append(x)
+                ys.append(y)
+        return (min(xs), min(ys), box.floor), (max(xs), max(ys), box.ceiling)
+
+
+def _tidy(v: float) -> float:
+    """Round to 1e-9 km (a micrometre): no float noise like 1e-13 for the origin itself."""
+    out = round(v, 9)
+    return 0.0 if out == 0 else out
+
+
+def frame_of(info: ValidationInfo) -> LocalFrame | None:
+    """The mission's frame from the validation context (set by the loader)."""
+    context = info.context if isinstance(info.context, dict) else {}
+    frame = context.get(FRAME_KEY)
+    return frame if isinstance(frame, LocalFrame) else None
+
+
+def _needs_origin(what: str = "a {lat, lon} position") -> ValueError:
+    return ValueError(f"{what} needs the mission's top-level `origin: {{lat, lon, alt}}`")
+
+
+def point3(value: Any, info: ValidationInfo) -> Any:
+    """Before-validator of ``Vec3``: ``{lat, lon, alt}`` → ``[x, y, z]`` km; else unchanged."""
+    if not _is_geo(value):
+        return _as_tuple(value)
+    point = _parse(GeoPoint, value, info)
+    frame = frame_of(info)
+    if frame is None:
+        raise _needs_origin()
+    return frame.to_local(point.lat, point.lon, point.alt)
+
+
+def point2(value: Any, info: ValidationInfo) -> Any:
+    """Before-validator of ``Vec2``: ``{lat, lon}`` → ``[x, y]`` km; else unchanged."""
+    if not _is_geo(value):
+        return _as_tuple(value)
+    point = _parse(GeoPoint2, value, info)
+    frame = frame_of(info)
+    if frame is None:
+        raise _needs_origin()
+    return frame.to_local(point.lat, point.lon)[:2]
+
+
+def box(value: Any, info: ValidationInfo) -> Any:
+    """Before-validator of ``area``: a ``{south, west, north, east, ceiling}`` box → min/max."""
+    if not (isinstance(value, dict) and {"south", "north"} & set(value)):
+        return value
+    geo = _parse(GeoBox, value, info)
+    if geo.south >= geo.north or geo.west >= geo.east:
+        raise ValueError("south must lie below north and west below east")
+    if geo.floor >= geo.ceiling:
+        raise ValueError("floor must lie below ceiling")
+    frame = frame_of(info)
+    if frame is None:
+        raise _needs_origin("a {south, west, north, east} area")
+    low, high = frame.wrap_box(geo)
+    return {"min": low, "max": high}
+
+
+def _parse(model: type[_M], value: Any, info: ValidationInfo) -> _M:
+    """Validate a geographic mapping, with its errors as one line each (``lat: ...``)."""
+    try:
+        return model.model_validate(value, context=info.context)
+    except ValidationError as exc:
+        what = "; ".join(
+            f"{'.'.join(str(p) for p in e['loc']) or 'value'}: {e['msg']}" for e in exc.errors()
+        )
+        raise ValueError(what) from None
+
+
+def _as_tuple(value: Any) -> Any:
+    """A list as a tuple: strict validation takes JSON arrays for tuples only before a
+    validator has seen them."""
+    return tuple(value) if isinstance(value, list) else value
+
+
+def _is_geo(value: Any) -> bool:
+    return isinstance(value, dict) and ("lat" in value or "lon" in value)
+
+
+def frame_for(data: Any) -> LocalFrame | None:
+    """The frame of raw mission data whose ``origin`` is valid, else ``None`` (an invalid
+    origin is reported where it stands by the mission's own validation)."""
+    if not isinstance(data, dict) or not isinstance(data.get("origin"), dict):
+        return None
+    try:
+        return LocalFrame.of(Origin.model_validate(data["origin"]))
+    except ValueError:
+        return None
+
+
+def distance_m(a: tuple[float, float], b: tuple[float, float]) -> float:
+    """Geodesic distance in metres between two ``(lat, lon)`` points (WGS84), for tests and
+    checks of the round trip."""
+    from pyproj import Geod
+
+    _, _, d = Geod(ellps="WGS84").inv(a[1], a[0], b[1], b[0])
+    return float(d) if math.isfinite(d) else math.inf
