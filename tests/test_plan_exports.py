@@ -225,3 +225,105 @@ def test_a_mission_without_origin_is_refused_by_wgs84_formats(tmp_path: Path) ->
     )
     assert result.exit_code == 2 and "origin" in result.output
     assert not (tmp_path / "o").exists()  # refused before solving
+
+
+def test_kml_validates_against_the_ogc_schema_and_tracks_are_time_tagged(
+    plan: GeoPlan, solved: Any
+) -> None:
+    from fastkml import kml
+
+    folder = solved[0]
+    result = _export(folder, "-f", "kml")
+    assert result.exit_code == 0, result.output
+    doc = kml.KML.parse(str(folder / "two-sites.kml"))  # validates against the KML 2.2 XSD
+    (document,) = doc.features
+    folders = {f.name: f for f in document.features}
+    assert set(folders) == {"UAVs", "Waypoints", "Zones"}
+    for placemark in folders["UAVs"].features:
+        track = next(t for t in plan.tracks if t.uav == placemark.name)
+        items = placemark.kml_geometry.track_items
+        assert len(items) == len(track.t)
+        for item, h, lat, lon, alt in zip(
+            items, track.t, track.lat, track.lon, track.alt_m, strict=True
+        ):
+            assert item.when.dt == plan.when(h)
+            assert (item.coord.x, item.coord.y) == pytest.approx((lon, lat), abs=1e-7)
+            assert item.coord.z == pytest.approx(alt, abs=0.01)
+    assert {p.name for p in folders["Waypoints"].features} == {"north", "east"}
+    (zone,) = folders["Zones"].features
+    ring = zone.kml_geometry.outer_boundary.geometry.coords
+    assert {(round(x, 3), round(y, 3)) for x, y, _ in ring} == {
+        (7.6, 47.05),
+        (7.7, 47.05),
+        (7.7, 47.12),
+        (7.6, 47.12),
+    }
+    assert all(z == pytest.approx(4510) for _, _, z in ring)
+
+
+def test_czml_reads_back_with_czml3(plan: GeoPlan, solved: Any) -> None:
+    from czml3 import Document
+
+    folder = solved[0]
+    result = _export(folder, "-f", "czml")
+    assert result.exit_code == 0, result.output
+    packets = json.loads((folder / "two-sites.czml").read_text())
+    doc = Document(packets=packets)  # czml3's own validation of every packet
+    assert doc.packets[0].id == "document"
+    for t in plan.tracks:
+        (packet,) = [p for p in packets if p["id"] == f"uav/{t.uav}"]
+        samples = packet["position"]["cartographicDegrees"]
+        assert len(samples) == 4 * len(t.t)
+        assert samples[-4] == pytest.approx(t.t[-1] * 3600.0)
+        assert samples[1:4] == pytest.approx([t.lon[0], t.lat[0], t.alt_m[0]], abs=1e-6)
+        assert packet["position"]["epoch"].startswith("2027-03-01T06:30:00")  # 07:30+01:00
+    (zone,) = [p for p in packets if p["id"] == "airspace/box"]
+    assert zone["polygon"]["extrudedHeight"] == pytest.approx(4510)
+
+
+def test_netcdf_is_a_cf_trajectory_dataset(plan: GeoPlan, solved: Any) -> None:
+    import numpy as np
+    import xarray as xr
+
+    folder = solved[0]
+    result = _export(folder, "-f", "netcdf")
+    assert result.exit_code == 0, result.output
+    with xr.open_dataset(folder / "two-sites.nc") as ds:
+        assert ds.attrs["featureType"] == "trajectory" and ds.attrs["Conventions"] == "CF-1.8"
+        assert ds["trajectory"].attrs["cf_role"] == "trajectory_id"
+        assert list(ds["trajectory"].values) == [t.uav for t in plan.tracks]
+        assert ds["lat"].attrs["units"] == "degrees_north"
+        for i, t in enumerate(plan.tracks):
+            assert np.allclose(ds["lat"].values[i], t.lat) and np.allclose(
+                ds["fuel"].values[i], t.fuel
+            )
+            first = ds["time"].values[i][0]
+            assert str(first).startswith("2027-03-01T06:30:00")  # UTC
+            step = (ds["time"].values[i][1] - first) / np.timedelta64(1, "s")
+            assert step == pytest.approx((t.t[1] - t.t[0]) * 3600.0)
+
+
+def test_a_local_mission_exports_netcdf_in_km_and_refuses_wgs84_formats(tmp_path: Path) -> None:
+    import xarray as xr
+
+    local = """\
+name: local
+time: {steps: 6, dt: 6 min, fine_steps: 0}
+area: {min: [-50, -50, 0], max: [50, 50, 14]}
+uavs:
+  - {id: A, type: heron-tp, start: [0, 0, 0]}
+waypoints:
+  - {id: n, position: [0, 25, 0]}
+"""
+    path = tmp_path / "local.yaml"
+    path.write_text(local)
+    solved = CliRunner().invoke(app, ["solve", str(path), "-o", str(tmp_path / "o"), "-q"])
+    assert solved.exit_code == 0, solved.output
+    for fmt in ("qgc", "wpl", "geojson", "kml", "czml"):
+        refused = _export(tmp_path / "o", "-f", fmt)
+        assert refused.exit_code == 2 and "origin" in refused.output, fmt
+    ok = _export(tmp_path / "o", "-f", "netcdf")
+    assert ok.exit_code == 0 and "local km frame" in ok.output
+    with xr.open_dataset(tmp_path / "o" / "local.nc") as ds:
+        assert "lat" not in ds and ds["x"].attrs["units"] == "km"
+        assert ds["y"].values.max() >= 25 - 10  # reached the waypoint's sensor radius

@@ -58,6 +58,30 @@ FORMATS: dict[str, Format] = {
             False,
             "geojson:geojson_text",
         ),
+        Format(
+            "kml",
+            ".kml",
+            "Google Earth: time-tagged 3-D tracks, waypoints, zones",
+            False,
+            "kml:kml_text",
+            "export",
+        ),
+        Format(
+            "czml",
+            ".czml",
+            "Cesium: time-tagged 3-D tracks, waypoints, zones",
+            False,
+            "czml:czml_text",
+            "export",
+        ),
+        Format(
+            "netcdf",
+            ".nc",
+            "CF trajectory dataset (also without an origin)",
+            False,
+            "netcdf:netcdf_bytes",
+            "export",
+        ),
     )
 }
 
@@ -97,6 +121,10 @@ def write_export(plan: GeoPlan, fmt: Format, output: Path, force: bool) -> list[
 def format_notes(plan: GeoPlan, fmt: Format) -> list[str]:
     """What the user should know about this export (what the format cannot hold)."""
     out = list(plan.notes) if fmt.name in ("kml", "czml", "netcdf", "geojson") else []
+    if fmt.name == "kml" and any(z.floor > 0 for z in plan.zones):
+        out.append("kml: polygons extrude to the ground: zones with a floor are drawn from it")
+    if fmt.name == "netcdf" and plan.frame is None:
+        out.append("netcdf: the mission has no origin: positions stay in the local km frame")
     if fmt.name in ("qgc", "wpl"):
         from uavdsl.exports.mavlink import notes
 

@@ -114,7 +114,7 @@ class GeoPlan:
         """The wall-clock time of ``hours`` after the start (``start_time``, else 1970-01-01
         UTC: formats that need a date get one, and the notes say it is not real)."""
         base = self.start_time or datetime(1970, 1, 1, tzinfo=_utc())
-        return base + timedelta(hours=hours)
+        return base + timedelta(seconds=round(hours * 3600.0, 3))  # no 06:02:59.999999
 
     def zone_ring(self, zone: MapZone) -> list[tuple[float, float]]:
         """A zone's footprint as closed ``(lat, lon)`` ring, counter-clockwise."""
@@ -145,6 +145,11 @@ def geo_plan(solution: Solution, registry: Registry | None = None) -> GeoPlan:
 
     registry = registry or discover()
     mission = load_mission_data(solution.mission, "<solution.json mission>", registry)
+    if not solution.uavs:
+        raise ExportError(
+            f"the solution holds no plan to export (status {solution.status}: "
+            f"{solution.termination})"
+        )
     spec: CoreMission = mission.spec
     frame = LocalFrame.of(spec.origin) if spec.origin is not None else None
     tracks = [_track(u, mission, frame, solution) for u in solution.uavs]
@@ -214,3 +219,23 @@ def _track(
         [v.model_dump() for v in u.visits],
         per,
     )
+
+
+#: One colour per UAV (matplotlib's ``tab10``), in fleet order, for every map and export.
+UAV_COLOURS = (
+    (31, 119, 180),
+    (255, 127, 14),
+    (44, 160, 44),
+    (214, 39, 40),
+    (148, 103, 189),
+    (140, 86, 75),
+    (227, 119, 194),
+    (127, 127, 127),
+    (188, 189, 34),
+    (23, 190, 207),
+)
+
+
+def uav_colour(index: int) -> tuple[int, int, int]:
+    """The RGB colour of the ``index``-th UAV of the fleet."""
+    return UAV_COLOURS[index % len(UAV_COLOURS)]
