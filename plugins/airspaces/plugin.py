@@ -37,15 +37,17 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import Field
+from pydantic import ConfigDict, Field, ValidationInfo, model_validator
 
 from uavdsl.assembly.context import BuildContext
 from uavdsl.assembly.outside import OutsideOneFace, arc_control, flight_points, position
 from uavdsl.contract.plugin import BuildError, MapZone, PlanningHints, Plugin, Views, family
 from uavdsl.mission.base import Km, Section
 from uavdsl.mission.fleet import given_endpoints
+from uavdsl.mission.geo import AREA_KEY, BASE_KEY, FRAME_KEY
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.model import Identifier
 from uavdsl.mission.problems import Problem, error, warning
@@ -60,6 +62,7 @@ from uavdsl.mission.shapes import (
 )
 from uavdsl.verify.context import VerifyContext
 from uavdsl.verify.report import Violation
+from uavdsl_plugins.airspaces.imports import AirspaceImport, ImportFailure, import_airspaces
 
 
 class Airspace(ShapeSpec):
@@ -67,10 +70,14 @@ class Airspace(ShapeSpec):
 
     id: Identifier
     """Unique name."""
+    source: str | None = None
+    """Where an imported airspace comes from (``file:line``), set by ``import``."""
 
 
 class AirspacesConfig(Section):
     """Restricted airspaces that no UAV may enter."""
+
+    model_config = ConfigDict(populate_by_name=True)
 
     inter_sample: bool = True
     """Keep the flown arc between fine points outside, not only the points (no corner cutting):
@@ -81,6 +88,28 @@ class AirspacesConfig(Section):
     per UAV, the most a flown arc can leave the straight line between samples."""
     zones: list[Airspace] = Field(default_factory=list)
     """The airspaces."""
+    imports: list[AirspaceImport] = Field(default_factory=list, alias="import")
+    """Airspace files (GeoJSON, OpenAir, ED-269) whose zones are added to ``zones`` as convex
+    prisms when the mission is loaded (``imports.py``; needs ``origin``)."""
+
+    @model_validator(mode="after")
+    def _imported(self, info: ValidationInfo) -> AirspacesConfig:
+        """Read every ``import`` into ``zones`` once: what is solved (and embedded in
+        solution.json) holds the prisms, not the files."""
+        if not self.imports:
+            return self
+        context = info.context if isinstance(info.context, dict) else {}
+        base = context.get(BASE_KEY) or Path.cwd()
+        added: list[Airspace] = []
+        for i, spec in enumerate(self.imports):
+            try:
+                entries = import_airspaces(
+                    spec, base, context.get(FRAME_KEY), context.get(AREA_KEY)
+                )
+            except ImportFailure as exc:
+                raise ValueError(f"import[{i}]: {exc}") from None
+            added += [Airspace.model_validate(e, context=info.context) for e in entries]
+        return self.model_copy(update={"zones": [*self.zones, *added], "imports": []})
 
 
 def margin_for(cfg: AirspacesConfig, max_acceleration: float, dt_fine: float) -> float:

@@ -27,8 +27,11 @@ from uavdsl.mission.base import GeoPoint, GeoPoint2, Km, Section
 
 _M = TypeVar("_M", bound=Section)
 
-#: Key of the validation context that carries the mission's :class:`LocalFrame`.
+#: Keys of the validation context: the mission's :class:`LocalFrame`, its area's corners (km)
+#: and the folder its file lies in (for files a section names).
 FRAME_KEY = "uavdsl_frame"
+AREA_KEY = "uavdsl_area"
+BASE_KEY = "uavdsl_base"
 #: Points per edge when a latitude/longitude box is wrapped in a local box.
 _EDGE_SAMPLES = 64
 
@@ -168,14 +171,21 @@ def point2(value: Any, info: ValidationInfo) -> Any:
 
 def box(value: Any, info: ValidationInfo) -> Any:
     """Before-validator of ``area``: a ``{south, west, north, east, ceiling}`` box → min/max."""
+    return box_data(value, frame_of(info), info.context)
+
+
+def box_data(value: Any, frame: LocalFrame | None, context: Any = None) -> Any:
+    """``area`` data with a latitude/longitude box replaced by the local box holding it."""
     if not (isinstance(value, dict) and {"south", "north"} & set(value)):
         return value
-    geo = _parse(GeoBox, value, info)
+    try:
+        geo = GeoBox.model_validate(value, context=context)
+    except ValidationError as exc:
+        raise ValueError(_one_line(exc)) from None
     if geo.south >= geo.north or geo.west >= geo.east:
         raise ValueError("south must lie below north and west below east")
     if geo.floor >= geo.ceiling:
         raise ValueError("floor must lie below ceiling")
-    frame = frame_of(info)
     if frame is None:
         raise _needs_origin("a {south, west, north, east} area")
     low, high = frame.wrap_box(geo)
@@ -187,10 +197,13 @@ def _parse(model: type[_M], value: Any, info: ValidationInfo) -> _M:
     try:
         return model.model_validate(value, context=info.context)
     except ValidationError as exc:
-        what = "; ".join(
-            f"{'.'.join(str(p) for p in e['loc']) or 'value'}: {e['msg']}" for e in exc.errors()
-        )
-        raise ValueError(what) from None
+        raise ValueError(_one_line(exc)) from None
+
+
+def _one_line(exc: ValidationError) -> str:
+    return "; ".join(
+        f"{'.'.join(str(p) for p in e['loc']) or 'value'}: {e['msg']}" for e in exc.errors()
+    )
 
 
 def _as_tuple(value: Any) -> Any:

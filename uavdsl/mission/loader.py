@@ -30,7 +30,7 @@ from pydantic import BaseModel, ValidationError, create_model
 from uavdsl.contract.plugin import PluginError, call
 from uavdsl.contract.registry import Registry, discover, replacements
 from uavdsl.mission.fleet import UavParams, resolve_type_specs, resolve_uav
-from uavdsl.mission.geo import FRAME_KEY, frame_for
+from uavdsl.mission.geo import AREA_KEY, BASE_KEY, FRAME_KEY, frame_for
 from uavdsl.mission.model import CoreMission, SolverOptions
 from uavdsl.mission.problems import MissionError, Problem, YamlPath, error, warning
 from uavdsl.mission.source import SourceMap, YamlDocument, parse_document, read_document
@@ -171,7 +171,7 @@ def _load(
     file = doc.file
     problems = [*doc.problems, *_non_finite(doc.data, ())]
     try:
-        spec = _validate(model, doc.data)
+        spec = _validate(model, doc.data, _folder(file))
     except ValidationError as exc:
         bad = [p.path for p in problems]
         problems += [
@@ -228,19 +228,43 @@ def _load(
     return LoadedMission(file, spec, doc.source, uavs, grid, tuple(configs), configs, warnings)
 
 
-def _validate(model: type[CoreMission], data: Any) -> CoreMission:
+def _area_bounds(data: Any, frame: Any) -> tuple[Any, Any] | None:
+    """The mission area's corners (km) if ``area`` is valid, for sections that clip to it
+    (imported airspaces); ``None`` otherwise (the area's own errors are reported where it is)."""
+    from uavdsl.mission.geo import box_data
+    from uavdsl.mission.model import Area
+
+    if not isinstance(data, dict):
+        return None
+    try:
+        area = Area.model_validate(box_data(data.get("area"), frame), context={FRAME_KEY: frame})
+    except ValueError:
+        return None
+    return (area.min, area.max)
+
+
+def _validate(model: type[CoreMission], data: Any, base: Path | None = None) -> CoreMission:
     """Strict validation (no ``yes`` for 1, no ``"3"`` for 3) of JSON-like data.
 
     Strict pydantic refuses lists for tuples in Python mode, so the data goes through JSON, where
     arrays are fine; data that is not JSON-like (a Python caller's) is validated leniently.
-    A valid ``origin`` goes into the context, so ``{lat, lon, alt}`` positions convert.
+    A valid ``origin`` goes into the context, so ``{lat, lon, alt}`` positions convert; so do
+    the area (for clipping) and the mission's folder ``base`` (files a section names).
     """
-    context = {FRAME_KEY: frame_for(data)}
+    frame = frame_for(data)
+    context = {FRAME_KEY: frame, AREA_KEY: _area_bounds(data, frame), BASE_KEY: base}
     try:
         text = json.dumps(data)
     except (TypeError, ValueError, RecursionError):
         return model.model_validate(data, context=context)
     return model.model_validate_json(text, strict=True, context=context)
+
+
+def _folder(file: str) -> Path:
+    """The folder of a mission file (files it names are relative to it); the working folder
+    for text and data that come from no file."""
+    path = Path(file)
+    return path.parent if path.is_file() else Path.cwd()
 
 
 def _non_finite(data: Any, path: YamlPath) -> list[Problem]:
