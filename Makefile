@@ -3,6 +3,7 @@ PYTHON ?= python3
 VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-dev
+DEMO   := $(VENV)/.installed-demo
 
 .PHONY: demo test test-fast lint format docs schema snapshots performance install clean
 
@@ -14,8 +15,15 @@ $(STAMP): pyproject.toml
 
 install: $(STAMP)
 
+# The demo needs only uavdsl and matplotlib (the `plot` extra), not the test and lint tools.
+$(DEMO): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e ".[plot]"
+	touch $(DEMO)
+
 ## demo: install, solve the quickstart mission into out/quickstart[-N], verify and plot it
-demo: $(STAMP)
+demo: $(DEMO)
 	mkdir -p out
 	cd out && ../$(BIN)/uavdsl solve ../missions/quickstart.yaml
 	@latest="$$(ls -td out/quickstart* | head -1)"; \
@@ -42,9 +50,9 @@ format: $(STAMP)
 
 ## docs / schema: regenerate the generated pages and schemas
 docs: $(STAMP)
-	$(BIN)/uavdsl docs
+	$(BIN)/uavdsl docs --force
 schema: $(STAMP)
-	$(BIN)/uavdsl schema
+	$(BIN)/uavdsl schema --force
 
 ## snapshots: rewrite the formulation snapshots tests/snapshots/<mission>/*.lp (review the diff)
 snapshots: $(STAMP)

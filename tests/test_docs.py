@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import re
 import shutil
 from pathlib import Path
@@ -134,7 +136,7 @@ def test_reference_links_resolve_and_types_render_once(pages: dict[str, str]) ->
     links = set(re.findall(r"\]\(#([^)]+)\)", text))
     assert links <= set(anchors), f"dangling links: {links - set(anchors)}"
     types = [a for a in anchors if a.startswith("type-")]
-    assert len(types) == len(mission_schema().get("$defs", {})), "every $defs type exactly once"
+    assert len(types) == len(mission_schema().get("definitions", {})), "every definitions type exactly once"
     assert text.startswith("# Mission language reference")
     assert "# yaml-language-server: $schema=../schemas/mission.schema.json" in text
     assert "## Types" in text
@@ -168,9 +170,24 @@ def test_cli_docs_check_fails_on_a_stale_page(tmp_path: Path) -> None:
     result = CliRunner().invoke(app, ["docs", "--check", "-o", str(tmp_path)])
     assert result.exit_code == 2
     result = CliRunner().invoke(app, ["docs", "-o", str(tmp_path)])
+    assert result.exit_code == 2 and "--force" in result.output  # never over an edit
+    assert page.read_text(encoding="utf-8").endswith("edited\n")
+    result = CliRunner().invoke(app, ["docs", "-o", str(tmp_path), "--force"])
     assert result.exit_code == 0
     result = CliRunner().invoke(app, ["docs", "--check", "-o", str(tmp_path)])
     assert result.exit_code == 0, result.output
+
+
+def test_cli_schema_never_overwrites_a_changed_file_without_force(tmp_path: Path) -> None:
+    assert CliRunner().invoke(app, ["schema", "-o", str(tmp_path)]).exit_code == 0
+    again = CliRunner().invoke(app, ["schema", "-o", str(tmp_path)])
+    assert again.exit_code == 0 and "unchanged" in again.output
+    mine = tmp_path / "mission.schema.json"
+    mine.write_text("{}\n")
+    refused = CliRunner().invoke(app, ["schema", "-o", str(tmp_path)])
+    assert refused.exit_code == 2 and mine.read_text() == "{}\n"
+    forced = CliRunner().invoke(app, ["schema", "-o", str(tmp_path), "--force"])
+    assert forced.exit_code == 0 and json.loads(mine.read_text())["$schema"].endswith("draft-07/schema#")
 
 
 # --- helpers ------------------------------------------------------------------------------------

@@ -111,7 +111,7 @@ def test_the_schema_offers_both_forms_of_a_position(tmp_path: object) -> None:
     from uavdsl.schema import mission_schema
 
     schema = mission_schema()
-    position = schema["$defs"]["Waypoint"]["properties"]["position"]
+    position = schema["definitions"]["Waypoint"]["properties"]["position"]
     kinds = {s.get("type") or s.get("$ref", "").rsplit("/", 1)[-1] for s in position["anyOf"]}
     assert kinds == {"array", "GeoPoint"}
     area = {s["$ref"].rsplit("/", 1)[-1] for s in schema["properties"]["area"]["anyOf"]}

@@ -116,12 +116,12 @@ def test_mission_schema_has_the_section(registry: Registry) -> None:
     schema = mission_schema(registry)
     section = schema["properties"]["airtime_cap"]
     assert section["description"].startswith("Plugin `airtime_cap`:")
-    config = schema["$defs"]["AirtimeCapConfig"]
+    config = schema["definitions"]["AirtimeCapConfig"]
     assert config["required"] == ["max_hours"]
     assert config["additionalProperties"] is False
     assert config["properties"]["max_hours"]["description"].startswith("Most hours a UAV")
-    assert {"$ref": "#/$defs/CapTable"} in config["properties"]["max_hours"]["anyOf"]
-    assert set(schema["$defs"]["CapTable"]["properties"]) == {"default", "types", "uavs"}
+    assert {"$ref": "#/definitions/CapTable"} in config["properties"]["max_hours"]["anyOf"]
+    assert set(schema["definitions"]["CapTable"]["properties"]) == {"default", "types", "uavs"}
 
 
 def test_the_cap_costs_a_waypoint(registry: Registry) -> None:

@@ -62,8 +62,28 @@ app = typer.Typer(
     "failed, 130/143 interrupted by SIGINT/SIGTERM.",
     no_args_is_help=True,
     pretty_exceptions_enable=False,
-    add_completion=False,
+    add_completion=True,  # --install-completion / --show-completion for bash, zsh, fish, pwsh
 )
+
+
+def _version(value: bool) -> None:
+    if value:
+        from uavdsl import __version__
+
+        out.print(f"uavdsl {__version__}", markup=False)
+        raise typer.Exit(EXIT_OK)
+
+
+@app.callback()
+def _main(
+    version: Annotated[
+        bool,
+        typer.Option(
+            "--version", callback=_version, is_eager=True, help="Print the version and exit."
+        ),
+    ] = False,
+) -> None:
+    """Mission and flight planning for inhomogeneous UAV fleets (Schmidt & Fügenschuh 2023)."""
 
 
 def _silence(stream: Any) -> None:
@@ -119,6 +139,16 @@ DisableOpt = Annotated[
     list[str] | None,
     typer.Option("--disable", help="Turn off a plugin (repeatable).", show_default=False),
 ]
+
+
+JsonOpt = Annotated[
+    bool, typer.Option("--json", help="Print the report as JSON on stdout (for scripts).")
+]
+
+
+def _print_json(data: Any) -> None:
+    """A machine-readable report: one JSON document on stdout, nothing else there."""
+    sys.stdout.write(json.dumps(data, indent=1, allow_nan=False, default=str) + "\n")
 
 
 def handled(fn: F) -> F:
@@ -197,13 +227,47 @@ def _load(path: Path, disable: list[str] | None, formulation: Formulation | None
 
 @app.command()
 @handled
-def validate(mission: MissionArg, disable: DisableOpt = None) -> None:
+def validate(mission: MissionArg, disable: DisableOpt = None, as_json: JsonOpt = False) -> None:
     """Check a mission file; print every problem as FILE:LINE:COL: yaml.path: message."""
+    if as_json:
+        _validate_json(mission, disable)
+        return
     loaded = _load(mission, disable)
     out.print(
         f"{loaded.file}: ok — {len(loaded.uavs)} UAV(s), {len(loaded.spec.waypoints)} waypoint(s), "
         f"plugins: {', '.join(loaded.active)}",
         markup=False,
+    )
+
+
+def _validate_json(mission: Path, disable: list[str] | None) -> None:
+    from uavdsl.mission.loader import load_mission
+    from uavdsl.mission.problems import MissionError, format_path
+
+    def problem(p: Any, file: str) -> dict[str, Any]:
+        return {
+            "severity": "error" if p.is_error else "warning",
+            "file": file,
+            "line": p.line,
+            "column": p.column,
+            "path": format_path(p.path),
+            "message": p.message,
+        }
+
+    try:
+        loaded = load_mission(mission, disabled=disable or ())
+    except MissionError as exc:
+        _print_json({"ok": False, "problems": [problem(p, exc.file) for p in exc.problems]})
+        raise typer.Exit(EXIT_INVALID) from None
+    _print_json(
+        {
+            "ok": True,
+            "mission": loaded.name,
+            "uavs": list(loaded.uavs),
+            "waypoints": [w.id for w in loaded.spec.waypoints],
+            "plugins": list(loaded.active),
+            "problems": [problem(p, loaded.file) for p in loaded.warnings],
+        }
     )
 
 
@@ -213,22 +277,39 @@ def schema(
     output: Annotated[
         Path, typer.Option("-o", "--output", help="Folder for the schema files.")
     ] = Path("schemas"),
+    force: Annotated[bool, typer.Option("--force", help="Overwrite changed files.")] = False,
 ) -> None:
     """Write mission.schema.json, solution.schema.json (core plus every registered plugin) and
-    bench.schema.json."""
+    bench.schema.json (JSON Schema draft-07, for yaml-language-server)."""
     from uavdsl.schema import write_schemas
 
-    for path in write_schemas(output):
-        out.print(f"wrote {path}", markup=False)
+    for path, written in write_schemas(output, force=force):
+        out.print(f"{'wrote' if written else 'unchanged'} {path}", markup=False)
 
 
 @app.command()
 @handled
-def plugins() -> None:
+def plugins(as_json: JsonOpt = False) -> None:
     """List the registered plugins: YAML section, paper equations, dependencies, replacements."""
     from uavdsl.contract.registry import discover
 
     reg = discover()
+    if as_json:
+        _print_json(
+            [
+                {
+                    "name": p.name,
+                    "section": p.name if p.Config else None,
+                    "default_active": bool(p.default_active),
+                    "equations": list(dict.fromkeys(p.equations)),
+                    "requires": list(p.requires),
+                    "replaces": p.replacements(),
+                    "origin": reg.origins[p.name],
+                }
+                for p in reg
+            ]
+        )
+        return
     table = Table(title="uavdsl plugins")
     for col in ("plugin", "YAML section", "equations", "requires", "replaces", "origin"):
         table.add_column(col, no_wrap=col in ("plugin", "origin"))
@@ -260,14 +341,30 @@ def build(
     ] = False,
     disable: DisableOpt = None,
     formulation: FormulationOpt = None,
+    as_json: JsonOpt = False,
 ) -> None:
     """Build the model and report its size and build time."""
+    from dataclasses import asdict
+
     from uavdsl.assembly.builder import build_model
+    from uavdsl.assembly.stats import family_stats, variable_stats
     from uavdsl.results.extract import model_size
 
     loaded = _load(mission, disable, formulation)
     built = build_model(loaded)
     size = model_size(built)
+    if as_json:
+        report: dict[str, Any] = {
+            "mission": loaded.name,
+            **size,
+            "build_seconds": built.seconds,
+            "phase_seconds": built.phase_seconds,
+        }
+        if stats:
+            report["families"] = [asdict(f) for f in family_stats(built)]
+            report["variables"] = [asdict(v) for v in variable_stats(built)]
+        _print_json(report)
+        return
     out.print(
         f"{loaded.name}: {size['rows']} rows, {size['columns']} columns, "
         f"{size['binaries']} binaries; "
@@ -362,7 +459,7 @@ def export(
 @handled
 def derive(
     mission: MissionArg,
-    as_json: Annotated[bool, typer.Option("--json", help="Machine-readable output.")] = False,
+    as_json: JsonOpt = False,
     disable: DisableOpt = None,
 ) -> None:
     """Print every parameter the model derives per UAV before solving."""
@@ -371,7 +468,7 @@ def derive(
     loaded = _load(mission, disable)
     data = derived_parameters(loaded)
     if as_json:
-        out.print_json(json.dumps(data))
+        _print_json(data)
         return
     for uav, groups in data.items():
         t = Table(title=f"derived parameters of {uav}")
@@ -430,6 +527,10 @@ def solve(
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress display.")] = False,
     disable: DisableOpt = None,
     formulation: FormulationOpt = None,
+    as_json: Annotated[
+        bool,
+        typer.Option("--json", help="Print the summary as JSON on stdout (implies --quiet)."),
+    ] = False,
 ) -> None:
     """Build and solve with HiGHS; write solution.json, trajectory.csv and solver.log.
 
@@ -480,9 +581,9 @@ def solve(
             )
             built = build_model(loaded)
             with guard.deferred():  # from here a signal stops HiGHS, never our own writing
-                solution = _solve_into(target, built, settings, guard, quiet)
+                solution = _solve_into(target, built, settings, guard, quiet or as_json, as_json)
         if exports and solution.uavs:
-            _write_exports(solution, exports, target.target, None, force)
+            _write_exports(solution, exports, target.target, None, force, quiet=as_json)
     raise typer.Exit(STATUS_EXIT[solution.status])
 
 
@@ -492,6 +593,7 @@ def _solve_into(
     settings: SolveSettings,
     guard: InterruptGuard,
     quiet: bool,
+    as_json: bool = False,
 ) -> Solution:
     """Solve with the live log in the staging folder, write and commit the result, print the
     summary; after SIGINT/SIGTERM keep the incumbent (exit 128 + signal) or write nothing."""
@@ -511,10 +613,10 @@ def _solve_into(
         target.write(solution, outcome.log)  # the whole log, even if the live copy failed
         target.commit()
     except OutputWriteError as exc:
-        _summary(solution, None)  # the solve is not lost: its numbers are shown
+        _summary(solution, None, as_json)  # the solve is not lost: its numbers are shown
         err.print(f"error: {exc}", markup=False, soft_wrap=True)
         raise typer.Exit(EXIT_INVALID) from None
-    _summary(solution, target.target)
+    _summary(solution, target.target, as_json)
     if guard.signum is not None:
         err.print(
             f"interrupted by {signal.Signals(guard.signum).name}: kept the best plan found "
@@ -532,7 +634,30 @@ def available_cores() -> int:
     return os.cpu_count() or 1
 
 
-def _summary(solution: Any, folder: Path | None) -> None:
+def _summary(solution: Any, folder: Path | None, as_json: bool = False) -> None:
+    if as_json:
+        _print_json(
+            {
+                "mission": solution.mission_name,
+                "status": solution.status,
+                "objective": solution.objective,
+                "bound": solution.bound,
+                "gap": solution.gap,
+                "build_seconds": solution.build_seconds,
+                "solve_seconds": solution.solve_seconds,
+                "output": str(folder) if folder is not None else None,
+                "uavs": [
+                    {
+                        "id": u.id,
+                        "visits": [v.model_dump() for v in u.visits],
+                        "airborne_hours": sum(u.airborne) * solution.time_grid.dt,
+                        "fuel_used_kg": u.fuel[0] - u.fuel[-1],
+                    }
+                    for u in solution.uavs
+                ],
+            }
+        )
+        return
     t = Table(title=f"{solution.mission_name}: {solution.status}")
     t.add_column("UAV")
     t.add_column("visits")
@@ -570,6 +695,7 @@ def verify(
             show_default=False,
         ),
     ] = None,
+    as_json: JsonOpt = False,
 ) -> None:
     """Replay a solution with true Euclidean norms and physics; list every violation."""
     from uavdsl.results.files import MAX_SOLUTION_BYTES, read_solution, solution_size_cap
@@ -582,6 +708,18 @@ def verify(
         cap = solution_size_cap(len(loaded.uavs), len(loaded.grid.T_f), embedded)
     sol = read_solution(solution, cap)
     report = verify_solution(sol, loaded)
+    if as_json:
+        from dataclasses import asdict
+
+        _print_json(
+            {
+                "ok": report.ok,
+                "checks": report.checks,
+                "skipped": report.skipped,
+                "violations": [asdict(v) for v in report.violations],
+            }
+        )
+        raise typer.Exit(EXIT_OK if report.ok else EXIT_SOLVER_ERROR)
     for line in report.lines():
         out.print(line, markup=False, soft_wrap=True)
     raise typer.Exit(EXIT_OK if report.ok else EXIT_SOLVER_ERROR)
@@ -634,19 +772,88 @@ def _export_format(name: str) -> Any:
 
 
 def _write_exports(
-    sol: Any, formats: list[Any], folder: Path, output: Path | None, force: bool
-) -> None:
+    sol: Any,
+    formats: list[Any],
+    folder: Path,
+    output: Path | None,
+    force: bool,
+    quiet: bool = False,
+) -> list[Path]:
     """Write ``sol`` in every format (into ``folder``, or to ``output`` for a single format)."""
     from uavdsl.exports.formats import default_output, format_notes, write_export
     from uavdsl.exports.plan import geo_plan
 
     plan = geo_plan(sol)
+    written: list[Path] = []
     for fmt in formats:
         target = output or default_output(folder, plan, fmt)
         for note in format_notes(plan, fmt):
             err.print(f"note: {note}", markup=False, soft_wrap=True)
         for path in write_export(plan, fmt, target, force):
-            out.print(f"wrote {path}", markup=False)
+            written.append(path)
+            if not quiet:
+                out.print(f"wrote {path}", markup=False)
+    return written
+
+
+@app.command()
+@handled
+def init(
+    name: Annotated[
+        str, typer.Argument(help="Mission name; writes NAME.yaml.", show_default=False)
+    ],
+    folder: Annotated[Path, typer.Option("-o", "--output", help="Folder to write into.")] = Path(),
+    force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
+) -> None:
+    """Write a commented starter mission NAME.yaml that validates and solves as it is."""
+    from uavdsl.starter import StarterError, write_init
+
+    try:
+        path = write_init(name, folder, force)
+    except StarterError as exc:
+        err.print(f"error: {exc}", markup=False)
+        raise typer.Exit(EXIT_INVALID) from None
+    out.print(f"wrote {path}; next: uavdsl solve {path}", markup=False)
+
+
+@app.command()
+@handled
+def examples(
+    copy: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--copy",
+            help="Copy this example (repeatable; 'all' for every one).",
+            show_default=False,
+        ),
+    ] = None,
+    folder: Annotated[Path, typer.Option("-o", "--output", help="Folder to copy into.")] = Path(),
+    force: Annotated[bool, typer.Option("--force", help="Overwrite existing files.")] = False,
+    as_json: JsonOpt = False,
+) -> None:
+    """List the example missions shipped with uavdsl, or copy them out to edit and solve."""
+    from uavdsl.starter import StarterError, copy_example, examples, summary
+
+    shipped = examples()
+    if not copy:
+        if as_json:
+            _print_json([{"name": n, "description": summary(t)} for n, t in shipped.items()])
+            return
+        table = Table(title="uavdsl examples (uavdsl examples --copy NAME)")
+        table.add_column("name", no_wrap=True)
+        table.add_column("description")
+        for n, t in shipped.items():
+            table.add_row(n, summary(t))
+        out.print(table)
+        return
+    names = list(shipped) if "all" in copy else copy
+    try:
+        written = [copy_example(n, folder, force) for n in names]
+    except StarterError as exc:
+        err.print(f"error: {exc}", markup=False)
+        raise typer.Exit(EXIT_INVALID) from None
+    for path in written:
+        out.print(f"wrote {path}", markup=False)
 
 
 @app.command("export-plan")
@@ -675,6 +882,7 @@ def export_plan(
         ),
     ] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing files.")] = False,
+    as_json: JsonOpt = False,
 ) -> None:
     """Write a solved plan for ground stations and GIS tools (WGS84 needs the mission's origin)."""
     from uavdsl.results.files import read_solution
@@ -685,7 +893,9 @@ def export_plan(
         raise typer.Exit(EXIT_INVALID)
     sol = read_solution(solution)
     folder = solution if solution.is_dir() else solution.parent
-    _write_exports(sol, formats, folder, output, force)
+    written = _write_exports(sol, formats, folder, output, force, quiet=as_json)
+    if as_json:
+        _print_json({"written": [str(p) for p in written]})
 
 
 @app.command()
@@ -695,20 +905,21 @@ def docs(
     check: Annotated[
         bool, typer.Option("--check", help="Fail if the pages are stale instead of writing.")
     ] = False,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite changed pages.")] = False,
 ) -> None:
     """Regenerate the equation table and the mission-language reference from the plugins."""
     from uavdsl.docsgen import render_pages
+    from uavdsl.results.files import write_generated
 
+    pages = {output / name: text for name, text in render_pages().items()}
     stale = []
-    for name, text in render_pages().items():
-        path = output / name
-        if check:
+    if check:
+        for path, text in pages.items():
             if not path.exists() or path.read_text(encoding="utf-8") != text:
                 stale.append(str(path))
-            continue
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8")
-        out.print(f"wrote {path}", markup=False)
+    else:
+        for path, written in write_generated(pages, force):
+            out.print(f"{'wrote' if written else 'unchanged'} {path}", markup=False)
     if stale:
         err.print("stale: " + ", ".join(stale) + " (run `uavdsl docs`)")
         raise typer.Exit(EXIT_INVALID)

@@ -14,7 +14,10 @@ from uavdsl.contract.registry import Registry, discover
 from uavdsl.mission.loader import mission_model
 from uavdsl.results.solution import Solution
 
-DRAFT = "https://json-schema.org/draft/2020-12/schema"
+#: JSON Schema draft-07: what yaml-language-server (VS Code, Neovim, ...) reads today.
+DRAFT = "http://json-schema.org/draft-07/schema#"
+#: Base of every schema's ``$id``; editors resolve references against it.
+SCHEMA_BASE = "https://uavdsl.org/schemas/v1"
 
 
 _KEYWORDS = {"gt": "exclusiveMinimum", "ge": "minimum", "lt": "exclusiveMaximum", "le": "maximum"}
@@ -36,33 +39,50 @@ def _standard(node: Any) -> Any:
     return node
 
 
-def mission_schema(registry: Registry | None = None) -> dict[str, Any]:
-    schema = _standard(mission_model(registry or discover()).model_json_schema())
+def _draft07(node: Any) -> Any:
+    """Pydantic writes draft 2020-12: ``$defs`` become ``definitions`` and a tuple's
+    ``prefixItems`` the array form of ``items``, so draft-07 readers see the same rules."""
+    if isinstance(node, list):
+        return [_draft07(n) for n in node]
+    if not isinstance(node, dict):
+        return node
+    out: dict[str, Any] = {}
+    for key, value in node.items():
+        if key == "$defs":
+            out["definitions"] = _draft07(value)
+        elif key == "$ref" and isinstance(value, str):
+            out["$ref"] = value.replace("#/$defs/", "#/definitions/")
+        elif key == "prefixItems":
+            out["items"] = _draft07(value)
+            out["additionalItems"] = False
+        else:
+            out[key] = _draft07(value)
+    return out
+
+
+def _document(schema: dict[str, Any], name: str, title: str) -> dict[str, Any]:
     return {
         "$schema": DRAFT,
-        "title": "uavdsl mission",
-        **{k: v for k, v in schema.items() if k != "title"},
+        "$id": f"{SCHEMA_BASE}/{name}",
+        "title": title,
+        **{k: v for k, v in _draft07(schema).items() if k != "title"},
     }
+
+
+def mission_schema(registry: Registry | None = None) -> dict[str, Any]:
+    schema = _standard(mission_model(registry or discover()).model_json_schema())
+    return _document(schema, "mission.schema.json", "uavdsl mission")
 
 
 def solution_schema() -> dict[str, Any]:
-    schema = Solution.model_json_schema()
-    return {
-        "$schema": DRAFT,
-        "title": "uavdsl solution",
-        **{k: v for k, v in schema.items() if k != "title"},
-    }
+    return _document(Solution.model_json_schema(), "solution.schema.json", "uavdsl solution")
 
 
 def bench_schema() -> dict[str, Any]:
     from uavdsl.bench.spec import BenchSpec
 
     schema = _standard(BenchSpec.model_json_schema())
-    return {
-        "$schema": DRAFT,
-        "title": "uavdsl bench spec",
-        **{k: v for k, v in schema.items() if k != "title"},
-    }
+    return _document(schema, "bench.schema.json", "uavdsl bench spec")
 
 
 def schema_texts(registry: Registry | None = None) -> dict[str, str]:
@@ -83,11 +103,11 @@ def schema_texts(registry: Registry | None = None) -> dict[str, str]:
     }
 
 
-def write_schemas(folder: Path, registry: Registry | None = None) -> list[Path]:
-    folder.mkdir(parents=True, exist_ok=True)
-    written = []
-    for name, text in schema_texts(registry).items():
-        path = folder / name
-        path.write_text(text, encoding="utf-8")
-        written.append(path)
-    return written
+def write_schemas(
+    folder: Path, registry: Registry | None = None, force: bool = False
+) -> list[tuple[Path, bool]]:
+    """Write the schemas into ``folder`` (:func:`uavdsl.results.files.write_generated`)."""
+    from uavdsl.results.files import write_generated
+
+    texts = {folder / name: text for name, text in schema_texts(registry).items()}
+    return write_generated(texts, force)

@@ -65,7 +65,7 @@ class _SchemaDoc:
 
     def __init__(self, schema: dict[str, Any]) -> None:
         self.schema = schema
-        self.defs: dict[str, Any] = schema.get("$defs", {})
+        self.defs: dict[str, Any] = schema.get("definitions", schema.get("$defs", {}))
         self.names = self._display_names()
 
     def _display_names(self) -> dict[str, str]:
@@ -110,8 +110,8 @@ class _SchemaDoc:
             return "one of " + " \\| ".join(code(_value(v)) for v in node["enum"])
         kind = node.get("type")
         if kind == "array":
-            if "prefixItems" in node:
-                return "[" + ", ".join(self.type_of(n) for n in node["prefixItems"]) + "]"
+            if _tuple_items(node) is not None:
+                return "[" + ", ".join(self.type_of(n) for n in _tuple_items(node) or []) + "]"
             if "items" in node:
                 return f"list of {self.type_of(node['items'])}"
             return "list"
@@ -228,7 +228,7 @@ def _constraints(node: dict[str, Any]) -> list[str]:
         for key, fmt in _LIMITS:
             if key in n:
                 out.append(fmt.format(_value(n[key])))
-        fixed = "prefixItems" in n
+        fixed = _tuple_items(n) is not None
         if "minItems" in n and not fixed:
             count = n["minItems"]
             out.append(f"at least {count} item{'s' if count != 1 else ''}")
@@ -354,3 +354,9 @@ def _defaults_ok(plugin: Plugin) -> bool:
     except Exception:
         return False
     return True
+
+
+def _tuple_items(node: dict[str, Any]) -> list[Any] | None:
+    """A tuple's item schemas: draft-07 ``items: [...]`` or 2020-12 ``prefixItems``."""
+    items = node.get("prefixItems", node.get("items"))
+    return items if isinstance(items, list) else None

@@ -438,3 +438,28 @@ def read_solution(path: Path, max_bytes: int | None = None) -> Solution:
             where = ".".join(str(x) for x in first["loc"]) or "top level"
             why = f"not a uavdsl solution ({exc.error_count()} problem(s); {where}: {first['msg']})"
         raise SolutionReadError(f"{p}: {why}") from None
+
+
+def write_generated(files: dict[Path, str], force: bool) -> list[tuple[Path, bool]]:
+    """Write generated text files (schemas, reference pages): each atomically, an identical one
+    left alone, and none at all when one would change an existing file without ``force`` (it
+    may hold the user's edits). Returns ``(path, written)`` per file."""
+    changed = [p for p, text in files.items() if not _same_text(p, text)]
+    refused = [p for p in changed if os.path.lexists(p) and not force]
+    if refused:
+        names = ", ".join(str(p) for p in refused)
+        raise OutputExistsError(f"{names} would change; pass --force to overwrite")
+    for path in changed:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            write_text_atomic(path, files[path])
+        except OSError as exc:
+            raise cannot_write(path, exc) from None
+    return [(p, p in changed) for p in files]
+
+
+def _same_text(path: Path, text: str) -> bool:
+    try:
+        return not path.is_symlink() and path.read_text(encoding="utf-8") == text
+    except (OSError, UnicodeDecodeError):
+        return False

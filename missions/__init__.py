@@ -1,0 +1,1 @@
+"""The example missions, shipped inside the wheel as ``uavdsl.missions`` (``uavdsl examples``)."""

@@ -1,0 +1,1 @@
+"""The JSON schemas, shipped inside the wheel as ``uavdsl.schemas`` (editor modelines)."""

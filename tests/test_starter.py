@@ -1,0 +1,130 @@
+"""What a new user meets first: --version, init, examples, --json reports, and a wheel that
+carries its schemas and examples."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from uavdsl import __version__
+from uavdsl.cli import app
+from uavdsl.mission.loader import load_mission
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _run(*args: str) -> object:
+    return CliRunner().invoke(app, list(args))
+
+
+def test_version() -> None:
+    result = _run("--version")
+    assert result.exit_code == 0 and result.output.strip() == f"uavdsl {__version__}"
+
+
+def test_init_writes_a_mission_that_validates_with_a_working_modeline(tmp_path: Path) -> None:
+    result = _run("init", "survey", "-o", str(tmp_path))
+    assert result.exit_code == 0, result.output
+    path = tmp_path / "survey.yaml"
+    mission = load_mission(path)
+    assert mission.name == "survey" and len(mission.spec.waypoints) == 3
+    assert mission.spec.origin is not None
+    first = path.read_text().splitlines()[0]
+    assert first.startswith("# yaml-language-server: $schema=file://")
+    schema = Path(first.split("file://", 1)[1])
+    assert json.loads(schema.read_text())["$id"].endswith("/mission.schema.json")
+    again = _run("init", "survey", "-o", str(tmp_path))
+    assert again.exit_code == 2 and "--force" in again.output
+    bad = _run("init", "no spaces", "-o", str(tmp_path))
+    assert bad.exit_code == 2 and not (tmp_path / "no spaces.yaml").exists()
+
+
+@pytest.mark.slow
+def test_the_starter_mission_solves_to_optimality_and_exports_a_plan(tmp_path: Path) -> None:
+    assert _run("init", "starter", "-o", str(tmp_path)).exit_code == 0
+    result = _run(
+        "solve", str(tmp_path / "starter.yaml"), "-o", str(tmp_path / "out"), "--json",
+        "--export", "qgc",
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    summary = json.loads(result.stdout)
+    assert summary["status"] == "optimal"
+    assert len(summary["uavs"][0]["visits"]) == 3
+    plan = json.loads((tmp_path / "out" / "starter.plan").read_text())
+    assert plan["fileType"] == "Plan" and plan["mission"]["items"]
+
+
+def test_examples_lists_and_copies_every_shipped_mission(tmp_path: Path) -> None:
+    listed = _run("examples", "--json")
+    assert listed.exit_code == 0
+    names = {e["name"] for e in json.loads(listed.stdout)}
+    assert names == {p.stem for p in (ROOT / "missions").glob("*.yaml")}
+    copied = _run("examples", "--copy", "quickstart", "-o", str(tmp_path))
+    assert copied.exit_code == 0, copied.output
+    text = (tmp_path / "quickstart.yaml").read_text()
+    assert text.splitlines()[0].startswith("# yaml-language-server: $schema=file://")
+    assert (
+        text.split("\n", 1)[1]
+        == (ROOT / "missions" / "quickstart.yaml").read_text().split("\n", 1)[1]
+    )
+    assert load_mission(tmp_path / "quickstart.yaml").name == "quickstart"
+    assert _run("examples", "--copy", "quickstart", "-o", str(tmp_path)).exit_code == 2
+    missing = _run("examples", "--copy", "nope", "-o", str(tmp_path))
+    assert missing.exit_code == 2 and "uavdsl examples" in missing.output
+
+
+def test_json_reports_are_json(tmp_path: Path) -> None:
+    quick = str(ROOT / "missions" / "quickstart.yaml")
+    ok = json.loads(_run("validate", quick, "--json").stdout)
+    assert ok["ok"] is True and ok["waypoints"] == ["harbour", "bridge", "lighthouse"]
+    broken = tmp_path / "b.yaml"
+    broken.write_text(
+        (ROOT / "missions" / "quickstart.yaml").read_text().replace("steps: 12", "steps: 0")
+    )
+    bad = _run("validate", str(broken), "--json")
+    assert bad.exit_code == 2
+    (problem,) = json.loads(bad.stdout)["problems"]
+    assert problem["path"] == "time.steps" and problem["line"] == 16
+    plugins = json.loads(_run("plugins", "--json").stdout)
+    assert {"core", "airspaces", "wind"} <= {p["name"] for p in plugins}
+    built = json.loads(_run("build", quick, "--stats", "--json").stdout)
+    assert built["rows"] > 0 and sum(f["rows"] for f in built["families"]) == built["rows"]
+    derived = json.loads(_run("derive", quick, "--json").stdout)
+    assert "UAV-1" in derived
+
+
+@pytest.mark.slow
+def test_the_wheel_carries_schemas_and_examples_and_works_outside_the_repo(tmp_path: Path) -> None:
+    wheel_dir = tmp_path / "wheel"
+    subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(wheel_dir), str(ROOT)],
+        check=True,
+        capture_output=True,
+    )
+    (wheel,) = wheel_dir.glob("uavdsl-*.whl")
+    site = tmp_path / "site"
+    with zipfile.ZipFile(wheel) as z:
+        names = set(z.namelist())
+        z.extractall(site)
+    assert "uavdsl/schemas/mission.schema.json" in names
+    assert {f"uavdsl/missions/{p.name}" for p in (ROOT / "missions").glob("*.yaml")} <= names
+    shipped = (site / "uavdsl" / "schemas" / "mission.schema.json").read_text()
+    assert shipped == (ROOT / "schemas" / "mission.schema.json").read_text()
+    work = tmp_path / "work"
+    work.mkdir()
+    env = {**os.environ, "PYTHONPATH": str(site)}
+    cli = [sys.executable, "-c", "from uavdsl.cli import main; main()"]
+    subprocess.run([*cli, "init", "field"], cwd=work, env=env, check=True, capture_output=True)
+    first = (work / "field.yaml").read_text().splitlines()[0]
+    assert str(site) in first  # the modeline points into the installed package
+    done = subprocess.run(
+        [*cli, "validate", "field.yaml"], cwd=work, env=env, capture_output=True, text=True
+    )
+    assert done.returncode == 0, done.stderr
