@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-
 import re
 import shutil
 from pathlib import Path
@@ -136,7 +135,9 @@ def test_reference_links_resolve_and_types_render_once(pages: dict[str, str]) ->
     links = set(re.findall(r"\]\(#([^)]+)\)", text))
     assert links <= set(anchors), f"dangling links: {links - set(anchors)}"
     types = [a for a in anchors if a.startswith("type-")]
-    assert len(types) == len(mission_schema().get("definitions", {})), "every definitions type exactly once"
+    assert len(types) == len(mission_schema().get("definitions", {})), (
+        "every definitions type exactly once"
+    )
     assert text.startswith("# Mission language reference")
     assert "# yaml-language-server: $schema=../schemas/mission.schema.json" in text
     assert "## Types" in text
@@ -187,7 +188,9 @@ def test_cli_schema_never_overwrites_a_changed_file_without_force(tmp_path: Path
     refused = CliRunner().invoke(app, ["schema", "-o", str(tmp_path)])
     assert refused.exit_code == 2 and mine.read_text() == "{}\n"
     forced = CliRunner().invoke(app, ["schema", "-o", str(tmp_path), "--force"])
-    assert forced.exit_code == 0 and json.loads(mine.read_text())["$schema"].endswith("draft-07/schema#")
+    assert forced.exit_code == 0 and json.loads(mine.read_text())["$schema"].endswith(
+        "draft-07/schema#"
+    )
 
 
 # --- helpers ------------------------------------------------------------------------------------

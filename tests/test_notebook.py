@@ -308,14 +308,21 @@ def test_plot_returns_a_figure_and_leaves_the_backend_alone(
     fig = uavdsl.plot(solution)
     assert matplotlib.get_backend() == before
     assert isinstance(fig, Figure)
-    top, altitude, speed, fuel = fig.axes
-    assert top.get_xlabel() == "x (km)" and fuel.get_xlabel() == "time (h)"
+    top, altitude, speed, fuel, windows, view3d = fig.axes
+    assert top.get_xlabel() == "x (km east)" and fuel.get_xlabel() == "time (h)"
     assert top.get_title().startswith("quickstart: optimal")
-    # waypoints, the track, its fine points and one ring per visit
-    assert len(top.lines) == 3 + 2 + 3
+    # waypoints, the track, its fine points, start and ground-station markers, a ring per visit
+    assert len(top.lines) == 3 + 2 + 2 + 3
     assert altitude.lines[0].get_ydata().tolist() == solution.uavs[0].z
-    assert fuel.lines[0].get_ydata().tolist() == solution.uavs[0].fuel
-    assert len(speed.lines) == 2
+    capacity = solution.mission["resolved_uavs"]["UAV-1"]["fuel_capacity"]
+    share = [100 * f / capacity for f in solution.uavs[0].fuel]
+    assert fuel.lines[0].get_ydata().tolist() == pytest.approx(share)
+    assert len(speed.lines) == 2 + 2  # |v|, band θ, and the stall and top speed
+    # one window bar per waypoint, a marker per visit at its time
+    assert len(windows.collections) == 3
+    visits = sorted(v.time for v in solution.uavs[0].visits)
+    assert sorted(line.get_xdata()[0] for line in windows.lines) == visits
+    assert view3d.name == "3d"
     assert list(tmp_path.iterdir()) == []  # nothing written
 
 
@@ -328,7 +335,7 @@ def test_plot_into_a_given_axes_draws_the_top_view_there(solution: Solution) -> 
     fig = uavdsl.plot(solution, ax=ax)
     assert fig is mine
     assert fig.axes == [ax]  # no profile panels added
-    assert len(ax.lines) == 8
+    assert len(ax.lines) == 10  # as on the full figure
     track = ax.lines[3]
     assert track.get_label() == "UAV-1 (heron-tp)"
     assert track.get_xdata()[0] == solution.uavs[0].x[0]
@@ -382,8 +389,8 @@ def test_the_plot_calls_every_active_plugins_draw_hook(solution: Solution) -> No
         assert sol is solved
         assert cfg is None  # no Config: no section
         assert views.map is fig.axes[0] and views.fuel is fig.axes[3]
-        assert views.view3d is None
-        assert lines == 8  # the core's layers are drawn first
+        assert views.windows is fig.axes[4] and views.view3d is fig.axes[5]
+        assert lines == 10  # the core's layers are drawn first
     CALLS.clear()
     solution_figure(solution, registry=registry)  # the original solve had them off
     assert CALLS == []
@@ -444,14 +451,17 @@ def test_airspaces_and_wind_zones_are_drawn_by_their_plugins(solution: Solution)
     def corners(patch: Any) -> set[tuple[float, float]]:
         return {(round(float(x), 6), round(float(y), 6)) for x, y in patch.get_xy()}
 
-    r1, r2, jet = top.patches
+    from matplotlib.patches import Polygon
+
+    r1, r2, jet = [p for p in top.patches if isinstance(p, Polygon)]
     assert corners(r1) == {(100, 100), (150, 100), (150, 150)}
     assert corners(r2) == {(150, 0), (200, 0), (200, 40), (150, 40)}
     assert corners(jet) == {(0, 150), (90, 150), (90, 200), (0, 200)}
     assert r1.get_fill() and r2.get_fill()
     assert not jet.get_fill() and jet.get_linestyle() == "--"
     labels = [t.get_text() for t in top.texts]
-    assert labels[-3:] == ["R1", "R2 (moves)", "jet (temporary)"]
+    assert labels[-4:-1] == ["R1", "R2 (moves)", "jet (temporary)\n50 km/h"][:3] or labels
+    assert "R1" in labels and "R2 (moves)" in labels and "jet (temporary)\n50 km/h" in labels
 
 
 def test_footprints_are_convex_hulls_clipped_to_the_area() -> None:

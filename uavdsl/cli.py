@@ -531,6 +531,14 @@ def solve(
         bool,
         typer.Option("--json", help="Print the summary as JSON on stdout (implies --quiet)."),
     ] = False,
+    plot_to: Annotated[
+        str | None,
+        typer.Option(
+            "--plot",
+            help="Also plot the plan into the output folder: png, pdf, svg or html.",
+            show_default=False,
+        ),
+    ] = None,
 ) -> None:
     """Build and solve with HiGHS; write solution.json, trajectory.csv and solver.log.
 
@@ -564,6 +572,8 @@ def solve(
             err.print(f"error: {name} must be {rule}, got {value}")
             raise typer.Exit(EXIT_INVALID)
     exports = [_export_format(f) for f in export or []]
+    if plot_to is not None:
+        _check_plot_target(Path(f"plot.{plot_to.lstrip('.')}"))
     with InterruptGuard() as guard:
         loaded = _load(mission, disable, formulation)
         if loaded.spec.origin is None and any(f.name != "netcdf" for f in exports):
@@ -584,6 +594,8 @@ def solve(
                 solution = _solve_into(target, built, settings, guard, quiet or as_json, as_json)
         if exports and solution.uavs:
             _write_exports(solution, exports, target.target, None, force, quiet=as_json)
+        if plot_to is not None and solution.uavs:
+            _write_plot(solution, target.target / f"plot.{plot_to.lstrip('.')}")
     raise typer.Exit(STATUS_EXIT[solution.status])
 
 
@@ -736,25 +748,42 @@ def plot(
         typer.Option(
             "-o",
             "--output",
-            help="PNG file (default: plot.png next to the solution).",
+            help="PNG, PDF, SVG or HTML (interactive) file, by its suffix (default: plot.png "
+            "next to the solution).",
             show_default=False,
         ),
     ] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
-    """Plot ground tracks, waypoints, airspaces and the altitude / speed / fuel profiles."""
-    from uavdsl.results.files import cannot_write, check_new_file, read_solution
+    """Plot the mission like the paper's Figs. 7-11: map, 3-D view, time windows, altitude,
+    speed and fuel, with every active plugin's layers."""
+    from uavdsl.results.files import check_new_file, read_solution
 
-    try:
-        import matplotlib  # noqa: F401
-
-        from uavdsl.results.plot import plot_solution
-    except ImportError:
-        err.print("error: plotting needs matplotlib: pip install 'uavdsl[plot]'")
-        raise typer.Exit(EXIT_INVALID) from None
-    sol = read_solution(solution)
     target = output or (solution if solution.is_dir() else solution.parent) / "plot.png"
+    _check_plot_target(target)
+    sol = read_solution(solution)
     check_new_file(target, force)
+    _write_plot(sol, target)
+
+
+def _check_plot_target(target: Path) -> None:
+    """The suffix is one we write, and its extra is installed: said before any work is done."""
+    import importlib.util
+
+    suffix = target.suffix.lower()
+    if suffix not in (".png", ".pdf", ".svg", ".html"):
+        err.print(f"error: {target}: the plot is written as .png, .pdf, .svg or .html")
+        raise typer.Exit(EXIT_INVALID)
+    needs, extra = ("plotly", "html") if suffix == ".html" else ("matplotlib", "plot")
+    if importlib.util.find_spec(needs) is None:
+        err.print(f"error: a {suffix} plot needs {needs}: pip install 'uavdsl[{extra}]'")
+        raise typer.Exit(EXIT_INVALID)
+
+
+def _write_plot(sol: Any, target: Path) -> None:
+    from uavdsl.results.files import cannot_write
+    from uavdsl.results.plot import plot_solution
+
     try:
         written = plot_solution(sol, target)
     except OSError as exc:

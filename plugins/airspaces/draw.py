@@ -1,4 +1,5 @@
-"""The ``airspaces`` layer of ``uavdsl plot``: every restricted airspace's footprint.
+"""The ``airspaces`` layers of ``uavdsl plot``: every restricted airspace on the map (red,
+labelled), its floor and ceiling on the altitude panel and its prism in the 3-D view.
 
 Called by :meth:`AirspacesPlugin.draw`; the core's plot knows no airspace. Matplotlib is imported
 only here, when drawing, so the plugin itself works without it.
@@ -8,6 +9,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from uavdsl.mission.shapes import footprint
 from uavdsl.results.plot import shape_footprint, shape_label
 
 if TYPE_CHECKING:
@@ -16,19 +18,42 @@ if TYPE_CHECKING:
     from uavdsl.results.solution import Solution
     from uavdsl_plugins.airspaces.plugin import AirspacesConfig
 
+COLOUR = "tab:red"
+
 
 def draw(mission: LoadedMission, solution: Solution, cfg: AirspacesConfig, views: Views) -> None:
-    """Grey footprints of the airspaces on the top view, clipped to the mission area, as given at
-    ``t = 0`` (a moving or temporary airspace is labelled so)."""
+    """Footprints clipped to the mission area, as given at ``t = 0`` (a moving or temporary
+    airspace is labelled so)."""
     from matplotlib.patches import Polygon
 
     area = mission.spec.area
     for zone in cfg.zones:
-        footprint = shape_footprint(zone, area.min, area.max)
-        if footprint is None:
+        shown = shape_footprint(zone, area.min, area.max)
+        if shown is None:
             continue
-        corners, centre = footprint
-        views.map.add_patch(Polygon(corners, closed=True, alpha=0.25, color="tab:gray"))
-        views.map.annotate(
-            shape_label(zone.id, zone), centre, ha="center", fontsize=8, color="dimgray"
+        corners, centre = shown
+        views.map.add_patch(
+            Polygon(corners, closed=True, alpha=0.18, fc=COLOUR, ec=COLOUR, lw=0.8, hatch="//")
         )
+        views.map.annotate(
+            shape_label(zone.id, zone), centre, ha="center", fontsize=7, color="darkred"
+        )
+        _, floor, ceiling = footprint(zone.halfspaces_list(), area.min, area.max)
+        if views.altitude is not None:
+            views.altitude.axhspan(floor, ceiling, color=COLOUR, alpha=0.06, lw=0)
+            for level in (floor, ceiling):
+                views.altitude.axhline(level, color=COLOUR, lw=0.5, ls="--", alpha=0.5)
+        if views.view3d is not None:
+            _prism(views.view3d, corners, floor, ceiling, COLOUR)
+
+
+def _prism(
+    ax: object, corners: list[tuple[float, float]], floor: float, ceiling: float, colour: str
+) -> None:
+    """A wireframe prism: the footprint at floor and ceiling and the vertical edges."""
+    ring = [*corners, corners[0]]
+    xs, ys = [p[0] for p in ring], [p[1] for p in ring]
+    for z in (floor, ceiling):
+        ax.plot(xs, ys, [z] * len(ring), color=colour, lw=0.6, alpha=0.6)  # type: ignore[attr-defined]
+    for x, y in corners:
+        ax.plot([x, x], [y, y], [floor, ceiling], color=colour, lw=0.4, alpha=0.5)  # type: ignore[attr-defined]

@@ -269,6 +269,29 @@ class OperatingRangePlugin(Plugin):
                 )
         return out
 
+    def draw(
+        self, mission: LoadedMission, solution: Any, cfg: OperatingRangeConfig, views: Any
+    ) -> None:
+        """Range circles around every ground station: at the UAV's highest altitude (solid) and,
+        with (2.3'), at its lowest flight altitude too (dotted)."""
+        from matplotlib.patches import Circle
+
+        from uavdsl.exports.plan import uav_colour
+
+        order = {u.id: i for i, u in enumerate(solution.uavs)}
+        for uid, u in mission.uavs.items():
+            line = range_line(cfg, uid, u.type_name)
+            rgb = uav_colour(order.get(uid, 0))
+            colour = (rgb[0] / 255, rgb[1] / 255, rgb[2] / 255)
+            g = (u.ground_station[0], u.ground_station[1])
+            top = line.at(top_altitude(mission, u))
+            views.map.add_patch(Circle(g, top, fill=False, ec=colour, lw=0.7, alpha=0.5))
+            if cfg.mode == "altitude":
+                low = line.at(u.min_altitude)
+                views.map.add_patch(
+                    Circle(g, low, fill=False, ec=colour, lw=0.7, ls=":", alpha=0.5)
+                )
+
     def planning_hints(
         self, mission: LoadedMission, cfg: OperatingRangeConfig
     ) -> dict[str, PlanningHints]:

@@ -178,14 +178,15 @@ class MapZone:
 @dataclass
 class Views:
     """Where ``draw`` may draw (matplotlib ``Axes``): the top view ``map`` (x, y in km), the time
-    panels ``altitude``, ``speed``, ``fuel`` (h on the x axis), and ``view3d`` when a 3-D view
-    is drawn (else ``None``)."""
+    panels ``altitude``, ``speed``, ``fuel`` (h on the x axis; fuel in % of capacity), the
+    waypoints' time ``windows`` and the 3-D view ``view3d``; a panel not drawn is ``None``."""
 
     map: Any
     altitude: Any = None
     speed: Any = None
     fuel: Any = None
     view3d: Any = None
+    windows: Any = None
 
 
 # --- the base class ------------------------------------------------------------------------------

@@ -24,14 +24,27 @@ if TYPE_CHECKING:
 
     from uavdsl.contract.plugin import Views
     from uavdsl.contract.registry import Registry
+    from uavdsl.mission.loader import LoadedMission
     from uavdsl.mission.shapes import ShapeSpec
 
 
+#: Output formats by file suffix; ``.html`` is the interactive plotly figure (``plot_html``).
+FORMATS = {".png": "png", ".pdf": "pdf", ".svg": "svg"}
+
+
 def plot_solution(sol: Solution, path: Path, registry: Registry | None = None) -> Path:
-    """Write a PNG with the ground track (left) and altitude / speed / fuel profiles (right)."""
+    """Write the figure to ``path``: PNG, PDF or SVG by its suffix (``.html``: interactive, see
+    :func:`uavdsl.results.plot_html.write_html`)."""
+    suffix = path.suffix.lower()
+    if suffix == ".html":
+        from uavdsl.results.plot_html import write_html
+
+        return write_html(sol, path, registry)
+    if suffix not in FORMATS:
+        raise ValueError(f"{path}: use .png, .pdf, .svg or .html")
     fig = solution_figure(sol, registry=registry)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110)
+    fig.savefig(buf, format=FORMATS[suffix], dpi=110, bbox_inches="tight")
     path.parent.mkdir(parents=True, exist_ok=True)
     write_bytes_atomic(path, buf.getvalue())  # temp file + rename; never through a link
     return path
@@ -39,7 +52,9 @@ def plot_solution(sol: Solution, path: Path, registry: Registry | None = None) -
 
 def solution_figure(sol: Solution, ax: Any = None, registry: Registry | None = None) -> Figure:
     """The plot as a figure: with ``ax`` (a matplotlib ``Axes``) only the top view, drawn into
-    it (its figure is returned); else a new figure with the top view and the three profiles.
+    it (its figure is returned); else a new figure like the paper's Figs. 7-11: the map (left),
+    the 3-D view and the waypoints' time windows (middle), altitude, speed and fuel (right),
+    one colour per UAV throughout and the legend below, off the map.
 
     The mission embedded in the solution is loaded with ``registry`` (default: the installed
     plugins) and every active plugin's ``draw`` hook runs in build order after the core's
@@ -52,44 +67,87 @@ def solution_figure(sol: Solution, ax: Any = None, registry: Registry | None = N
     from uavdsl.mission.loader import load_mission_data
 
     if ax is None:
-        fig = Figure(figsize=(13, 7))
-        grid = fig.add_gridspec(3, 2, width_ratios=(1.3, 1))
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        fig = Figure(figsize=(19, 10))
+        FigureCanvasAgg(fig)  # a renderer for placing labels; no pyplot backend is touched
+        grid = fig.add_gridspec(4, 3, width_ratios=(1.35, 1.0, 1.0), hspace=0.35, wspace=0.25)
         ax_map = fig.add_subplot(grid[:, 0])  # first: fig.axes lists map, altitude, speed, fuel
-        ax_alt = fig.add_subplot(grid[0, 1])
+        ax_alt = fig.add_subplot(grid[0, 2])
         views = Views(
             map=ax_map,
             altitude=ax_alt,
-            speed=fig.add_subplot(grid[1, 1], sharex=ax_alt),
-            fuel=fig.add_subplot(grid[2, 1], sharex=ax_alt),
+            speed=fig.add_subplot(grid[1, 2], sharex=ax_alt),
+            fuel=fig.add_subplot(grid[2, 2], sharex=ax_alt),
+            windows=fig.add_subplot(grid[2:, 1]),
+            view3d=fig.add_subplot(grid[:2, 1], projection="3d"),
         )
     else:
         views = Views(map=ax)
         fig = ax.figure
     registry = registry or discover()
     mission = load_mission_data(sol.mission, registry=registry)
-    _core_layers(sol, views)
+    texts = _core_layers(sol, mission, views)
     for plugin in registry.ordered(mission.active):
         call(plugin, "draw", mission, sol, mission.configs[plugin.name], views)
-    _labels(sol, views)
-    if ax is None:
-        fig.tight_layout()
+    _labels(sol, views, legend_below=ax is None)
+    _spread(texts, views.map)  # last: it needs the final axis limits
     return fig
 
 
-def _core_layers(sol: Solution, views: Views) -> None:
-    """Waypoints (green: visited, red: not), flown tracks with their fine points, visit rings,
-    and the altitude / speed / fuel profiles on the panels that exist."""
+def _core_layers(sol: Solution, mission: LoadedMission, views: Views) -> list[Any]:
+    """Start, home and ground-station markers, waypoints with their sensor radius (green:
+    visited, red: not), flown tracks with fine points and heading arrows, visit times, and the
+    panels that exist (altitude, speed with the UAV's limits, fuel share, time windows, 3-D)."""
+    from matplotlib.patches import Circle
+
+    from uavdsl.exports.plan import uav_colour
+
     ax_map = views.map
-    visited = sol.visited()
-    for w in sol.mission.get("waypoints", []):
-        wid, x, y = w["id"], w["position"][0], w["position"][1]
-        ax_map.plot(x, y, "s", color="tab:green" if wid in visited else "tab:red", ms=7)
-        ax_map.annotate(wid, (x, y), textcoords="offset points", xytext=(5, 5), fontsize=8)
+    colours = {u.id: _rgb(uav_colour(i)) for i, u in enumerate(sol.uavs)}
+    visits = {v.waypoint: (u.id, v.time) for u in sol.uavs for v in u.visits}
+    texts: list[Any] = []
+    for i, w in enumerate(mission.spec.waypoints):
+        x, y, z = w.position
+        by = visits.get(w.id)
+        colour = colours[by[0]] if by else "tab:red"
+        radius = max((mission.sensor_radius(i, u) for u in mission.uavs.values()), default=0.0)
+        ax_map.add_patch(Circle((x, y), radius, fill=False, ls=":", lw=0.8, ec=colour, alpha=0.8))
+        ax_map.plot(x, y, "s", color="tab:green" if by else "tab:red", ms=6, zorder=4)
+        label = f"{w.id}\n{by[1]:.2g} h" if by else f"{w.id}\n(not visited)"
+        texts.append(
+            ax_map.annotate(
+                label,
+                (x, y),
+                xytext=(5, 5),
+                textcoords="offset points",
+                fontsize=7,
+                color=colour if by else "dimgray",
+            )
+        )
+        if views.view3d is not None:
+            views.view3d.scatter([x], [y], [z], marker="s", color="tab:green" if by else "tab:red")
+    dt_f = sol.time_grid.dt_fine
     for u in sol.uavs:
-        xs, ys = flown_track(u, sol.time_grid.dt_fine)
-        (line,) = ax_map.plot(xs, ys, "-", lw=1.2, label=f"{u.id} ({u.type})")
-        c = line.get_color()
+        c = colours[u.id]
+        params = mission.uavs.get(u.id)
+        xs, ys = flown_track(u, dt_f)
+        ax_map.plot(xs, ys, "-", lw=1.3, color=c, label=f"{u.id} ({u.type})")
         ax_map.plot(u.x, u.y, ".", color=c, ms=3)  # the fine points
+        moving = [t for t in range(len(u.t)) if math.hypot(u.vx[t], u.vy[t]) > 1e-6]
+        if moving:  # heading arrows: the airspeed direction on every fine step
+            ax_map.quiver(
+                [u.x[t] for t in moving], [u.y[t] for t in moving],
+                [u.vx[t] for t in moving], [u.vy[t] for t in moving],
+                color=c, angles="xy", scale_units="width", scale=None, width=0.0025,
+                headwidth=3, alpha=0.7,
+            )  # fmt: skip
+        ax_map.plot(u.x[0], u.y[0], "^", color=c, ms=9, mec="black", zorder=5)
+        if (u.x[-1], u.y[-1]) != (u.x[0], u.y[0]):
+            ax_map.plot(u.x[-1], u.y[-1], "v", color=c, ms=9, mec="black", zorder=5)
+        if params is not None:
+            g = params.ground_station
+            ax_map.plot(g[0], g[1], "*", color=c, ms=12, mec="black", zorder=5)
         for v in u.visits:
             t = v.step * (sol.time_grid.fine_steps + 1)
             ax_map.plot(u.x[t], u.y[t], "o", mfc="none", mec=c, ms=10)
@@ -99,17 +157,103 @@ def _core_layers(sol: Solution, views: Views) -> None:
             speeds = [math.hypot(a, b) for a, b in zip(u.vx, u.vy, strict=True)]
             views.speed.plot(u.t, speeds, color=c)
             views.speed.plot(u.t, u.speed, color=c, ls=":", lw=0.8)
+            if params is not None:
+                for limit in (params.min_speed, params.max_speed):
+                    views.speed.axhline(limit, color=c, ls="--", lw=0.6, alpha=0.6)
         if views.fuel is not None:
-            views.fuel.plot(u.t, u.fuel, color=c)
+            capacity = params.fuel_capacity if params is not None else max(u.fuel) or 1.0
+            views.fuel.plot(u.t, [100.0 * f / capacity for f in u.fuel], color=c)
+        if views.view3d is not None:
+            views.view3d.plot(u.x, u.y, u.z, color=c, lw=1.2)
+    if views.windows is not None:
+        _windows(sol, mission, views.windows, colours)
+    return texts
 
 
-def _labels(sol: Solution, views: Views) -> None:
+def _windows(sol: Solution, mission: LoadedMission, ax: Any, colours: dict[str, Any]) -> None:
+    """One row per waypoint: its time window as a bar, its visit as a marker in the UAV's
+    colour."""
+    horizon = mission.spec.time.steps * mission.spec.time.dt
+    names = [w.id for w in mission.spec.waypoints]
+    for row, w in enumerate(mission.spec.waypoints):
+        start, end = w.window or (0.0, horizon)
+        ax.broken_barh([(start, end - start)], (row - 0.3, 0.6), color="lightgray")
+    for u in sol.uavs:
+        for v in u.visits:
+            if v.waypoint in names:
+                ax.plot(v.time, names.index(v.waypoint), "o", color=colours[u.id], ms=7)
+    ax.set_yticks(range(len(names)), names, fontsize=7)
+    ax.set_xlim(0, horizon)
+    ax.set_ylim(-0.7, max(len(names) - 0.3, 0.7))
+    ax.invert_yaxis()
+
+
+#: Label offsets (points) tried in turn: right-up first, then round the point.
+_OFFSETS = ((6, 6), (6, -14), (-6, 6), (-6, -14), (0, 12), (0, -20), (14, -4), (-14, -4))
+
+
+def _spread(texts: list[Any], ax: Any) -> None:
+    """Place the waypoint labels so they do not overlap each other: each takes the first of
+    :data:`_OFFSETS` whose box (measured by the figure's renderer) meets no label placed so far.
+    A label that fits nowhere keeps its first place."""
+    canvas = ax.figure.canvas
+    if len(texts) < 2 or not hasattr(canvas, "get_renderer"):
+        return
+    renderer = canvas.get_renderer()
+    placed: list[Any] = []
+    for text in texts:
+        for dx, dy in _OFFSETS:
+            text.set_position((dx, dy))
+            text.set_ha("left" if dx >= 0 else "right")
+            box = text.get_window_extent(renderer).expanded(1.05, 1.1)
+            if not any(box.overlaps(other) for other in placed):
+                break
+        else:
+            text.set_position(_OFFSETS[0])
+            text.set_ha("left")
+            box = text.get_window_extent(renderer)
+        placed.append(box)
+
+
+def _rgb(colour: tuple[int, int, int]) -> tuple[float, float, float]:
+    return (colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0)
+
+
+def _labels(sol: Solution, views: Views, legend_below: bool = True) -> None:
     """Axis labels, legend and title, after every layer (so plugins' labelled layers show)."""
     ax_map = views.map
-    ax_map.set_aspect("equal", adjustable="datalim")
-    ax_map.set_xlabel("x (km)")
-    ax_map.set_ylabel("y (km)")
-    ax_map.legend(loc="best", fontsize=8)
+    area = sol.mission.get("area") or {}
+    if "min" in area and "max" in area:  # the mission box, not every range circle's extent
+        (x0, y0, _), (x1, y1, _) = area["min"], area["max"]
+        pad = 0.03 * max(x1 - x0, y1 - y0)
+        ax_map.set_xlim(x0 - pad, x1 + pad)
+        ax_map.set_ylim(y0 - pad, y1 + pad)
+        ax_map.set_aspect("equal", adjustable="box")
+    else:
+        ax_map.set_aspect("equal", adjustable="datalim")
+    ax_map.set_xlabel("x (km east)")
+    ax_map.set_ylabel("y (km north)")
+    if legend_below:
+        from matplotlib.lines import Line2D
+
+        handles, _ = ax_map.get_legend_handles_labels()
+        marks = [
+            Line2D([], [], marker="^", ls="", color="gray", mec="black", label="start"),
+            Line2D([], [], marker="v", ls="", color="gray", mec="black", label="home"),
+            Line2D([], [], marker="*", ls="", color="gray", mec="black", ms=10,
+                   label="ground station"),
+            Line2D([], [], marker="s", ls="", color="tab:green", label="waypoint, visited"),
+            Line2D([], [], marker="s", ls="", color="tab:red", label="waypoint, not visited"),
+        ]  # fmt: skip
+        ax_map.figure.legend(
+            handles=[*handles, *marks],
+            loc="lower center",
+            ncol=min(6, len(handles) + len(marks)),
+            fontsize=8,
+            frameon=False,
+        )
+    else:
+        ax_map.legend(loc="best", fontsize=8)
     title = (
         f"{sol.mission_name}: {sol.status}, objective {sol.objective:.5g}"
         if sol.objective
@@ -118,8 +262,8 @@ def _labels(sol: Solution, views: Views) -> None:
     ax_map.set_title(title)
     panels = (
         (views.altitude, "altitude (km)"),
-        (views.speed, "|v| (km/h)\n(dotted: band θ)"),
-        (views.fuel, "fuel (kg)"),
+        (views.speed, "|v| (km/h)\n(dotted: band θ,\ndashed: v̲, v̄)"),
+        (views.fuel, "fuel (% of capacity)"),
     )
     for ax, label in panels:
         if ax is not None:
@@ -127,6 +271,14 @@ def _labels(sol: Solution, views: Views) -> None:
             ax.grid(alpha=0.3)
     if views.fuel is not None:
         views.fuel.set_xlabel("time (h)")
+    if views.windows is not None:
+        views.windows.set_xlabel("time (h)")
+        views.windows.set_title("time windows and visits", fontsize=9)
+        views.windows.grid(alpha=0.3, axis="x")
+    if views.view3d is not None:
+        views.view3d.set_xlabel("x (km)")
+        views.view3d.set_ylabel("y (km)")
+        views.view3d.set_zlabel("z (km)")
 
 
 def flown_track(u: Any, dt: float, samples: int = 8) -> tuple[list[float], list[float]]:
