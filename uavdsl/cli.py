@@ -776,18 +776,23 @@ def _check_plot_target(target: Path) -> None:
         raise typer.Exit(EXIT_INVALID)
     needs, extra = ("plotly", "html") if suffix == ".html" else ("matplotlib", "plot")
     if importlib.util.find_spec(needs) is None:
-        err.print(f"error: a {suffix} plot needs {needs}: pip install 'uavdsl[{extra}]'")
+        err.print(
+            f"error: a {suffix} plot needs {needs}: pip install 'uavdsl[{extra}]'", markup=False
+        )
         raise typer.Exit(EXIT_INVALID)
 
 
-def _write_plot(sol: Any, target: Path) -> None:
+def _write_plot(sol: Any, target: Path, basemap: bool = False) -> None:
     from uavdsl.results.files import cannot_write
-    from uavdsl.results.plot import plot_solution
+    from uavdsl.results.plot import BasemapError, plot_solution
 
     try:
-        written = plot_solution(sol, target)
+        written = plot_solution(sol, target, basemap=basemap)
     except OSError as exc:
         raise cannot_write(target, exc) from None
+    except BasemapError as exc:
+        err.print(f"error: {exc}", markup=False)
+        raise typer.Exit(EXIT_INVALID) from None
     out.print(f"wrote {written}", markup=False)
 
 

@@ -84,7 +84,7 @@ class LocalFrame:
             from pyproj import CRS, Transformer
         except ImportError as exc:  # pragma: no cover - pyproj is a dependency
             raise ImportError(
-                "geographic positions need pyproj: pip install 'uavdsl[geo]'"
+                "geographic positions need pyproj, a dependency of uavdsl: pip install pyproj"
             ) from exc
         local = CRS.from_proj4(
             f"+proj=aeqd +lat_0={self.lat!r} +lon_0={self.lon!r} +x_0=0 +y_0=0 "

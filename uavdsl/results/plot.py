@@ -32,9 +32,12 @@ if TYPE_CHECKING:
 FORMATS = {".png": "png", ".pdf": "pdf", ".svg": "svg"}
 
 
-def plot_solution(sol: Solution, path: Path, registry: Registry | None = None) -> Path:
+def plot_solution(
+    sol: Solution, path: Path, registry: Registry | None = None, basemap: bool = False
+) -> Path:
     """Write the figure to ``path``: PNG, PDF or SVG by its suffix (``.html``: interactive, see
-    :func:`uavdsl.results.plot_html.write_html`)."""
+    :func:`uavdsl.results.plot_html.write_html`); ``basemap``: map tiles under the top view
+    (:func:`add_basemap`)."""
     suffix = path.suffix.lower()
     if suffix == ".html":
         from uavdsl.results.plot_html import write_html
@@ -43,6 +46,8 @@ def plot_solution(sol: Solution, path: Path, registry: Registry | None = None) -
     if suffix not in FORMATS:
         raise ValueError(f"{path}: use .png, .pdf, .svg or .html")
     fig = solution_figure(sol, registry=registry)
+    if basemap:
+        add_basemap(sol, fig.axes[0])
     buf = io.BytesIO()
     fig.savefig(buf, format=FORMATS[suffix], dpi=110, bbox_inches="tight")
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -186,6 +191,37 @@ def _windows(sol: Solution, mission: LoadedMission, ax: Any, colours: dict[str, 
     ax.set_xlim(0, horizon)
     ax.set_ylim(-0.7, max(len(names) - 0.3, 0.7))
     ax.invert_yaxis()
+
+
+class BasemapError(RuntimeError):
+    """No tiles: the extra is missing, the mission has no origin, or the tile server failed."""
+
+
+def add_basemap(sol: Solution, ax: Any, source: Any = None) -> None:
+    """OpenStreetMap tiles (or ``source``, a contextily/xyzservices provider) under the top
+    view, reprojected into the mission's local frame (km east/north of ``origin``). Needs the
+    ``basemap`` extra (contextily) and network access to the tile server."""
+    origin = sol.mission.get("origin")
+    if not origin:
+        raise BasemapError("a basemap needs the mission's `origin: {lat, lon, alt}`")
+    try:
+        import contextily
+    except ImportError:
+        raise BasemapError("a basemap needs contextily: pip install 'uavdsl[basemap]'") from None
+    crs = (
+        f"+proj=aeqd +lat_0={origin['lat']!r} +lon_0={origin['lon']!r} +x_0=0 +y_0=0 "
+        "+ellps=WGS84 +units=km +no_defs"
+    )
+    try:
+        contextily.add_basemap(
+            ax,
+            crs=crs,
+            source=source or contextily.providers.OpenStreetMap.Mapnik,
+            zorder=0,
+            attribution_size=6,
+        )
+    except Exception as exc:  # network, tile server, reprojection: all end the same way
+        raise BasemapError(f"no basemap tiles: {exc}") from None
 
 
 #: Label offsets (points) tried in turn: right-up first, then round the point.
