@@ -53,7 +53,7 @@ def test_the_figure_has_every_layer(solved: Any) -> None:
 
     sol: Solution = solved[1]
     fig = solution_figure(sol)
-    top, altitude, speed, fuel, windows, view3d = fig.axes
+    top, altitude, _speed, _fuel, windows, view3d = fig.axes
     circles = [p for p in top.patches if isinstance(p, Circle)]
     # one sensor circle per waypoint and one range circle per ground station
     assert len(circles) == 3 + 2
