@@ -32,6 +32,7 @@ from uavdsl.assembly.outside import (
 from uavdsl.contract.plugin import (
     HOOKS,
     BuildError,
+    MapZone,
     Member,
     PlanningHints,
     Plugin,
@@ -69,6 +70,7 @@ from uavdsl.mission.shapes import (
     footprint,
     halfspaces_per_step,
     prism_halfspaces,
+    shape_zone,
     signed_depth,
 )
 from uavdsl.timegrid import TimeGrid
@@ -93,6 +95,7 @@ __all__ = [
     "Identifier",
     "Km",
     "LoadedMission",
+    "MapZone",
     "Mass",
     "Member",
     "NormPolytope",
@@ -137,6 +140,7 @@ __all__ = [
     "prism_halfspaces",
     "segment_depth",
     "segment_interior",
+    "shape_zone",
     "signed_depth",
     "warning",
 ]

@@ -78,8 +78,7 @@ class FuelReservePlugin(Plugin):
         return out
 
     def draw(self, mission: LoadedMission, solution: Any, cfg: ReserveConfig, views: Views) -> None:
-        """The reserve of each UAV as a dotted line on the fuel panel."""
+        """The reserve as a dotted line on the fuel panel (in % of capacity)."""
         if views.fuel is None:
             return
-        for u in mission.uavs.values():
-            views.fuel.axhline(cfg.share * u.fuel_capacity, ls=":", lw=0.8, color="grey")
+        views.fuel.axhline(100 * cfg.share, ls=":", lw=0.8, color="grey")
