@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-dev
 DEMO   := $(VENV)/.installed-demo
 
-.PHONY: demo test test-fast lint format docs schema snapshots performance install clean
+.PHONY: demo test test-fast lint format docs schema snapshots performance figures install clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -57,6 +57,14 @@ schema: $(STAMP)
 ## snapshots: rewrite the formulation snapshots tests/snapshots/<mission>/*.lp (review the diff)
 snapshots: $(STAMP)
 	$(BIN)/python -m uavdsl.snapshot tests/snapshots
+
+## figures: solve every shipped mission (2 at a time, 120 s each) and regenerate its figure in
+## docs/figures/missions/ (about 10 min on 2 cores)
+figures: $(STAMP)
+	mkdir -p out/figures docs/figures/missions
+	ls missions/*.yaml | xargs -P 2 -I{} sh -c 'n=$$(basename {} .yaml); \
+	  $(BIN)/uavdsl solve {} -o out/figures/$$n --force -q --time-limit 120 --plot png >/dev/null; \
+	  cp out/figures/$$n/plot.png docs/figures/missions/$$n.png && echo "figure: $$n"'
 
 ## performance: run (or --resume) the benchmarks of docs/performance.md and refill its tables
 ## (about 55 min on 2 cores; the runs stay in out/bench-*)

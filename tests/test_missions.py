@@ -46,3 +46,35 @@ def test_two_types_share_the_waypoints_around_the_restricted_area() -> None:
     report = verify_solution(sol, mission)
     assert report.ok, "\n".join(report.lines())
     assert report.checks["airspace_segments"] > 0
+
+
+@pytest.mark.slow
+def test_the_geographic_mission_visits_every_site_and_exports_for_qgroundcontrol(
+    tmp_path: Path,
+) -> None:
+    """Documented: optimal in ~30 s on 2 cores; real coordinates round-trip through the plan."""
+    from uavdsl.exports.mavlink import MAV_CMD_NAV_WAYPOINT, qgc_text
+    from uavdsl.exports.plan import geo_plan
+    from uavdsl.mission.geo import distance_m
+
+    mission = load_mission(MISSIONS / "emmen-survey.yaml")
+    sol = solve_loaded(mission, settings_for(mission, time_limit=180)).solution
+    assert sol.status in ("optimal", "feasible")
+    assert set(sol.visited()) == {"zug-harbour", "engelberg", "fluelen-pier", "sursee-station"}
+    report = verify_solution(sol, mission)
+    assert report.ok, "\n".join(report.lines())
+    assert report.checks["airspace_segments"] > 0
+    plan = geo_plan(sol)
+    (track,) = plan.tracks
+    assert distance_m((track.lat[0], track.lon[0]), (47.092, 8.305)) < 1.0  # Emmen
+    import json
+
+    doc = json.loads(qgc_text(plan, track))
+    (fence,) = doc["geoFence"]["polygons"]
+    assert {(round(a, 3), round(b, 3)) for a, b in fence["polygon"]} == {
+        (46.93, 8.18), (46.93, 8.33), (47.03, 8.33), (47.03, 8.18)
+    }  # fmt: skip
+    site = next(w for w in plan.waypoints if w.id == "engelberg")
+    assert distance_m((site.lat, site.lon), (46.821, 8.401)) < 1.0  # type: ignore[arg-type]
+    assert site.alt_m == pytest.approx(1000.0)
+    assert any(i["command"] == MAV_CMD_NAV_WAYPOINT for i in doc["mission"]["items"])

@@ -179,7 +179,7 @@ def box_data(value: Any, frame: LocalFrame | None, context: Any = None) -> Any:
     if not (isinstance(value, dict) and {"south", "north"} & set(value)):
         return value
     try:
-        geo = GeoBox.model_validate(value, context=context)
+        geo = GeoBox.model_validate(value, strict=True, context=context)
     except ValidationError as exc:
         raise ValueError(_one_line(exc)) from None
     if geo.south >= geo.north or geo.west >= geo.east:
@@ -195,7 +195,7 @@ def box_data(value: Any, frame: LocalFrame | None, context: Any = None) -> Any:
 def _parse(model: type[_M], value: Any, info: ValidationInfo) -> _M:
     """Validate a geographic mapping, with its errors as one line each (``lat: ...``)."""
     try:
-        return model.model_validate(value, context=info.context)
+        return model.model_validate(value, strict=True, context=info.context)
     except ValidationError as exc:
         raise ValueError(_one_line(exc)) from None
 
@@ -222,7 +222,7 @@ def frame_for(data: Any) -> LocalFrame | None:
     if not isinstance(data, dict) or not isinstance(data.get("origin"), dict):
         return None
     try:
-        return LocalFrame.of(Origin.model_validate(data["origin"]))
+        return LocalFrame.of(Origin.model_validate(data["origin"], strict=True))
     except ValueError:
         return None
 
