@@ -63,6 +63,27 @@ def test_pool_runs_each_job_in_a_fresh_process() -> None:
     assert len(set(pids)) == 4 and os.getpid() not in pids
 
 
+def _die_on_two(x: int) -> int:
+    """Job 2 kills its own process, like the kernel's OOM killer would."""
+    if x == 2:
+        import signal
+
+        os.kill(os.getpid(), signal.SIGKILL)
+    time.sleep(0.2 if x < 2 else 0)
+    return x
+
+
+def test_a_worker_killed_mid_batch_fails_its_jobs_only_and_the_batch_goes_on() -> None:
+    from uavdsl.batch import DIED
+
+    done = {d.key: d for d in run_batch([Job(i, _die_on_two, (i,)) for i in range(6)], 2)}
+    assert set(done) == set(range(6))  # every job reported
+    assert done[2].error == DIED
+    for key in (4, 5):  # started after the death, on a fresh pool
+        assert done[key].ok and done[key].value == key
+    assert sum(1 for d in done.values() if d.error == DIED) <= 2  # at most the two running
+
+
 def test_one_worker_runs_in_this_process_in_order() -> None:
     done = list(run_batch(SQUARES, 1))
     assert [d.key for d in done] == list(range(6))

@@ -86,24 +86,50 @@ def run_batch(
         for job in jobs:
             yield _run(job)
         return
+    queue = list(jobs)
+    while queue:  # a fresh pool after a worker died: the rest of the batch still runs
+        yield from _run_pool(queue, workers)
+
+
+#: The error of the jobs that were running when a worker process died.
+DIED = "its worker process died (killed by a signal, e.g. out of memory)"
+
+
+def _run_pool(queue: list[Job], workers: int) -> Iterator[Done]:
+    """Run jobs from ``queue`` (consumed) on one pool until it is empty or a worker dies; the
+    jobs running then are reported with :data:`DIED` (which of them died cannot be told)."""
+    from concurrent.futures.process import BrokenProcessPool
+
     with ProcessPoolExecutor(
         max_workers=workers, mp_context=_mp_context(), max_tasks_per_child=1
     ) as pool:
         pending: dict[Future[Any], Job] = {}
-        queue = list(jobs)
         try:
             while queue or pending:
                 while queue and len(pending) < workers:
                     job = queue.pop(0)
-                    pending[pool.submit(job.fn, *job.args)] = job
+                    try:
+                        pending[pool.submit(job.fn, *job.args)] = job
+                    except BrokenProcessPool:
+                        queue.insert(0, job)
+                        break
                 finished, _ = wait(pending, return_when=FIRST_COMPLETED)
+                broken = False
                 for fut in finished:
                     job = pending.pop(fut)
                     exc = fut.exception()
                     if exc is None:
                         yield Done(job.key, fut.result())
+                    elif isinstance(exc, BrokenProcessPool):
+                        broken = True
+                        yield Done(job.key, error=DIED)
                     else:
                         yield Done(job.key, error=_describe(exc))
+                if broken:
+                    for fut, job in pending.items():
+                        yield Done(job.key, error=DIED)
+                    pending.clear()
+                    return
         except BaseException:
             for fut in pending:
                 fut.cancel()
