@@ -126,7 +126,7 @@ def _run_pool(queue: list[Job], workers: int) -> Iterator[Done]:
                     else:
                         yield Done(job.key, error=_describe(exc))
                 if broken:
-                    for fut, job in pending.items():
+                    for job in pending.values():
                         yield Done(job.key, error=DIED)
                     pending.clear()
                     return
