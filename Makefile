@@ -67,12 +67,15 @@ figures: $(STAMP)
 	  cp out/figures/$$n/plot.png docs/figures/missions/$$n.png && echo "figure: $$n"'
 
 ## performance: run (or --resume) the benchmarks of docs/performance.md and refill its tables
-## (about 55 min on 2 cores; the runs stay in out/bench-*)
+## (about 2 h on 2 cores; the runs stay in out/bench-*, so an interrupted run resumes)
 performance: $(STAMP)
 	$(BIN)/uavdsl bench benchmarks/quick.yaml -o out/bench-quick --resume --doc docs/performance.md
 	$(BIN)/uavdsl bench benchmarks/medium.yaml -o out/bench-medium --resume --doc docs/performance.md
 	$(BIN)/uavdsl bench benchmarks/paper-long.yaml -o out/bench-paper-long --resume --doc docs/performance.md
 	$(BIN)/uavdsl bench benchmarks/race.yaml -o out/bench-race --workers 1 --resume --doc docs/performance.md
+	$(BIN)/uavdsl bench benchmarks/growth-nf.yaml -o out/bench-growth-nf --resume --doc docs/performance.md
+	$(BIN)/uavdsl bench benchmarks/growth-fleet.yaml -o out/bench-growth-fleet --resume --doc docs/performance.md
+	$(BIN)/uavdsl bench benchmarks/paper-4.2.yaml -o out/bench-paper-4.2 --resume --doc docs/performance.md
 
 clean:
 	rm -rf $(VENV) build out .pytest_cache .mypy_cache .ruff_cache
