@@ -52,8 +52,8 @@ def draw(mission: LoadedMission, solution: Solution, cfg: WindConfig, views: Vie
                 arrowprops={"arrowstyle": "-|>", "color": COLOUR, "lw": 1.5},
             )
         views.map.annotate(
-            label, centre, xytext=(0, -14), textcoords="offset points", ha="center",
-            fontsize=7, color=COLOUR,
+            label, centre, xytext=(0, -12), textcoords="offset points", ha="center",
+            va="top", fontsize=7, color=COLOUR,
         )  # fmt: skip
         _, floor, ceiling = footprint(zone.halfspaces_list(), area.min, area.max)
         if views.altitude is not None:

@@ -140,12 +140,14 @@ def _core_layers(sol: Solution, mission: LoadedMission, views: Views) -> list[An
         ax_map.plot(xs, ys, "-", lw=1.3, color=c, label=f"{u.id} ({u.type})")
         ax_map.plot(u.x, u.y, ".", color=c, ms=3)  # the fine points
         moving = [t for t in range(len(u.t)) if math.hypot(u.vx[t], u.vy[t]) > 1e-6]
-        if moving:  # heading arrows: the airspeed direction on every fine step
+        if moving:  # heading arrows: the airspeed direction on every fine step, one length
+            norms = [math.hypot(u.vx[t], u.vy[t]) for t in moving]
             ax_map.quiver(
                 [u.x[t] for t in moving], [u.y[t] for t in moving],
-                [u.vx[t] for t in moving], [u.vy[t] for t in moving],
-                color=c, angles="xy", scale_units="width", scale=None, width=0.0025,
-                headwidth=3, alpha=0.7,
+                [u.vx[t] / n for t, n in zip(moving, norms, strict=True)],
+                [u.vy[t] / n for t, n in zip(moving, norms, strict=True)],
+                color=c, angles="xy", scale_units="width", scale=70, width=0.002,
+                headwidth=4, headlength=4, headaxislength=3.5, alpha=0.7,
             )  # fmt: skip
         ax_map.plot(u.x[0], u.y[0], "^", color=c, ms=9, mec="black", zorder=5)
         if (u.x[-1], u.y[-1]) != (u.x[0], u.y[0]):
@@ -225,18 +227,28 @@ def add_basemap(sol: Solution, ax: Any, source: Any = None) -> None:
 
 
 #: Label offsets (points) tried in turn: right-up first, then round the point.
-_OFFSETS = ((6, 6), (6, -14), (-6, 6), (-6, -14), (0, 12), (0, -20), (14, -4), (-14, -4))
+_OFFSETS = (
+    (6, 6), (6, -14), (-6, 6), (-6, -14), (0, 12), (0, -20), (14, -4), (-14, -4),
+    (10, 22), (-10, 22), (10, -30), (-10, -30), (28, 6), (-28, 6), (28, -14), (-28, -14),
+)  # fmt: skip
 
 
 def _spread(texts: list[Any], ax: Any) -> None:
-    """Place the waypoint labels so they do not overlap each other: each takes the first of
-    :data:`_OFFSETS` whose box (measured by the figure's renderer) meets no label placed so far.
-    A label that fits nowhere keeps its first place."""
+    """Place the waypoint labels so they overlap neither each other nor the labels the plugins
+    drew (zone names): each takes the first of :data:`_OFFSETS` whose box (measured by the
+    figure's renderer) meets no label placed so far. A label that fits nowhere keeps its first
+    place."""
     canvas = ax.figure.canvas
-    if len(texts) < 2 or not hasattr(canvas, "get_renderer"):
+    if not texts or not hasattr(canvas, "get_renderer"):
         return
+    canvas.draw()  # lay out every artist once, so the boxes below are where they are drawn
     renderer = canvas.get_renderer()
-    placed: list[Any] = []
+    ours = {id(t) for t in texts}
+    placed: list[Any] = [
+        t.get_window_extent(renderer)
+        for t in ax.texts
+        if id(t) not in ours and t.get_text().strip()
+    ]
     for text in texts:
         for dx, dy in _OFFSETS:
             text.set_position((dx, dy))
