@@ -8,7 +8,7 @@
 #     uavdsl solve missions/emmen-survey.yaml -o out/emmen --export qgc --export geojson
 #
 # Coordinates are those of the real places (rounded to 1e-3 degrees, about 100 m); the sortie,
-# windows and restricted area are made up. Solves to proven optimality in about 10 s on 2 cores.
+# windows and restricted area are made up. Solves to proven optimality in about 30 s on 2 cores.
 name: emmen-survey
 description: One Heron TP from Emmen surveys four sites around a restricted area over Pilatus.
 
