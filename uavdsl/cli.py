@@ -772,7 +772,9 @@ def _check_plot_target(target: Path) -> None:
 
     suffix = target.suffix.lower()
     if suffix not in (".png", ".pdf", ".svg", ".html"):
-        err.print(f"error: {target}: the plot is written as .png, .pdf, .svg or .html")
+        err.print(
+            f"error: {target}: the plot is written as .png, .pdf, .svg or .html", markup=False
+        )
         raise typer.Exit(EXIT_INVALID)
     needs, extra = ("plotly", "html") if suffix == ".html" else ("matplotlib", "plot")
     if importlib.util.find_spec(needs) is None:
@@ -800,7 +802,9 @@ def _export_format(name: str) -> Any:
     from uavdsl.exports.formats import FORMATS
 
     if name not in FORMATS:
-        err.print(f"error: unknown --format {name!r}; choose one of {', '.join(FORMATS)}")
+        err.print(
+            f"error: unknown --format {name!r}; choose one of {', '.join(FORMATS)}", markup=False
+        )
         raise typer.Exit(EXIT_INVALID)
     return FORMATS[name]
 

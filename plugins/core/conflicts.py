@@ -52,6 +52,13 @@ def pair_gaps(
 MAX_WINDOW = 2
 
 
+def clique_window(n_uavs: int) -> int:
+    """The longest clique window for a fleet: any length for a single UAV (its rows are one
+    UAV's and the root LP stays fast: 15 waypoints, T = 40 in seconds), :data:`MAX_WINDOW` for
+    a fleet, where every UAV's long windows together stalled the root LP."""
+    return 10**6 if n_uavs == 1 else MAX_WINDOW
+
+
 def conflict_cliques(
     visits: Sequence[Visit],
     gaps: Mapping[tuple[str, str], int],

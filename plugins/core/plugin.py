@@ -38,7 +38,7 @@ from uavdsl.mission.problems import Problem
 from uavdsl.verify.context import VerifyContext
 from uavdsl.verify.report import Violation
 from uavdsl_plugins.core.checks import check_core
-from uavdsl_plugins.core.conflicts import conflict_cliques, pair_gaps
+from uavdsl_plugins.core.conflicts import clique_window, conflict_cliques, pair_gaps
 from uavdsl_plugins.core.reach import box_distance, reach_boxes
 
 
@@ -475,7 +475,7 @@ class CorePlugin(Plugin):
         for uid, p in ctx.uavs.items():
             visits = [(w, k) for u, w, k in ctx.index.visits if u == uid]
             gaps = self._gaps(ctx, uid, p)
-            cliques = conflict_cliques(visits, gaps)
+            cliques = conflict_cliques(visits, gaps, max_window=clique_window(len(ctx.uavs)))
             rows += [[(uid, w, k) for w, k in c] for c in cliques]
             ctx.record("core", uid, visit_conflict_rows=len(cliques))
         m.visit_conflicts = pyo.Constraint(
