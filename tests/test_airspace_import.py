@@ -216,3 +216,29 @@ def test_an_imported_openaip_zone_is_flown_around_and_verify_checks_it(tmp_path:
 
 def _local_at(lat0: float, lon0: float, lat: float, lon: float) -> tuple[float, float]:
     return LocalFrame(lat0, lon0, 0.43).to_local(lat, lon)[:2]
+
+
+@pytest.mark.parametrize(
+    ("name", "text", "message"),
+    [
+        ("a.geojson", "[1, 2]", "expected a GeoJSON FeatureCollection"),
+        ("b.geojson", '{"features": [null]}', "feature 0: not a GeoJSON Feature"),
+        ("c.geojson", '{"features": [{"geometry": 5}]}', "must be objects"),
+        ("d.json", '{"features": [{"geometry": "x"}]}', "geometry must be a list"),
+        (
+            "e.json",
+            '{"features": [{"geometry": [{"horizontalProjection": {"type": "Circle"}}]}]}',
+            "a Circle needs center",
+        ),
+        ("f.txt", "AC R\nAN X\nAH FL10\nAL GND\nDP garbage\n", "f.txt:5:"),
+    ],
+)
+def test_hostile_import_files_are_messages_not_crashes(
+    tmp_path: Path, name: str, text: str, message: str
+) -> None:
+    fmt = ", format: ed269" if name.endswith(".json") else ""
+    path = _mission(tmp_path, f"    - {{file: {name}{fmt}}}\n")
+    (tmp_path / name).write_text(text)
+    with pytest.raises(MissionError) as exc:
+        load_mission(path)
+    assert any(message in p.message for p in exc.value.problems), exc.value.problems

@@ -187,16 +187,20 @@ def _lonlat_ring(coords: Any, where: str) -> list[tuple[float, float]]:
 
 def read_geojson(text: str, label: str, frame: LocalFrame, top: float) -> list[RawZone]:
     data = _json(text, label)
-    features = data.get("features") if isinstance(data, dict) else None
-    if data.get("type") == "Feature" if isinstance(data, dict) else False:
-        features = [data]
+    if not isinstance(data, dict):
+        raise ImportFailure(f"{label}: expected a GeoJSON FeatureCollection")
+    features = [data] if data.get("type") == "Feature" else data.get("features")
     if not isinstance(features, list):
         raise ImportFailure(f"{label}: expected a GeoJSON FeatureCollection")
     out: list[RawZone] = []
     for i, f in enumerate(features):
         where = f"{label}: feature {i}"
-        geom = (f or {}).get("geometry") or {}
-        props = (f or {}).get("properties") or {}
+        if not isinstance(f, dict):
+            raise ImportFailure(f"{where}: not a GeoJSON Feature")
+        geom = f.get("geometry") or {}
+        props = f.get("properties") or {}
+        if not isinstance(geom, dict) or not isinstance(props, dict):
+            raise ImportFailure(f"{where}: geometry and properties must be objects")
         name = str(props.get("name") or props.get("id") or f.get("id") or f"zone-{i}")
         polygons = {
             "Polygon": [geom.get("coordinates")],
@@ -296,7 +300,10 @@ def read_ed269(
         if restriction == "NO_RESTRICTION" or (classes is not None and restriction not in classes):
             continue
         name = str(f.get("identifier") or f.get("name") or f"zone-{i}")
-        for j, g in enumerate(f.get("geometry") or []):
+        geometry = f.get("geometry") or []
+        if not isinstance(geometry, list) or not all(isinstance(g, dict) for g in geometry):
+            raise ImportFailure(f"{where}: geometry must be a list of objects")
+        for j, g in enumerate(geometry):
             unit = {"M": "m", "FT": "ft"}.get(str(g.get("uomDimensions", "M")).upper())
             if unit is None:
                 raise ImportFailure(f"{where}: uomDimensions must be M or FT")
@@ -312,14 +319,18 @@ def read_ed269(
                 return altitude(f"{value} {unit} {ref}", frame, top, where)
 
             shape = g.get("horizontalProjection") or {}
+            if not isinstance(shape, dict):
+                raise ImportFailure(f"{where}: horizontalProjection must be an object")
             if shape.get("type") == "Circle":
-                c = shape.get("center") or [0, 0]
-                rings = [circle_points((float(c[1]), float(c[0])), float(shape["radius"]) / 1000)]
+                c, radius = shape.get("center"), shape.get("radius")
+                if not isinstance(c, list) or len(c) < 2 or not isinstance(radius, int | float):
+                    raise ImportFailure(f"{where}: a Circle needs center [lon, lat] and radius (m)")
+                rings = [circle_points((float(c[1]), float(c[0])), float(radius) / 1000)]
             elif shape.get("type") == "Polygon":
                 rings = [_lonlat_ring(r, where) for r in shape.get("coordinates") or []]
             else:
                 raise ImportFailure(f"{where}: horizontalProjection must be a Polygon or Circle")
-            suffix = f"-{j}" if len(f.get("geometry") or []) > 1 else ""
+            suffix = f"-{j}" if len(geometry) > 1 else ""
             out.append(RawZone(f"{name}{suffix}", rings, level("lower"), level("upper"), where))
     return out
 
@@ -491,5 +502,5 @@ def import_airspaces(
         return list(_cached(str(path), mtime, spec.format, classes, frame, area, label))
     except ImportFailure:
         raise
-    except (KeyError, TypeError, ValueError, IndexError) as exc:
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as exc:
         raise ImportFailure(f"{label}: cannot read it as {spec.format}: {exc}") from None
