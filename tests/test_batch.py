@@ -79,9 +79,11 @@ def test_a_worker_killed_mid_batch_fails_its_jobs_only_and_the_batch_goes_on() -
     done = {d.key: d for d in run_batch([Job(i, _die_on_two, (i,)) for i in range(6)], 2)}
     assert set(done) == set(range(6))  # every job reported
     assert done[2].error == DIED
-    for key in (4, 5):  # started after the death, on a fresh pool
+    died = {k for k, d in done.items() if d.error == DIED}
+    assert len(died) <= 2  # only the jobs running at that moment (two workers)
+    for key in set(range(6)) - died:
         assert done[key].ok and done[key].value == key
-    assert sum(1 for d in done.values() if d.error == DIED) <= 2  # at most the two running
+    assert len({3, 4, 5} - died) >= 2  # the batch went on after the death
 
 
 def test_one_worker_runs_in_this_process_in_order() -> None:
