@@ -152,10 +152,7 @@ def point3(value: Any, info: ValidationInfo) -> Any:
     if not _is_geo(value):
         return _as_tuple(value)
     point = _parse(GeoPoint, value, info)
-    frame = frame_of(info)
-    if frame is None:
-        raise _needs_origin()
-    return frame.to_local(point.lat, point.lon, point.alt)
+    return _required_frame(info).to_local(point.lat, point.lon, point.alt)
 
 
 def point2(value: Any, info: ValidationInfo) -> Any:
@@ -163,10 +160,15 @@ def point2(value: Any, info: ValidationInfo) -> Any:
     if not _is_geo(value):
         return _as_tuple(value)
     point = _parse(GeoPoint2, value, info)
+    return _required_frame(info).to_local(point.lat, point.lon)[:2]
+
+
+def _required_frame(info: ValidationInfo) -> LocalFrame:
+    """The mission's frame, or the error that a geographic position needs an origin."""
     frame = frame_of(info)
     if frame is None:
         raise _needs_origin()
-    return frame.to_local(point.lat, point.lon)[:2]
+    return frame
 
 
 def box(value: Any, info: ValidationInfo) -> Any:
