@@ -47,13 +47,13 @@ from uavdsl.pipeline import settings_for
 ROOT = Path(__file__).resolve().parents[1]
 SMOKE = ROOT / "benchmarks" / "smoke.yaml"
 QUICKSTART = ROOT / "missions" / "quickstart.yaml"
-SMOKE_MISSIONS = ["toptw-s1-f1-u1-t16", "toptw-s2-f1-u1-t16"]
+SMOKE_MISSIONS = ["toptw-s1-f1-u1-t12", "toptw-s2-f1-u1-t12"]
 SMOKE_SETTINGS = ["strong", "paper"]
 HUB = (150.0, 150.0)
 HORIZON = 4.0  # 40 steps of 0.1 h
-#: Runs of the smoke bench at once. Its instances need up to ~16 s of one core against a 30 s
-#: limit; two at once on a 2-core machine that also runs another solve (another xdist worker,
-#: another user) left the paper run of seed 1 unproven at 31 s, so one at a time.
+#: Runs of the smoke bench at once. Its instances need up to ~4 s of one core against a 30 s
+#: limit (16-step instances of ~16 s were left unproven at 31 s on a loaded CI machine); one at
+#: a time, because the other xdist worker solves beside it.
 BENCH_WORKERS = 1
 #: Rounding of the generated coordinates (1 m) and windows.
 EPS = 1e-6
@@ -258,7 +258,7 @@ def test_smoke_spec_loads() -> None:
     assert spec.time_limit == 30.0 and spec.threads == 1
     for ref, seed in zip(missions, (1, 2), strict=True):
         assert ref.path is None
-        assert ref.family == Family(seed, 1, 1, 16, 5, 1, ("heron-tp",))
+        assert ref.family == Family(seed, 1, 1, 12, 4, 1, ("heron-tp",))
 
 
 BAD_SPECS = {
@@ -567,8 +567,10 @@ def assert_solved(rows: list[dict[str, str]]) -> None:
         assert r["verified"] == "True", key
         assert r["error"] == "", key
         assert r["formulation"] == ("paper" if r["setting"] == "paper" else "strong"), key
-        assert r["start"] == ("none" if r["setting"] == "paper" else "routes"), key
-        assert (r["fine_steps"], r["uavs"], r["steps"]) == ("1", "1", "16"), key
+        # the strong setting starts from the route plan, or the grounded one where no route
+        # plan flies (the optimum of seed 1 is a single visit the cautious plan misses)
+        assert r["start"] in (("none",) if r["setting"] == "paper" else ("routes", "grounded")), key
+        assert (r["fine_steps"], r["uavs"], r["steps"]) == ("1", "1", "12"), key
         assert float(r["time_limit"]) == 30.0, key
         assert 0 < float(r["solve_seconds"]) <= 30.0 + 5.0, key
 
@@ -591,8 +593,8 @@ def test_smoke_bench_local(local_bench: BenchRun) -> None:
         assert int(by[(mission, "paper")]["binaries"]) >= int(by[(mission, "strong")]["binaries"])
     summary = (local_bench.folder / "summary.md").read_text(encoding="utf-8")
     assert summary.startswith("# Bench smoke")
-    assert re.search(r"^\| strong \| n_f = 1 \| 1 \| 16 \| 2 \| 2 \|", summary, re.M), summary
-    assert re.search(r"^\| paper \| n_f = 1 \| 1 \| 16 \| 2 \| 2 \|", summary, re.M), summary
+    assert re.search(r"^\| strong \| n_f = 1 \| 1 \| 12 \| 2 \| 2 \|", summary, re.M), summary
+    assert re.search(r"^\| paper \| n_f = 1 \| 1 \| 12 \| 2 \| 2 \|", summary, re.M), summary
     assert "Bounds: every reported bound is at least the best verified objective" in summary
     for mission, setting in itertools.product(SMOKE_MISSIONS, SMOKE_SETTINGS):
         assert (local_bench.folder / "runs" / f"{mission}--{setting}" / "solution.json").is_file()

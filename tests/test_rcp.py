@@ -253,7 +253,9 @@ def test_verifier_catches_a_collision_and_a_restart(tmp_path: Path) -> None:
     "family",
     [
         RcpFamily(uavs=2, seed=1, even=True),
-        RcpFamily(uavs=3, seed=1),
+        # seed 3: T_min = T_lower + 1 in ~35 s (seed 1 needs ~120 s, most of it to prove
+        # T = 40 infeasible; seed 2 leaves two horizons undecided at 240 s)
+        RcpFamily(uavs=3, seed=3),
         RcpFamily(uavs=2, seed=4, dim=3),
     ],
     ids=lambda f: f.name,

@@ -54,6 +54,10 @@ PLAN_SEQUENCE: tuple[tuple[float | None, float, bool], ...] = (
     (None, 0.0, True),
     (PLANNING_SPEED_SHARE, 0.0, True),
 )
+#: Share of the time limit still left that the grounded start may take when the others have
+#: used up the start's budget: on a loaded machine the route start can overrun its share, and
+#: loading a full-size model into HiGHS for the grounded plan alone takes 2-6 s.
+GROUNDED_SHARE = 0.5
 #: Appended to the termination of a solve the speed relaxation proved infeasible.
 RELAXATION_PROOF = " (speed relaxation)"
 
@@ -407,9 +411,12 @@ def solve_with_start(
                 proof.termination += RELAXATION_PROOF
                 proof.start_seconds = proof.seconds
                 return proof
-        if start is None:
-            left = max(1.0, budget - (time.perf_counter() - t0))
-            start, used = grounded_start(model, left), "grounded"
+        if start is None:  # the safety net: up to half of what is left of the whole limit
+            elapsed = time.perf_counter() - t0
+            left = budget - elapsed
+            if settings.time_limit is not None:
+                left = max(left, GROUNDED_SHARE * (settings.time_limit - elapsed))
+            start, used = grounded_start(model, max(1.0, left)), "grounded"
     spent = time.perf_counter() - t0
     if settings.time_limit is not None:
         settings = dataclasses.replace(settings, time_limit=max(1.0, settings.time_limit - spent))
