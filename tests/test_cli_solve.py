@@ -680,7 +680,7 @@ def fake_solve(
     import uavdsl.solver.highs as adapter
 
     fake = FakeHighs(results, kwargs.pop("log", ""))
-    monkeypatch.setattr(adapter, "_highs", lambda start: fake)
+    monkeypatch.setattr(adapter, "_highs", lambda persistent=False: fake)
     return solve_model(object(), settings or SolveSettings(), **kwargs), fake
 
 

@@ -104,3 +104,37 @@ def test_race_beyond_the_cores_is_refused(tmp_path: Path) -> None:
     assert result.exit_code == 2
     assert "solver.race: must be at most" in result.output
     assert "m.yaml:" in result.output  # file and line of the value
+
+
+def test_a_reused_highs_sees_every_new_fixing_and_keeps_its_own_time_limit() -> None:
+    """The route start's attempts share one HiGHS instance: fixing a variable to another value
+    changes the optimum as a fresh solve would, and each run gets its limit afresh (HiGHS's
+    run clock does not restart by itself)."""
+    import pyomo.environ as pyo
+
+    from uavdsl.solver.highs import SolveSettings, reusable_highs, solve_model
+
+    m = pyo.ConcreteModel()
+    m.x = pyo.Var([1, 2, 3], domain=pyo.Binary)
+    m.y = pyo.Var(bounds=(0, 10))
+    m.cap = pyo.Constraint(expr=m.x[1] + m.x[2] + m.x[3] <= 2)
+    m.link = pyo.Constraint(expr=m.y <= 3 * m.x[1] + 2 * m.x[2] + m.x[3])
+    m.obj = pyo.Objective(expr=m.y, sense=pyo.maximize)
+    solver = reusable_highs()
+    settings = SolveSettings(time_limit=30.0, gap=0.0)
+    expected = {None: 5.0, 1: 3.0, 2: 4.0, 3: 5.0}  # x[i] fixed to 0: the best two of the rest
+    for _ in range(2):
+        for off, best in expected.items():
+            if off is not None:
+                m.x[off].fix(0)
+            outcome = solve_model(m, settings, solver=solver)
+            assert outcome.status == "optimal"
+            assert outcome.objective == pytest.approx(best)
+            assert pyo.value(m.y) == pytest.approx(best)
+            if off is not None:
+                m.x[off].unfix()
+    h = solver._solver_model
+    ran = float(h.getRunTime())  # all eight runs
+    limit = h.getOptionValue("time_limit")
+    limit = float(limit[1] if isinstance(limit, tuple) else limit)
+    assert 30.0 < limit <= ran + 30.0 + 1e-9  # the last run's 30 s, counted from its own start

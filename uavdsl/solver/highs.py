@@ -311,21 +311,24 @@ def parse_progress(line: str, p: Progress) -> bool:
     return True
 
 
-def _highs(start: Sequence[tuple[Any, float]] | None) -> Any:
-    """Pyomo's HiGHS interface, handing HiGHS a starting solution right before it runs.
+def _highs(persistent: bool = False) -> Any:
+    """Pyomo's HiGHS interface, handing HiGHS a starting solution (its ``start`` attribute)
+    right before it runs.
 
     The start must be set after Pyomo's last model update (an update may reset HiGHS's
     solution), hence the hook in ``_solve``; it uses the interface's column map, and is skipped
-    if a future Pyomo renames it.
+    if a future Pyomo renames it. ``persistent``: see :func:`reusable_highs`.
     """
     import highspy
     from pyomo.contrib.solver.solvers.highs import Highs
 
     class StartedHighs(Highs):  # type: ignore[misc]
+        start: Sequence[tuple[Any, float]] | None = None
+
         def _solve(self) -> Any:
             columns = getattr(self, "_pyomo_var_to_solver_var_map", None)
-            if start and columns:
-                by_id = {id(v): x for v, x in start}
+            if self.start and columns:
+                by_id = {id(v): x for v, x in self.start}
                 sol = highspy.HighsSolution()
                 sol.col_value = [by_id.get(vid, 0.0) for vid in sorted(columns, key=columns.get)]
                 sol.value_valid = True
@@ -342,7 +345,29 @@ def _highs(start: Sequence[tuple[Any, float]] | None) -> Any:
                 guard.detach()
 
     logging.getLogger("pyomo.contrib.solver.solvers.highs").addFilter(_quiet_interrupt)
-    return StartedHighs()
+    if not persistent:
+        return StartedHighs()
+    # fixed variables stay columns (bounds lo = hi): fixing or releasing one changes two bounds
+    # instead of rebuilding every row it is in; rows, objective and parameters never change
+    opt = StartedHighs(treat_fixed_vars_as_params=False)
+    updates = opt.config.auto_updates
+    updates.check_for_new_or_removed_constraints = False
+    updates.check_for_new_or_removed_vars = False
+    updates.check_for_new_or_removed_params = False
+    updates.check_for_new_objective = False
+    updates.update_constraints = False
+    updates.update_parameters = False
+    updates.update_named_expressions = False
+    updates.update_objective = False
+    return opt
+
+
+def reusable_highs() -> Any:
+    """One HiGHS instance for a series of solves of one model that differ only in which
+    variables are fixed, and to what (the route start's attempts): the model is loaded into
+    HiGHS once, each later solve changes column bounds only. Pass it as ``solver`` to
+    :func:`solve_model`, always with the same model and options."""
+    return _highs(persistent=True)
 
 
 def solve_model(
@@ -351,13 +376,16 @@ def solve_model(
     log_path: Path | None = None,
     on_progress: Callable[[Progress], None] | None = None,
     start: Sequence[tuple[Any, float]] | None = None,
+    solver: Any | None = None,
 ) -> SolveOutcome:
     """Solve ``model`` in place (values loaded when a solution exists); ``start`` pairs Pyomo
-    variables with the values of a feasible solution HiGHS starts from."""
+    variables with the values of a feasible solution HiGHS starts from; ``solver`` is one from
+    :func:`reusable_highs` (a fresh instance otherwise)."""
     guard = active_guard()
     if guard is not None:
         guard.check()  # interrupted before: start no new solve (e.g. of the starting heuristic)
-    opt = _highs(start)
+    opt = _highs() if solver is None else solver
+    opt.start = start
     if not opt.available():
         raise RuntimeError("HiGHS (highspy) is not available")
     version = ".".join(map(str, opt.version()))
@@ -368,6 +396,12 @@ def solve_model(
     highspy.Highs.resetGlobalScheduler(True)
     stream = LogStream(log_path, on_progress)
     options: dict[str, Any] = {**settings.options, "random_seed": settings.seed}
+    loaded = getattr(opt, "_solver_model", None)
+    ran_before = 0.0 if loaded is None else float(loaded.getRunTime())
+    if loaded is not None and settings.time_limit is not None:
+        # a reused instance: HiGHS's run clock, which its time limit is read from, runs on
+        # across runs (highspy cannot zero it); the options are applied after Pyomo's limit
+        options["time_limit"] = ran_before + settings.time_limit
     t0 = time.perf_counter()
     try:
         with guard.deferred() if guard is not None else contextlib.nullcontext():
@@ -388,7 +422,7 @@ def solve_model(
     h = getattr(opt, "_solver_model", None)
     if h is not None:
         outcome.nonzeros = int(h.getNumNz())
-        outcome.load_seconds = max(0.0, outcome.seconds - float(h.getRunTime()))
+        outcome.load_seconds = max(0.0, outcome.seconds - (float(h.getRunTime()) - ran_before))
     if outcome.has_solution:
         first = stream.first_incumbent
         outcome.first_plan_seconds = outcome.seconds if first is None else first - t0

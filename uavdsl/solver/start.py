@@ -30,7 +30,13 @@ import pyomo.environ as pyo
 
 from uavdsl.assembly.builder import BuiltModel
 from uavdsl.contract.plugin import PlanningHints, call
-from uavdsl.solver.highs import Progress, SolveOutcome, SolveSettings, solve_model
+from uavdsl.solver.highs import (
+    Progress,
+    SolveOutcome,
+    SolveSettings,
+    reusable_highs,
+    solve_model,
+)
 from uavdsl.solver.lexicographic import solve_prepared
 from uavdsl.solver.relaxed import complete, solve_relaxed
 from uavdsl.solver.route_mip import plan_routes_exact
@@ -198,6 +204,7 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
 
     best: tuple[float, list[tuple[Any, float]]] | None = None
     tried: list[list[tuple[str, str, int]]] = []
+    solver = reusable_highs()  # every attempt solves the same rows: load them into HiGHS once
     # optimistic plans first (visits counted from part of the sensor radius, closer to top
     # speed), flown as planned or not at all; the cautious exact plan and greedy insertion last,
     # losing stops until they fly
@@ -227,7 +234,7 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
         if key in tried or (best is not None and plan_score(routes) <= best[0]):
             continue
         tried.append(key)
-        flown = _fly_routes(built, routes, uavs, positions, scores, until, drop)
+        flown = _fly_routes(built, routes, uavs, positions, scores, until, drop, solver)
         if flown is not None and (best is None or flown[0] > best[0]):
             best = flown
     return None if best is None else best[1]
@@ -241,10 +248,11 @@ def _fly_routes(
     scores: dict[str, float],
     deadline: float,
     drop: bool,
+    solver: Any,
 ) -> tuple[float, list[tuple[Any, float]]] | None:
-    """Let HiGHS fly ``routes`` one UAV after the other; ``(flown score, solution)`` or
-    ``None``. With ``drop``, a route that cannot be flown loses its last stop until it can;
-    without, the whole plan fails."""
+    """Let HiGHS (``solver``, from :func:`reusable_highs`) fly ``routes`` one UAV after the
+    other; ``(flown score, solution)`` or ``None``. With ``drop``, a route that cannot be flown
+    loses its last stop until it can; without, the whole plan fails."""
     ctx, m = built.ctx, built.model
     time_limit = max(1.0, deadline - time.perf_counter())
     per_attempt = max(3.0, time_limit / (2 * len(routes)))
@@ -294,6 +302,7 @@ def _fly_routes(
                                 gap=0.05,
                                 options={"mip_max_improving_sols": 1},
                             ),
+                            solver=solver,
                         )
                     finally:
                         for v in attempt:
