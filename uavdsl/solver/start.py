@@ -60,6 +60,9 @@ PLAN_SEQUENCE: tuple[tuple[float | None, float, bool], ...] = (
     (None, 0.0, True),
     (PLANNING_SPEED_SHARE, 0.0, True),
 )
+#: HiGHS options of the start's solves: any plan will do, stop at the first. The same for all
+#: of them, since they share one instance and HiGHS keeps an option once set.
+ATTEMPT_OPTIONS: dict[str, int] = {"mip_max_improving_sols": 1}
 #: Share of the time limit still left that the grounded start may take when the others have
 #: used up the start's budget: on a loaded machine the route start can overrun its share, and
 #: loading a full-size model into HiGHS for the grounded plan alone takes 2-6 s.
@@ -68,18 +71,25 @@ GROUNDED_SHARE = 0.5
 RELAXATION_PROOF = " (speed relaxation)"
 
 
-def grounded_start(model: Any, time_limit: float = 30.0) -> list[tuple[Any, float]] | None:
+def grounded_start(
+    model: Any, time_limit: float = 30.0, solver: Any | None = None
+) -> list[tuple[Any, float]] | None:
     """A feasible solution with every UAV on the ground all the time, or ``None``.
 
     Fixes every free airborne binary ``core.b`` to 0 and solves what is left (presolve does
     most of it), then unfixes them. ``None`` when grounding is infeasible (e.g. a UAV must
-    reach a distant end point) or takes longer than ``time_limit``.
+    reach a distant end point) or takes longer than ``time_limit``. ``solver``: the route
+    start's instance (:func:`reusable_highs`), which has the model loaded already.
     """
     free = [v for v in model.core.b.values() if not v.fixed]
     for v in free:
         v.fix(0)
     try:
-        outcome = solve_model(model, SolveSettings(time_limit=time_limit, gap=1.0))
+        outcome = solve_model(
+            model,
+            SolveSettings(time_limit=time_limit, gap=1.0, options=ATTEMPT_OPTIONS),
+            solver=solver,
+        )
     finally:
         for v in free:
             v.unfix()
@@ -166,9 +176,12 @@ def _in_range(h: PlanningHints, p: tuple[float, float]) -> bool:
     return math.dist(p, h.range_center) <= h.max_range
 
 
-def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]] | None:
-    """Plan routes, let HiGHS fly them one UAV after the other, return the solution; ``None``
-    when no UAV's plan can be flown within ``time_limit``.
+def route_start(
+    built: BuiltModel, time_limit: float, solver: Any | None = None
+) -> list[tuple[Any, float]] | None:
+    """Plan routes, let HiGHS (``solver``, from :func:`reusable_highs`, a new one if not given)
+    fly them one UAV after the other, return the solution; ``None`` when no UAV's plan can be
+    flown within ``time_limit``.
 
     Plans come in the order of :data:`PLAN_SEQUENCE`, optimistic first (exact team-orienteering
     plans that count a visit from part of the sensor radius), the best flown plan wins; a plan
@@ -204,7 +217,8 @@ def route_start(built: BuiltModel, time_limit: float) -> list[tuple[Any, float]]
 
     best: tuple[float, list[tuple[Any, float]]] | None = None
     tried: list[list[tuple[str, str, int]]] = []
-    solver = reusable_highs()  # every attempt solves the same rows: load them into HiGHS once
+    if solver is None:  # every attempt solves the same rows: load them into HiGHS once
+        solver = reusable_highs()
     # optimistic plans first (visits counted from part of the sensor radius, closer to top
     # speed), flown as planned or not at all; the cautious exact plan and greedy insertion last,
     # losing stops until they fly
@@ -300,7 +314,7 @@ def _fly_routes(
                             SolveSettings(
                                 time_limit=min(deadline - time.perf_counter(), per_attempt),
                                 gap=0.05,
-                                options={"mip_max_improving_sols": 1},
+                                options=ATTEMPT_OPTIONS,
                             ),
                             solver=solver,
                         )
@@ -408,9 +422,10 @@ def solve_with_start(
             share = 0.9
         budget = 60.0 if settings.time_limit is None else max(1.0, share * settings.time_limit)
         start, used = plugin_start(built, budget), "plugin"
+        solver = reusable_highs()  # the route and the grounded start: one load of the model
         if start is None and settings.start == "routes":
             left = max(1.0, budget - (time.perf_counter() - t0))
-            start, used = route_start(built, left), "routes"
+            start, used = route_start(built, left, solver), "routes"
         if start is None and settings.start == "routes" and not built.mission.spec.waypoints:
             left = max(1.0, budget - (time.perf_counter() - t0))
             start, proof = relaxed_start(built, left)
@@ -425,7 +440,7 @@ def solve_with_start(
             left = budget - elapsed
             if settings.time_limit is not None:
                 left = max(left, GROUNDED_SHARE * (settings.time_limit - elapsed))
-            start, used = grounded_start(model, max(1.0, left)), "grounded"
+            start, used = grounded_start(model, max(1.0, left), solver), "grounded"
     spent = time.perf_counter() - t0
     if settings.time_limit is not None:
         settings = dataclasses.replace(settings, time_limit=max(1.0, settings.time_limit - spent))
