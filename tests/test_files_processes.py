@@ -180,15 +180,28 @@ def test_sigterm_during_a_forced_resolve_replaces_the_old_result(
 def test_sigint_before_an_incumbent_writes_nothing(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, tiny_result: Path
 ) -> None:
-    """The signal arrives when HiGHS starts (``--start none``: no incumbent yet)."""
-    write = LogStream.write
+    """The signal arrives when HiGHS starts (``--start none``: no incumbent yet).
 
-    def signalling_write(self: LogStream, s: str) -> int:
-        if "Solving MIP model" in s:
+    HiGHS runs in a thread of its own (Pyomo's keyboard-interrupt handling) and Pyomo copies
+    its log to ours through a pipe, late; so the signal is sent from HiGHS's own log callback,
+    which holds HiGHS until the handler (main thread) has asked it to stop. Sent from our log
+    copy instead, HiGHS went on meanwhile and had found a plan on a loaded CI machine.
+    """
+    attach = InterruptGuard.attach
+
+    def signal_at_mip_start(event: Any) -> None:
+        if "Solving MIP model" in event.message:
             os.kill(os.getpid(), signal.SIGINT)
-        return write(self, s)
+            deadline = time.monotonic() + 10
+            while (guard := highs.active_guard()) and guard.signum is None:
+                assert time.monotonic() < deadline, "the SIGINT handler never ran"
+                time.sleep(0.005)
 
-    monkeypatch.setattr(LogStream, "write", signalling_write)
+    def attach_and_listen(self: InterruptGuard, solver: Any) -> None:
+        solver.cbLogging.subscribe(signal_at_mip_start)
+        attach(self, solver)
+
+    monkeypatch.setattr(InterruptGuard, "attach", attach_and_listen)
     handler = signal.getsignal(signal.SIGINT)
     folder = old_result(tmp_path, tiny_result)
     before = snapshot(folder)
