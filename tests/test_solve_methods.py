@@ -106,10 +106,9 @@ def test_race_beyond_the_cores_is_refused(tmp_path: Path) -> None:
     assert "m.yaml:" in result.output  # file and line of the value
 
 
-def test_a_reused_highs_sees_every_new_fixing_and_keeps_its_own_time_limit() -> None:
+def test_a_reused_highs_sees_every_new_fixing() -> None:
     """The route start's attempts share one HiGHS instance: fixing a variable to another value
-    changes the optimum as a fresh solve would, and each run gets its limit afresh (HiGHS's
-    run clock does not restart by itself)."""
+    changes the optimum as a fresh solve would."""
     import pyomo.environ as pyo
 
     from uavdsl.solver.highs import SolveSettings, reusable_highs, solve_model
@@ -133,8 +132,64 @@ def test_a_reused_highs_sees_every_new_fixing_and_keeps_its_own_time_limit() -> 
             assert pyo.value(m.y) == pytest.approx(best)
             if off is not None:
                 m.x[off].unfix()
+
+
+@pytest.mark.slow
+def test_each_run_of_a_reused_highs_gets_its_own_time_limit() -> None:
+    """Four 1 s runs of a MIP that none of them finishes (a market split instance) on one
+    instance: each stops after its own second, none earlier (a limit read from a clock that
+    ran on) and none later (a limit moved on by the earlier runs)."""
+    import random
+
+    import pyomo.environ as pyo
+
+    from uavdsl.solver.highs import SolveSettings, reusable_highs, solve_model
+
+    rng = random.Random(1)
+    rows, cols = 5, 40
+    a = [[rng.randint(0, 99) for _ in range(cols)] for _ in range(rows)]
+    m = pyo.ConcreteModel()
+    m.x = pyo.Var(range(cols), domain=pyo.Binary)
+    m.over = pyo.Var(range(rows), bounds=(0, None))
+    m.under = pyo.Var(range(rows), bounds=(0, None))
+    m.split = pyo.Constraint(
+        range(rows),
+        rule=lambda m, i: sum(a[i][j] * m.x[j] for j in range(cols)) + m.under[i] - m.over[i]
+        == sum(a[i]) // 2,
+    )
+    m.obj = pyo.Objective(expr=sum(m.over[i] + m.under[i] for i in range(rows)))
+    solver = reusable_highs()
+    for _ in range(4):
+        outcome = solve_model(m, SolveSettings(time_limit=1.0, gap=0.0), solver=solver)
+        assert outcome.termination == "maxTimeLimit"
+        ran = outcome.seconds - (outcome.load_seconds or 0.0)
+        assert 0.9 <= ran <= 1.6, ran
+
+
+def test_a_reused_highs_runs_with_its_own_options_only() -> None:
+    """The main search reuses the starts' instance: a start attempt's option (stop at the first
+    improving plan) must not carry over into it."""
+    import highspy
+    import pyomo.environ as pyo
+
+    from uavdsl.solver.highs import SolveSettings, reusable_highs, solve_model
+
+    def option(h: object, name: str) -> float:
+        value = h.getOptionValue(name)  # type: ignore[attr-defined]
+        return float(value[1] if isinstance(value, tuple) else value)
+
+    m = pyo.ConcreteModel()
+    m.x = pyo.Var(range(12), domain=pyo.Binary)
+    weights = [3 + (7 * i) % 11 for i in range(12)]
+    m.cap = pyo.Constraint(expr=sum(w * m.x[i] for i, w in enumerate(weights)) <= 31)
+    m.obj = pyo.Objective(expr=sum(w * m.x[i] for i, w in enumerate(weights)), sense=pyo.maximize)
+    solver = reusable_highs()
+    attempt = SolveSettings(time_limit=30.0, gap=1.0, options={"mip_max_improving_sols": 1})
+    solve_model(m, attempt, solver=solver)
     h = solver._solver_model
-    ran = float(h.getRunTime())  # all eight runs
-    limit = h.getOptionValue("time_limit")
-    limit = float(limit[1] if isinstance(limit, tuple) else limit)
-    assert 30.0 < limit <= ran + 30.0 + 1e-9  # the last run's 30 s, counted from its own start
+    assert option(h, "mip_max_improving_sols") == 1
+    outcome = solve_model(m, SolveSettings(time_limit=30.0, gap=0.0), solver=solver)
+    assert option(h, "mip_max_improving_sols") == option(highspy.Highs(), "mip_max_improving_sols")
+    assert option(h, "mip_rel_gap") == 0.0
+    assert outcome.status == "optimal"
+    assert outcome.objective == pytest.approx(31.0)  # 10 + 13 + 8: the capacity, exactly

@@ -362,12 +362,16 @@ def _highs(persistent: bool = False) -> Any:
     return opt
 
 
-def reusable_highs() -> Any:
+def reusable_highs(model: Any | None = None) -> Any:
     """One HiGHS instance for a series of solves of one model that differ only in which
-    variables are fixed, and to what (the route start's attempts): the model is loaded into
-    HiGHS once, each later solve changes column bounds only. Pass it as ``solver`` to
-    :func:`solve_model`, always with the same model and options."""
-    return _highs(persistent=True)
+    variables are fixed, and to what (the starts' attempts, then the main search): the model is
+    loaded into HiGHS once (now, if ``model`` is given; else at the first solve), each later
+    solve changes column bounds only. Pass it as ``solver`` to :func:`solve_model`, always with
+    the same model; each run has its own options."""
+    opt = _highs(persistent=True)
+    if model is not None:
+        opt.set_instance(model)
+    return opt
 
 
 def solve_model(
@@ -398,10 +402,13 @@ def solve_model(
     options: dict[str, Any] = {**settings.options, "random_seed": settings.seed}
     loaded = getattr(opt, "_solver_model", None)
     ran_before = 0.0 if loaded is None else float(loaded.getRunTime())
-    if loaded is not None and settings.time_limit is not None:
-        # a reused instance: HiGHS's run clock, which its time limit is read from, runs on
-        # across runs (highspy cannot zero it); the options are applied after Pyomo's limit
-        options["time_limit"] = ran_before + settings.time_limit
+    if loaded is not None:
+        # a reused instance keeps the options of its last run (a start attempt's
+        # mip_max_improving_sols would end the main search at its first plan): this run has
+        # HiGHS's defaults and exactly the options below, which Pyomo sets on every run. Its
+        # run time (``getRunTime``) adds up over runs, but the MIP's time limit counts from
+        # this run's start (tested), so the limit is passed as it is.
+        loaded.resetOptions()
     t0 = time.perf_counter()
     try:
         with guard.deferred() if guard is not None else contextlib.nullcontext():

@@ -413,21 +413,27 @@ def solve_with_start(
     """
     model = built.model
     t0 = time.perf_counter()
-    start, used = None, None
+    start, used, solver = None, None, None
     if settings.start in ("routes", "grounded"):
+        # the starts and the main search share one instance: the model is loaded into HiGHS
+        # once, and that load (the main search would pay it anyway) is no part of the budget
+        solver = reusable_highs(model)
+        limit = None if settings.time_limit is None else settings.time_limit - (
+            time.perf_counter() - t0
+        )
         # without waypoints the start is the speed relaxation, which also settles infeasibility:
         # most of the time goes there
         share = 0.2 if settings.start == "grounded" else 0.5
         if settings.start == "routes" and not built.mission.spec.waypoints:
             share = 0.9
-        budget = 60.0 if settings.time_limit is None else max(1.0, share * settings.time_limit)
+        budget = 60.0 if limit is None else max(1.0, share * limit)
+        t1 = time.perf_counter()
         start, used = plugin_start(built, budget), "plugin"
-        solver = reusable_highs()  # the route and the grounded start: one load of the model
         if start is None and settings.start == "routes":
-            left = max(1.0, budget - (time.perf_counter() - t0))
+            left = max(1.0, budget - (time.perf_counter() - t1))
             start, used = route_start(built, left, solver), "routes"
         if start is None and settings.start == "routes" and not built.mission.spec.waypoints:
-            left = max(1.0, budget - (time.perf_counter() - t0))
+            left = max(1.0, budget - (time.perf_counter() - t1))
             start, proof = relaxed_start(built, left)
             used = "relaxed"
             if proof is not None:  # infeasible already without the speed disjunction
@@ -436,10 +442,10 @@ def solve_with_start(
                 proof.start_seconds = proof.seconds
                 return proof
         if start is None:  # the safety net: up to half of what is left of the whole limit
-            elapsed = time.perf_counter() - t0
-            left = budget - elapsed
+            left = budget - (time.perf_counter() - t1)
             if settings.time_limit is not None:
-                left = max(left, GROUNDED_SHARE * (settings.time_limit - elapsed))
+                rest = settings.time_limit - (time.perf_counter() - t0)
+                left = max(left, GROUNDED_SHARE * rest)
             start, used = grounded_start(model, max(1.0, left), solver), "grounded"
     spent = time.perf_counter() - t0
     if settings.time_limit is not None:
@@ -451,7 +457,7 @@ def solve_with_start(
             built.mission.normalised(), model, settings, start, settings.race, built.seconds
         )
     else:
-        outcome = solve_prepared(built, settings, log_path, on_progress, start)
+        outcome = solve_prepared(built, settings, log_path, on_progress, start, solver)
     outcome.seconds += spent
     outcome.start = used if start is not None else None
     outcome.start_seconds = spent
