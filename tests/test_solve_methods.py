@@ -154,8 +154,9 @@ def test_each_run_of_a_reused_highs_gets_its_own_time_limit() -> None:
     m.under = pyo.Var(range(rows), bounds=(0, None))
     m.split = pyo.Constraint(
         range(rows),
-        rule=lambda m, i: sum(a[i][j] * m.x[j] for j in range(cols)) + m.under[i] - m.over[i]
-        == sum(a[i]) // 2,
+        rule=lambda m, i: (
+            sum(a[i][j] * m.x[j] for j in range(cols)) + m.under[i] - m.over[i] == sum(a[i]) // 2
+        ),
     )
     m.obj = pyo.Objective(expr=sum(m.over[i] + m.under[i] for i in range(rows)))
     solver = reusable_highs()
@@ -193,3 +194,40 @@ def test_a_reused_highs_runs_with_its_own_options_only() -> None:
     assert option(h, "mip_rel_gap") == 0.0
     assert outcome.status == "optimal"
     assert outcome.objective == pytest.approx(31.0)  # 10 + 13 + 8: the capacity, exactly
+
+
+def test_the_main_search_reuses_the_starts_instance_and_reports_its_load(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """One instance from the start to the end of the search: one load of the model, which the
+    reported load time (and so the bench's nonzeros per second) includes."""
+    import inspect
+    import time
+
+    import uavdsl.solver.highs as highs
+    import uavdsl.solver.start as start
+    from uavdsl.solver.highs import SolveSettings
+
+    made: list[tuple[object, float]] = []
+    used: set[int] = set()
+    real_reusable, real_solve = start.reusable_highs, highs.solve_model
+
+    def timed_reusable(model: object = None) -> object:
+        t = time.perf_counter()
+        opt = real_reusable(model)
+        made.append((opt, time.perf_counter() - t))
+        return opt
+
+    def recording_solve(*args: object, **kw: object) -> highs.SolveOutcome:
+        used.add(id(inspect.signature(real_solve).bind(*args, **kw).arguments.get("solver")))
+        return real_solve(*args, **kw)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(start, "reusable_highs", timed_reusable)
+    for module in ("uavdsl.solver.start", "uavdsl.solver.lexicographic"):
+        monkeypatch.setattr(f"{module}.solve_model", recording_solve)
+    built = build_model(load_mission_text(TWO_SITES.replace("SCORE_A", "3")))
+    outcome = start.solve_with_start(built, SolveSettings(time_limit=60.0, start="grounded"))
+    assert outcome.status == "optimal"
+    assert len(made) == 1
+    assert used == {id(made[0][0])}  # the grounded start and the search: the same instance
+    assert outcome.load_seconds is not None and outcome.load_seconds >= made[0][1]

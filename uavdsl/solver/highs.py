@@ -198,7 +198,8 @@ class SolveOutcome:
     nonzeros: int | None = None
     """Nonzeros of the matrix HiGHS solved (the last solve's)."""
     load_seconds: float | None = None
-    """Seconds of that solve spent outside HiGHS's run: Pyomo handing the model over."""
+    """Seconds of that solve spent outside HiGHS's run: Pyomo handing the model over (with the
+    load before the start when the start's instance is reused, :func:`reusable_highs`)."""
     method: str = "direct"
     """``direct`` (one search on (3)) or ``lexicographic`` (:mod:`uavdsl.solver.lexicographic`)."""
     score_proof_seconds: float | None = None

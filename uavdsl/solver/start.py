@@ -413,13 +413,16 @@ def solve_with_start(
     """
     model = built.model
     t0 = time.perf_counter()
-    start, used, solver = None, None, None
+    start, used, solver, preload = None, None, None, 0.0
     if settings.start in ("routes", "grounded"):
         # the starts and the main search share one instance: the model is loaded into HiGHS
         # once, and that load (the main search would pay it anyway) is no part of the budget
         solver = reusable_highs(model)
-        limit = None if settings.time_limit is None else settings.time_limit - (
-            time.perf_counter() - t0
+        preload = time.perf_counter() - t0
+        limit = (
+            None
+            if settings.time_limit is None
+            else settings.time_limit - (time.perf_counter() - t0)
         )
         # without waypoints the start is the speed relaxation, which also settles infeasibility:
         # most of the time goes there
@@ -459,6 +462,8 @@ def solve_with_start(
     else:
         outcome = solve_prepared(built, settings, log_path, on_progress, start, solver)
     outcome.seconds += spent
+    if solver is not None and settings.race <= 1 and outcome.load_seconds is not None:
+        outcome.load_seconds += preload  # the main search's model went into HiGHS before the start
     outcome.start = used if start is not None else None
     outcome.start_seconds = spent
     if start is not None:
