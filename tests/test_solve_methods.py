@@ -196,38 +196,34 @@ def test_a_reused_highs_runs_with_its_own_options_only() -> None:
     assert outcome.objective == pytest.approx(31.0)  # 10 + 13 + 8: the capacity, exactly
 
 
-def test_the_main_search_reuses_the_starts_instance_and_reports_its_load(
+def test_the_starts_share_one_instance_and_the_main_search_gets_a_fresh_one(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    """One instance from the start to the end of the search: one load of the model, which the
-    reported load time (and so the bench's nonzeros per second) includes."""
+    """The starts share one instance, loaded once; the main search loads a fresh one (fixed
+    variables as parameters), whose root LP HiGHS solves far faster on the full-size missions."""
     import inspect
-    import time
 
     import uavdsl.solver.highs as highs
     import uavdsl.solver.start as start
     from uavdsl.solver.highs import SolveSettings
 
-    made: list[tuple[object, float]] = []
-    used: set[int] = set()
+    made: list[object] = []
+    used: list[object] = []
     real_reusable, real_solve = start.reusable_highs, highs.solve_model
 
-    def timed_reusable(model: object = None) -> object:
-        t = time.perf_counter()
-        opt = real_reusable(model)
-        made.append((opt, time.perf_counter() - t))
-        return opt
+    def recording_reusable(model: object = None) -> object:
+        made.append(real_reusable(model))
+        return made[-1]
 
     def recording_solve(*args: object, **kw: object) -> highs.SolveOutcome:
-        used.add(id(inspect.signature(real_solve).bind(*args, **kw).arguments.get("solver")))
+        used.append(inspect.signature(real_solve).bind(*args, **kw).arguments.get("solver"))
         return real_solve(*args, **kw)  # type: ignore[arg-type]
 
-    monkeypatch.setattr(start, "reusable_highs", timed_reusable)
+    monkeypatch.setattr(start, "reusable_highs", recording_reusable)
     for module in ("uavdsl.solver.start", "uavdsl.solver.lexicographic"):
         monkeypatch.setattr(f"{module}.solve_model", recording_solve)
     built = build_model(load_mission_text(TWO_SITES.replace("SCORE_A", "3")))
     outcome = start.solve_with_start(built, SolveSettings(time_limit=60.0, start="grounded"))
-    assert outcome.status == "optimal"
+    assert outcome.status == "optimal" and outcome.start == "grounded"
     assert len(made) == 1
-    assert used == {id(made[0][0])}  # the grounded start and the search: the same instance
-    assert outcome.load_seconds is not None and outcome.load_seconds >= made[0][1]
+    assert used == [made[0], None]  # the grounded start on the shared one, then a fresh one

@@ -198,8 +198,7 @@ class SolveOutcome:
     nonzeros: int | None = None
     """Nonzeros of the matrix HiGHS solved (the last solve's)."""
     load_seconds: float | None = None
-    """Seconds of that solve spent outside HiGHS's run: Pyomo handing the model over (with the
-    load before the start when the start's instance is reused, :func:`reusable_highs`)."""
+    """Seconds of that solve spent outside HiGHS's run: Pyomo handing the model over."""
     method: str = "direct"
     """``direct`` (one search on (3)) or ``lexicographic`` (:mod:`uavdsl.solver.lexicographic`)."""
     score_proof_seconds: float | None = None
@@ -365,10 +364,11 @@ def _highs(persistent: bool = False) -> Any:
 
 def reusable_highs(model: Any | None = None) -> Any:
     """One HiGHS instance for a series of solves of one model that differ only in which
-    variables are fixed, and to what (the starts' attempts, then the main search): the model is
-    loaded into HiGHS once (now, if ``model`` is given; else at the first solve), each later
-    solve changes column bounds only. Pass it as ``solver`` to :func:`solve_model`, always with
-    the same model; each run has its own options."""
+    variables are fixed, and to what (the starts' attempts): the model is loaded into HiGHS once
+    (now, if ``model`` is given; else at the first solve), each later solve changes column
+    bounds only. Pass it as ``solver`` to :func:`solve_model`, always with the same model; each
+    run has its own options. Not for the main search: with the fixed variables as columns
+    HiGHS's root LP can take far longer (docs/performance.md)."""
     opt = _highs(persistent=True)
     if model is not None:
         opt.set_instance(model)
@@ -404,8 +404,8 @@ def solve_model(
     loaded = getattr(opt, "_solver_model", None)
     ran_before = 0.0 if loaded is None else float(loaded.getRunTime())
     if loaded is not None:
-        # a reused instance keeps the options of its last run (a start attempt's
-        # mip_max_improving_sols would end the main search at its first plan): this run has
+        # a reused instance keeps the options of its last run (a grounded start after an
+        # attempt must not inherit the attempt's options): this run has
         # HiGHS's defaults and exactly the options below, which Pyomo sets on every run. Its
         # run time (``getRunTime``) adds up over runs, but the MIP's time limit counts from
         # this run's start (tested), so the limit is passed as it is.

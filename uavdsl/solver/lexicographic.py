@@ -94,19 +94,16 @@ def solve_prepared(
     log_path: Path | None = None,
     on_progress: Callable[[Progress], None] | None = None,
     start: list[tuple[Any, float]] | None = None,
-    solver: Any | None = None,
 ) -> SolveOutcome:
-    """One HiGHS search from ``start`` (in ``solver``, one from
-    :func:`~uavdsl.solver.highs.reusable_highs` that has the model loaded, if given); two
-    phases where ``settings.method`` is
+    """One HiGHS search from ``start``; two phases where ``settings.method`` is
     ``lexicographic`` and (3) allows it. ``auto`` is ``direct``: on the 8-waypoint benchmark
     the second phase's fresh start (presolve, root cuts) cost 10 s more than it saved
     (docs/performance.md), while the score proof alone pays on the larger missions."""
     method = "direct" if settings.method == "auto" else settings.method  # measured: see below
     split = score_split(built) if method == "lexicographic" else None
     if split is None:
-        return solve_model(built.model, settings, log_path, on_progress, start, solver)
-    return solve_lexicographic(built, split, settings, log_path, on_progress, start, solver)
+        return solve_model(built.model, settings, log_path, on_progress, start)
+    return solve_lexicographic(built, split, settings, log_path, on_progress, start)
 
 
 def solve_lexicographic(
@@ -116,10 +113,8 @@ def solve_lexicographic(
     log_path: Path | None = None,
     on_progress: Callable[[Progress], None] | None = None,
     start: list[tuple[Any, float]] | None = None,
-    solver: Any | None = None,
 ) -> SolveOutcome:
-    """Phase 1 (score, in ``solver`` if given), then phase 2 (objective (3) at that score, in a
-    fresh instance: it adds a row); see the module doc."""
+    """Phase 1 (score), then phase 2 (objective (3) at that score); see the module doc."""
     model = built.model
     t0 = time.perf_counter()
     q = split.quantum
@@ -130,7 +125,6 @@ def solve_lexicographic(
         log_path,
         on_progress,
         start,
-        solver,
     )
     first.method = "lexicographic"
     if not first.has_solution:

@@ -413,12 +413,13 @@ def solve_with_start(
     """
     model = built.model
     t0 = time.perf_counter()
-    start, used, solver, preload = None, None, None, 0.0
+    start, used, solver = None, None, None
     if settings.start in ("routes", "grounded"):
-        # the starts and the main search share one instance: the model is loaded into HiGHS
-        # once, and that load (the main search would pay it anyway) is no part of the budget
+        # the starts share one instance (its load is no part of their budget); the main search
+        # gets a fresh one: with the fixed variables as columns, as the shared instance needs
+        # them, HiGHS's root LP of altitude-range was unfinished after 465 s, where a fresh
+        # instance (fixed variables as parameters) solves it in 40 s (docs/performance.md)
         solver = reusable_highs(model)
-        preload = time.perf_counter() - t0
         limit = (
             None
             if settings.time_limit is None
@@ -460,10 +461,9 @@ def solve_with_start(
             built.mission.normalised(), model, settings, start, settings.race, built.seconds
         )
     else:
-        outcome = solve_prepared(built, settings, log_path, on_progress, start, solver)
+        solver = None  # free the start's instance before the main search loads its own
+        outcome = solve_prepared(built, settings, log_path, on_progress, start)
     outcome.seconds += spent
-    if solver is not None and settings.race <= 1 and outcome.load_seconds is not None:
-        outcome.load_seconds += preload  # the main search's model went into HiGHS before the start
     outcome.start = used if start is not None else None
     outcome.start_seconds = spent
     if start is not None:
