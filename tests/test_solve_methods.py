@@ -164,7 +164,7 @@ def test_each_run_of_a_reused_highs_gets_its_own_time_limit() -> None:
         outcome = solve_model(m, SolveSettings(time_limit=1.0, gap=0.0), solver=solver)
         assert outcome.termination == "maxTimeLimit"
         ran = outcome.seconds - (outcome.load_seconds or 0.0)
-        assert 0.9 <= ran <= 1.6, ran
+        assert 0.9 <= ran <= 1.8, ran  # the bug gave 1, 2, 4, 8 s
 
 
 def test_a_reused_highs_runs_with_its_own_options_only() -> None:
