@@ -415,24 +415,24 @@ def solve_with_start(
     t0 = time.perf_counter()
     start, used, solver = None, None, None
     if settings.start in ("routes", "grounded"):
-        # the starts share one instance (its load is no part of their budget); the main search
-        # gets a fresh one: with the fixed variables as columns, as the shared instance needs
-        # them, HiGHS's root LP of altitude-range was unfinished after 465 s, where a fresh
-        # instance (fixed variables as parameters) solves it in 40 s (docs/performance.md)
-        solver = reusable_highs(model)
-        limit = (
-            None
-            if settings.time_limit is None
-            else settings.time_limit - (time.perf_counter() - t0)
-        )
         # without waypoints the start is the speed relaxation, which also settles infeasibility:
         # most of the time goes there
         share = 0.2 if settings.start == "grounded" else 0.5
         if settings.start == "routes" and not built.mission.spec.waypoints:
             share = 0.9
-        budget = 60.0 if limit is None else max(1.0, share * limit)
+        budget = 60.0 if settings.time_limit is None else max(1.0, share * settings.time_limit)
         t1 = time.perf_counter()
         start, used = plugin_start(built, budget), "plugin"
+        if start is None and built.mission.spec.waypoints:
+            # the route and grounded starts share one instance, whose load is no part of their
+            # budget; the main search gets a fresh one: with the fixed variables as columns, as
+            # the shared instance keeps them, HiGHS's root LP of altitude-range was unfinished
+            # after 465 s, where a fresh instance (fixed variables as parameters) solves it in
+            # 40 s (docs/performance.md)
+            solver = reusable_highs(model)
+            t1 = time.perf_counter()
+            if settings.time_limit is not None:
+                budget = max(1.0, share * (settings.time_limit - (t1 - t0)))
         if start is None and settings.start == "routes":
             left = max(1.0, budget - (time.perf_counter() - t1))
             start, used = route_start(built, left, solver), "routes"
