@@ -350,16 +350,23 @@ def _highs(persistent: bool = False) -> Any:
     # fixed variables stay columns (bounds lo = hi): fixing or releasing one changes two bounds
     # instead of rebuilding every row it is in; rows, objective and parameters never change
     opt = StartedHighs(treat_fixed_vars_as_params=False)
+    _freeze_updates(opt, keep_vars=True)
+    return opt
+
+
+def _freeze_updates(opt: Any, keep_vars: bool) -> None:
+    """Let ``opt``'s next solves skip Pyomo's scan of the model for changes, but for variable
+    bounds and fixings where ``keep_vars``."""
     updates = opt.config.auto_updates
     updates.check_for_new_or_removed_constraints = False
     updates.check_for_new_or_removed_vars = False
     updates.check_for_new_or_removed_params = False
     updates.check_for_new_objective = False
     updates.update_constraints = False
+    updates.update_vars = keep_vars
     updates.update_parameters = False
     updates.update_named_expressions = False
     updates.update_objective = False
-    return opt
 
 
 def reusable_highs(model: Any | None = None) -> Any:
@@ -411,12 +418,21 @@ def solve_model(
         # this run's start (tested), so the limit is passed as it is.
         loaded.resetOptions()
     t0 = time.perf_counter()
+    limit = settings.time_limit
     try:
         with guard.deferred() if guard is not None else contextlib.nullcontext():
+            if loaded is None:
+                # load now rather than inside Pyomo's solve, outside HiGHS's clock, so that the
+                # limit counts the load too (6 s on altitude-range) and a solve ends on time
+                opt.set_instance(model)
+                if solver is None:  # a fresh instance: the model cannot have changed since
+                    _freeze_updates(opt, keep_vars=False)
+                if limit is not None:
+                    limit = max(1.0, limit - (time.perf_counter() - t0))
             res = opt.solve(
                 model,
                 tee=[stream],
-                time_limit=settings.time_limit,
+                time_limit=limit,
                 rel_gap=settings.gap,
                 threads=settings.threads,
                 solver_options=options,
