@@ -657,6 +657,11 @@ class FakeHighs:
         self.results = results
         self.log = log
         self.kwargs: dict[str, Any] = {}
+        self.model: Any = None
+        self.config = SimpleNamespace(auto_updates=SimpleNamespace())
+
+    def set_instance(self, model: Any) -> None:
+        self.model = model
 
     def available(self) -> bool:
         return True
@@ -665,6 +670,7 @@ class FakeHighs:
         return (9, 8, 7)
 
     def solve(self, model: Any, **kwargs: Any) -> FakeResults:
+        assert model is self.model  # loaded first, so that the limit counts the load
         self.kwargs = kwargs
         for stream in kwargs["tee"]:
             stream.write(self.log)
@@ -742,7 +748,7 @@ def test_settings_reach_the_solver_and_the_log_is_kept(
         log=log,
     )
     kw = fake.kwargs
-    assert kw["time_limit"] == 12.5
+    assert 12.4 < kw["time_limit"] <= 12.5  # less the time the load took
     assert kw["rel_gap"] == 0.02
     assert kw["threads"] == 1
     assert kw["solver_options"] == {"random_seed": 9, "mip_heuristic_effort": 0.3}
