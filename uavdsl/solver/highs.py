@@ -411,11 +411,10 @@ def solve_model(
     loaded = getattr(opt, "_solver_model", None)
     ran_before = 0.0 if loaded is None else float(loaded.getRunTime())
     if loaded is not None:
-        # a reused instance keeps the options of its last run (a grounded start after an
-        # attempt must not inherit the attempt's options): this run has
-        # HiGHS's defaults and exactly the options below, which Pyomo sets on every run. Its
-        # run time (``getRunTime``) adds up over runs, but the MIP's time limit counts from
-        # this run's start (tested), so the limit is passed as it is.
+        # a reused instance keeps the options of its last run: this run has HiGHS's defaults
+        # and exactly the options below, which Pyomo sets on every run. Its run time
+        # (``getRunTime``) adds up over runs, but the MIP's time limit counts from this run's
+        # start (tested), so the limit is passed as it is.
         loaded.resetOptions()
     t0 = time.perf_counter()
     limit = settings.time_limit

@@ -60,8 +60,7 @@ PLAN_SEQUENCE: tuple[tuple[float | None, float, bool], ...] = (
     (None, 0.0, True),
     (PLANNING_SPEED_SHARE, 0.0, True),
 )
-#: HiGHS options of the start's solves: any plan will do, stop at the first. The same for all
-#: of them, since they share one instance and HiGHS keeps an option once set.
+#: HiGHS options of the start's solves: any plan will do, stop at the first.
 ATTEMPT_OPTIONS: dict[str, int] = {"mip_max_improving_sols": 1}
 #: Share of the time limit still left that the grounded start may take when the others have
 #: used up the start's budget: on a loaded machine the route start can overrun its share, and
