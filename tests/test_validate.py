@@ -298,13 +298,13 @@ def test_unreadable_file(tmp_path: Path) -> None:
 
 
 def test_read_error_without_root(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """The unreadable-file path also where the tests run as root (``open`` itself refuses)."""
-    from uavdsl.mission import source
+    """The unreadable-file path also where the tests run as root (``os.open`` itself refuses)."""
+    from uavdsl import safe_read
 
     def refuse(*args: object, **kwargs: object) -> None:
         raise PermissionError(13, "Permission denied")
 
-    monkeypatch.setattr(source, "open", refuse, raising=False)
+    monkeypatch.setattr(safe_read.os, "open", refuse)
     path = write(tmp_path, BASE)
     result = validate(path)
     assert result.exit_code == 2

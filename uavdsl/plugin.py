@@ -73,6 +73,7 @@ from uavdsl.mission.shapes import (
     shape_zone,
     signed_depth,
 )
+from uavdsl.safe_read import UnreadableFile, read_limited, read_text_limited
 from uavdsl.timegrid import TimeGrid
 from uavdsl.verify.context import ReplayUav, VerifyContext
 from uavdsl.verify.geometry import arc_depth, arc_interior, segment_depth, segment_interior
@@ -114,6 +115,7 @@ __all__ = [
     "Speed",
     "TimeGrid",
     "UavParams",
+    "UnreadableFile",
     "Vec2",
     "Vec3",
     "VerifyContext",
@@ -136,6 +138,8 @@ __all__ = [
     "norm_cap",
     "objective_term",
     "per_uav",
+    "read_limited",
+    "read_text_limited",
     "position",
     "prism_halfspaces",
     "segment_depth",

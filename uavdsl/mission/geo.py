@@ -24,16 +24,28 @@ from typing import Any, TypeVar
 from pydantic import Field, ValidationError, ValidationInfo
 
 from uavdsl.mission.base import GeoPoint, GeoPoint2, Km, Section
+from uavdsl.mission.problems import YamlPath, warning
 
 _M = TypeVar("_M", bound=Section)
 
-#: Keys of the validation context: the mission's :class:`LocalFrame`, its area's corners (km)
-#: and the folder its file lies in (for files a section names).
+#: Keys of the validation context: the mission's :class:`LocalFrame`, its area's corners (km),
+#: the folder its file lies in (for files a section names) and a list that collects warnings
+#: found while validating (:func:`note_warning`).
 FRAME_KEY = "uavdsl_frame"
 AREA_KEY = "uavdsl_area"
 BASE_KEY = "uavdsl_base"
+NOTES_KEY = "uavdsl_notes"
 #: Points per edge when a latitude/longitude box is wrapped in a local box.
 _EDGE_SAMPLES = 64
+
+
+def note_warning(context: Any, path: YamlPath, message: str) -> None:
+    """Report a warning from inside a validator (an imported file's repaired polygon, say):
+    validators can only raise errors, so warnings go into the context's list, and the loader
+    reports them with the mission's other warnings, placed at ``path``."""
+    notes = context.get(NOTES_KEY) if isinstance(context, dict) else None
+    if isinstance(notes, list):
+        notes.append(warning(path, message))
 
 
 class Origin(Section):

@@ -30,7 +30,7 @@ from pydantic import BaseModel, ValidationError, create_model
 from uavdsl.contract.plugin import PluginError, call
 from uavdsl.contract.registry import Registry, discover, replacements
 from uavdsl.mission.fleet import UavParams, resolve_type_specs, resolve_uav
-from uavdsl.mission.geo import AREA_KEY, BASE_KEY, FRAME_KEY, frame_for
+from uavdsl.mission.geo import AREA_KEY, BASE_KEY, FRAME_KEY, NOTES_KEY, frame_for
 from uavdsl.mission.model import CoreMission, SolverOptions
 from uavdsl.mission.problems import MissionError, Problem, YamlPath, error, warning
 from uavdsl.mission.source import SourceMap, YamlDocument, parse_document, read_document
@@ -170,8 +170,9 @@ def _load(
     model = mission_model(registry)
     file = doc.file
     problems = [*doc.problems, *_non_finite(doc.data, ())]
+    notes: list[Problem] = []  # warnings of the validators (an imported zone repaired, ...)
     try:
-        spec = _validate(model, doc.data, _folder(file))
+        spec = _validate(model, doc.data, _folder(file), notes)
     except ValidationError as exc:
         bad = [p.path for p in problems]
         problems += [
@@ -181,6 +182,7 @@ def _load(
         ]
     if problems:
         raise MissionError(file, _place(doc.source, problems))
+    problems += notes
 
     unknown = [n for n in disabled if n not in registry]
     problems += [error((), f"--disable {n}: no plugin of that name") for n in unknown]
@@ -243,16 +245,27 @@ def _area_bounds(data: Any, frame: Any) -> tuple[Any, Any] | None:
     return (area.min, area.max)
 
 
-def _validate(model: type[CoreMission], data: Any, base: Path | None = None) -> CoreMission:
+def _validate(
+    model: type[CoreMission],
+    data: Any,
+    base: Path | None = None,
+    notes: list[Problem] | None = None,
+) -> CoreMission:
     """Strict validation (no ``yes`` for 1, no ``"3"`` for 3) of JSON-like data.
 
     Strict pydantic refuses lists for tuples in Python mode, so the data goes through JSON, where
     arrays are fine; data that is not JSON-like (a Python caller's) is validated leniently.
     A valid ``origin`` goes into the context, so ``{lat, lon, alt}`` positions convert; so do
-    the area (for clipping) and the mission's folder ``base`` (files a section names).
+    the area (for clipping) and the mission's folder ``base`` (files a section names); the
+    validators' warnings are appended to ``notes``.
     """
     frame = frame_for(data)
-    context = {FRAME_KEY: frame, AREA_KEY: _area_bounds(data, frame), BASE_KEY: base}
+    context = {
+        FRAME_KEY: frame,
+        AREA_KEY: _area_bounds(data, frame),
+        BASE_KEY: base,
+        NOTES_KEY: notes if notes is not None else [],
+    }
     try:
         text = json.dumps(data)
     except (TypeError, ValueError, RecursionError):

@@ -9,10 +9,7 @@ keys are their source text, values are ``None``, bools, ints, floats, strings, l
 
 from __future__ import annotations
 
-import os
 import re
-import stat
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -20,6 +17,7 @@ from typing import Any
 import yaml
 
 from uavdsl.mission.problems import MissionError, Problem, YamlPath, error
+from uavdsl.safe_read import UnreadableFile, read_limited
 
 #: Upper bound on the number of values produced from one document, aliases expanded.
 MAX_NODES = 200_000
@@ -296,52 +294,24 @@ def parse_document(text: str, file: str = "<string>") -> YamlDocument:
     return YamlDocument(data, SourceMap(conv.marks), file, conv.problems)
 
 
-_SPECIAL = (
-    (stat.S_ISFIFO, "a named pipe (FIFO)"),
-    (stat.S_ISCHR, "a character device"),
-    (stat.S_ISBLK, "a block device"),
-    (stat.S_ISSOCK, "a socket"),
-)
-
-
-def _refuse_special(mode: int, fail: Callable[[str], MissionError]) -> None:
-    """Only regular files are missions: a FIFO blocks until someone writes to it, and a device
-    such as /dev/zero or /dev/urandom never ends."""
-    if stat.S_ISREG(mode):
-        return
-    what = next((name for test, name in _SPECIAL if test(mode)), "not a regular file")
-    raise fail(f"is {what}, not a mission file; give a regular YAML file")
-
-
-def _open_nonblocking(path: str, flags: int) -> int:
-    return os.open(path, flags | getattr(os, "O_NONBLOCK", 0))
-
-
 def read_document(path: str | Path) -> YamlDocument:
-    """Like :func:`read_yaml`, with the usable-data problems of :func:`parse_document`."""
+    """Like :func:`read_yaml`, with the usable-data problems of :func:`parse_document`.
+
+    Only regular files are missions: a FIFO blocks until someone writes to it, and a device
+    such as /dev/zero never ends (:mod:`uavdsl.safe_read`)."""
     name = str(path)
 
     def fail(message: str, line: int | None = None, column: int | None = None) -> MissionError:
         return MissionError(name, [Problem((), message, line=line, column=column)])
 
     try:
-        if Path(path).is_dir():
-            raise fail("is a directory, not a mission file")
-        _refuse_special(os.stat(path).st_mode, fail)
-        # Non-blocking, so that a FIFO swapped in after the check cannot block the open; read
-        # at most MAX_BYTES + 1 bytes.
-        with open(path, "rb", opener=_open_nonblocking) as f:
-            _refuse_special(os.fstat(f.fileno()).st_mode, fail)
-            raw = f.read(MAX_BYTES + 1)
-    except FileNotFoundError:
-        raise fail("no such file") from None
-    except PermissionError:
-        raise fail("permission denied: cannot read the file") from None
-    except (OSError, ValueError) as exc:
-        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
-        raise fail(f"cannot read the file: {reason}") from None
-    if len(raw) > MAX_BYTES:
-        raise fail(f"the file is larger than {MAX_BYTES} bytes; a mission needs far less")
+        raw = read_limited(path, MAX_BYTES, "a mission file", "give a regular YAML file")
+    except UnreadableFile as exc:
+        if exc.kind == "too-large":
+            raise fail(
+                f"the file is larger than {MAX_BYTES} bytes; a mission needs far less"
+            ) from None
+        raise fail(exc.reason) from None
     if raw.startswith((b"\xff\xfe", b"\xfe\xff")):
         raise fail("the file is UTF-16 text; save it as UTF-8", 1, 1)
     try:

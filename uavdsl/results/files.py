@@ -16,7 +16,6 @@ import io
 import json
 import os
 import shutil
-import stat
 import tempfile
 from pathlib import Path
 from types import TracebackType
@@ -24,6 +23,7 @@ from types import TracebackType
 from pydantic import ValidationError
 
 from uavdsl.results.solution import Solution
+from uavdsl.safe_read import UnreadableFile, read_limited
 
 OUTPUT_FILES = ("solution.json", "trajectory.csv", "solver.log")
 #: Files of a result folder a re-solve replaces (``uavdsl plot`` adds plot.png).
@@ -385,38 +385,19 @@ def solution_size_cap(n_uavs: int, fine_points: int, mission_json_bytes: int) ->
     return min(MAX_SOLUTION_BYTES, estimate)
 
 
-def read_bounded(path: Path, limit: int) -> bytes:
-    """The bytes of the regular file ``path``, refusing FIFOs, devices and files over ``limit``.
-
-    Opened non-blocking, so a FIFO without a writer cannot hang us before it is refused.
-    """
+def read_bounded(path: Path, limit: int, what: str = "a solution of this size") -> bytes:
+    """The bytes of the regular file ``path``, refusing FIFOs, devices and files over ``limit``
+    (:func:`uavdsl.safe_read.read_limited`)."""
     try:
-        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
-    except FileNotFoundError:
-        raise SolutionReadError(f"{path}: no such file") from None
-    except OSError as exc:
-        raise SolutionReadError(f"cannot read {path}: {_reason(exc)}") from None
-    try:
-        info = os.fstat(fd)
-        if not stat.S_ISREG(info.st_mode):
-            raise SolutionReadError(f"{path} is not a regular file")
-        chunks: list[bytes] = []
-        total = info.st_size if info.st_size > limit else 0  # too big already: read nothing
-        while total <= limit:
-            chunk = os.read(fd, min(2**20, limit + 1 - total))
-            if not chunk:
-                break
-            chunks.append(chunk)
-            total += len(chunk)
-    except OSError as exc:
-        raise SolutionReadError(f"cannot read {path}: {_reason(exc)}") from None
-    finally:
-        os.close(fd)
-    if total > limit:
-        raise SolutionReadError(
-            f"{path} is larger than {limit} bytes, more than a solution of this size can hold"
-        )
-    return b"".join(chunks)
+        return read_limited(path, limit, what)
+    except UnreadableFile as exc:
+        if exc.kind == "missing":
+            raise SolutionReadError(f"{path}: no such file") from None
+        if exc.kind == "special":
+            raise SolutionReadError(f"{path} is not a regular file ({exc.reason})") from None
+        if exc.kind == "too-large":
+            raise SolutionReadError(f"{path} is {exc.reason}") from None
+        raise SolutionReadError(f"cannot read {path}: {exc.reason}") from None
 
 
 def read_solution(path: Path, max_bytes: int | None = None) -> Solution:
