@@ -158,14 +158,14 @@ def handled(fn: F) -> F:
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         from uavdsl.contract.plugin import BuildError, PluginCrash, PluginError
         from uavdsl.exports.plan import ExportError
-        from uavdsl.mission.problems import MissionError
+        from uavdsl.mission.problems import MissionError, condense
         from uavdsl.results.files import FilesError
         from uavdsl.solver.highs import Interrupted
 
         try:
             return fn(*args, **kwargs)
         except MissionError as exc:
-            for p in exc.problems:
+            for p in condense(exc.problems):
                 err.print(p.format(exc.file), markup=False, soft_wrap=True)
             n = sum(p.is_error for p in exc.problems)
             err.print(f"{exc.file}: {n} error{'s' if n != 1 else ''}", markup=False)
@@ -213,11 +213,12 @@ def handled(fn: F) -> F:
 
 def _load(path: Path, disable: list[str] | None, formulation: Formulation | None = None) -> Any:
     from uavdsl.mission.loader import load_mission
+    from uavdsl.mission.problems import condense
 
     mission = load_mission(
         path, disabled=disable or (), formulation=formulation.value if formulation else None
     )
-    for w in mission.warnings:
+    for w in condense(mission.warnings):
         err.print(w.format(mission.file), markup=False, soft_wrap=True)
     return mission
 
@@ -242,7 +243,7 @@ def validate(mission: MissionArg, disable: DisableOpt = None, as_json: JsonOpt =
 
 def _validate_json(mission: Path, disable: list[str] | None) -> None:
     from uavdsl.mission.loader import load_mission
-    from uavdsl.mission.problems import MissionError, format_path
+    from uavdsl.mission.problems import MAX_MESSAGE, MissionError, condense, format_path, shorten
 
     def problem(p: Any, file: str) -> dict[str, Any]:
         return {
@@ -251,13 +252,14 @@ def _validate_json(mission: Path, disable: list[str] | None) -> None:
             "line": p.line,
             "column": p.column,
             "path": format_path(p.path),
-            "message": p.message,
+            "message": shorten(p.message, MAX_MESSAGE),
         }
 
     try:
         loaded = load_mission(mission, disabled=disable or ())
     except MissionError as exc:
-        _print_json({"ok": False, "problems": [problem(p, exc.file) for p in exc.problems]})
+        found = [problem(p, exc.file) for p in condense(exc.problems)]
+        _print_json({"ok": False, "problems": found})
         raise typer.Exit(EXIT_INVALID) from None
     _print_json(
         {
@@ -266,7 +268,7 @@ def _validate_json(mission: Path, disable: list[str] | None) -> None:
             "uavs": list(loaded.uavs),
             "waypoints": [w.id for w in loaded.spec.waypoints],
             "plugins": list(loaded.active),
-            "problems": [problem(p, loaded.file) for p in loaded.warnings],
+            "problems": [problem(p, loaded.file) for p in condense(loaded.warnings)],
         }
     )
 

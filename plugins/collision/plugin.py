@@ -40,6 +40,8 @@ Components: ``collision.apart`` (binaries), ``collision.safety`` (2.17), ``colli
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 from itertools import combinations
 from typing import Annotated, Any
 
@@ -131,41 +133,16 @@ class CollisionPlugin(Plugin):
             seen.add(frozenset((a, b)))
         if any(p.is_error for p in out):
             return out
-        eps = cfg.safety
-        uavs, dt = mission.uavs, mission.grid.dt_fine
-        index = {u.id: i for i, u in enumerate(mission.spec.uavs)}
-        fast: list[tuple[float, str, str]] = []
-        for u, v in pair_list(cfg, ids):
-            pu, pv = uavs[u], uavs[v]
-            given = mission.spec.uavs[index[v]].end is not None
-            for key in ("start", "end"):
-                p, q = getattr(pu, key), getattr(pv, key)
-                if not all(abs(p[a] - q[a]) < eps[a] for a in range(3)):
-                    continue
-                if p[2] > 0 and q[2] > 0:  # both airborne at t = 0 (or N): (2.18) must hold
-                    msg = (
-                        f"{u} and {v} {key} within the safety box {_fmt(eps)} km, both in the "
-                        "air: the mission is infeasible"
-                    )
-                    out.append(error(("uavs", index[v], key if given else "start"), msg))
-                else:
-                    msg = (
-                        f"{u} and {v} {key} within the safety box {_fmt(eps)} km; allowed on the "
-                        "ground (separation binds only while both are airborne, (2.18)), but they "
-                        "cannot be in the air there together: one waits until the other is ε away"
-                    )
-                    out.append(warning(("uavs", index[v], key if given else "start"), msg))
-            fast.append((dt * (pu.max_speed + pv.max_speed), u, v))
-        limit = 2 * max(eps[0], eps[1])
-        worst = max(fast, default=None)
-        if worst is not None and worst[0] > limit:
-            n = sum(1 for d, _, _ in fast if d > limit)
-            need = limit / (worst[0] / dt)
+        out += _close_endpoints(mission, cfg)
+        fast = _passing_pairs(mission, cfg)
+        if fast is not None:
+            n, worst, u, v, limit = fast
+            need = limit / (worst / mission.grid.dt_fine)
             out.append(
                 warning(
                     ("time",),
                     f"{n} pair(s) can pass through each other between fine points: e.g. "
-                    f"{worst[1]}/{worst[2]} move up to Δt_f(v̄+v̄') = {worst[0]:.4g} km apart per "
+                    f"{u}/{v} move up to Δt_f(v̄+v̄') = {worst:.4g} km apart per "
                     f"fine step > 2·max(εx, εy) = {limit:.4g} km (the paper's condition (15)); "
                     f"separation is enforced at fine points only — use Δt_f ≤ {need:.4g} h",
                 )
@@ -240,6 +217,138 @@ class CollisionPlugin(Plugin):
         from uavdsl_plugins.collision import verify as checks
 
         return checks.verify(vctx, cfg)
+
+
+#: Problems of one kind that :func:`_close_endpoints` spells out before it sums up the rest.
+SHOWN_PAIRS = 5
+
+
+@dataclass
+class ClosePairs:
+    """Pairs ``i < j`` of points inside each other's safety box, by whether both are airborne:
+    how many, and the first :data:`SHOWN_PAIRS` of each in mission order."""
+
+    counts: dict[bool, int] = field(default_factory=lambda: {True: 0, False: 0})
+    first: dict[bool, list[tuple[int, int]]] = field(default_factory=lambda: {True: [], False: []})
+
+    def add(self, i: int, j: int, airborne: bool) -> None:
+        self.counts[airborne] += 1
+        if len(self.first[airborne]) < SHOWN_PAIRS:
+            self.first[airborne].append((i, j))
+
+
+def close_pairs(
+    points: Sequence[tuple[float, float, float]],
+    eps: tuple[float, float, float],
+    pairs: Sequence[tuple[int, int]] | None = None,
+) -> ClosePairs:
+    """The pairs of ``points`` (all pairs, or the index ``pairs`` given) strictly inside each
+    other's safety box ``eps``. All pairs are swept along x (a sorted window per point, the
+    rest compared with numpy): a fleet of 3000 UAVs at one spot takes milliseconds, where a
+    loop over its 4.5 million pairs took seconds."""
+    import numpy as np
+
+    found = ClosePairs()
+    if pairs is not None:
+        for i, j in pairs:
+            p, q = points[i], points[j]
+            if all(abs(p[a] - q[a]) < eps[a] for a in range(3)):
+                found.add(i, j, p[2] > 0 and q[2] > 0)
+        return found
+    xyz = np.asarray(points, dtype=float).reshape(-1, 3)
+    order = np.argsort(xyz[:, 0], kind="stable")
+    xs = xyz[order, 0]
+    for i in range(len(xyz)):
+        lo = int(np.searchsorted(xs, xyz[i, 0] - eps[0], side="right"))
+        hi = int(np.searchsorted(xs, xyz[i, 0] + eps[0], side="left"))
+        js = order[lo:hi]
+        js = js[js > i]
+        if not len(js):
+            continue
+        near = (np.abs(xyz[js, 1] - xyz[i, 1]) < eps[1]) & (np.abs(xyz[js, 2] - xyz[i, 2]) < eps[2])
+        near &= np.abs(xyz[js, 0] - xyz[i, 0]) < eps[0]
+        js = np.sort(js[near])
+        if not len(js):
+            continue
+        both = xyz[js, 2] > 0 if xyz[i, 2] > 0 else np.zeros(len(js), dtype=bool)
+        for airborne in (True, False):
+            chosen = js[both] if airborne else js[~both]
+            room = SHOWN_PAIRS - len(found.first[airborne])
+            found.first[airborne] += [(i, int(j)) for j in chosen[:room]]
+            found.counts[airborne] += len(chosen)
+    return found
+
+
+def _close_endpoints(mission: LoadedMission, cfg: CollisionConfig) -> list[Problem]:
+    """Pairs that start (or end) inside each other's safety box: an error when both are in the
+    air there (the mission is infeasible), a warning on the ground; after
+    :data:`SHOWN_PAIRS` of a kind, one problem sums up the rest."""
+    eps = (float(cfg.safety[0]), float(cfg.safety[1]), float(cfg.safety[2]))
+    specs = mission.spec.uavs
+    ids = [u.id for u in specs]
+    rank = {u: i for i, u in enumerate(ids)}
+    chosen = None if cfg.pairs is None else [(rank[a], rank[b]) for a, b in pair_list(cfg, ids)]
+    out: list[Problem] = []
+    for key in ("start", "end"):
+        found = close_pairs([getattr(mission.uavs[i], key) for i in ids], eps, chosen)
+        for airborne in (True, False):
+            for i, j in found.first[airborne]:
+                u, v = ids[i], ids[j]
+                where = key if specs[j].end is not None else "start"
+                if airborne:
+                    msg = (
+                        f"{u} and {v} {key} within the safety box {_fmt(eps)} km, both in the "
+                        "air: the mission is infeasible"
+                    )
+                    out.append(error(("uavs", j, where), msg))
+                else:
+                    msg = (
+                        f"{u} and {v} {key} within the safety box {_fmt(eps)} km; allowed on the "
+                        "ground (separation binds only while both are airborne, (2.18)), but they "
+                        "cannot be in the air there together: one waits until the other is ε away"
+                    )
+                    out.append(warning(("uavs", j, where), msg))
+            rest = found.counts[airborne] - len(found.first[airborne])
+            if rest > 0:
+                what = "in the air" if airborne else "on the ground"
+                msg = f"… and {rest} more pair(s) {key} within the safety box {what}"
+                out.append((error if airborne else warning)(("collision",), msg))
+    return out
+
+
+def _passing_pairs(
+    mission: LoadedMission, cfg: CollisionConfig
+) -> tuple[int, float, str, str, float] | None:
+    """Condition (15): how many pairs move more than ``2 max(εx, εy)`` relative to each other
+    per fine step, the largest such move and its pair, and the bound; ``None`` if no pair does.
+    Counted from the sorted top speeds, without listing every pair of a large fleet."""
+    dt = mission.grid.dt_fine
+    limit = 2 * max(float(cfg.safety[0]), float(cfg.safety[1]))
+    ids = [u.id for u in mission.spec.uavs]
+    speed = {u: mission.uavs[u].max_speed for u in ids}
+    if cfg.pairs is not None:
+        moves = [(dt * (speed[u] + speed[v]), u, v) for u, v in pair_list(cfg, ids)]
+        over = [m for m in moves if m[0] > limit]
+        if not over:
+            return None
+        worst = max(over, key=lambda m: m[0])
+        return len(over), worst[0], worst[1], worst[2], limit
+    if len(ids) < 2:
+        return None
+    ranked = sorted(ids, key=lambda u: -speed[u])
+    a, b = sorted(ranked[:2], key=ids.index)
+    worst = dt * (speed[a] + speed[b])
+    if worst <= limit:
+        return None
+    values = sorted(speed[u] for u in ids)
+    n, lo = 0, 0
+    for hi in range(len(values) - 1, 0, -1):  # pairs (lo', hi) with lo' < hi and a fast sum
+        while lo < hi and dt * (values[lo] + values[hi]) <= limit:
+            lo += 1
+        if lo >= hi:
+            break
+        n += hi - lo
+    return n, worst, a, b, limit
 
 
 def _fmt(p: tuple[float, ...]) -> str:

@@ -248,6 +248,16 @@ class OperatingRangePlugin(Plugin):
     def _check_altitude_inputs(mission: LoadedMission, cfg: OperatingRangeConfig) -> list[Problem]:
         """(8) is fitted on ``[0, C]``: above ``C`` the line is no approximation of (9) at all."""
         out: list[Problem] = []
+        if uses_fit(cfg) and cfg.C >= cfg.earth_radius:
+            out.append(
+                error(
+                    ("operating_range", "earth_radius"),
+                    f"earth radius {cfg.earth_radius:g} km is not above the fit's ceiling C = "
+                    f"{cfg.C:g} km: the radio horizon (9) and its fit (8) need C < E (the "
+                    f"earth's is {DEFAULT_EARTH_RADIUS_KM:g} km)",
+                )
+            )
+            return out  # (8) is undefined
         top = max(mission.uavs.values(), key=lambda u: u.max_altitude, default=None)
         if uses_fit(cfg) and top is not None and top.max_altitude > cfg.C:
             out.append(

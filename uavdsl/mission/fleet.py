@@ -15,7 +15,7 @@ from typing import Any
 from pydantic import ValidationError
 
 from uavdsl.mission.model import UavSpec, UavTypeSpec
-from uavdsl.mission.problems import Problem, YamlPath, error
+from uavdsl.mission.problems import Problem, YamlPath, error, quoted
 from uavdsl.mission.units import LIMITS
 
 #: km/h² per m/s²: (3600 s/h)² / (1000 m/km).
@@ -168,9 +168,9 @@ def _unknown_type(name: str, user_types: dict[str, UavTypeSpec]) -> str:
     import difflib
 
     known = sorted({*user_types, *builtin_type_names()})
-    hint = difflib.get_close_matches(name, known, n=1)
+    hint = difflib.get_close_matches(name, known, n=1) if len(name) <= 200 else []
     tail = f"; did you mean {hint[0]!r}?" if hint else f"; known types: {', '.join(known)}"
-    return f"unknown UAV type {name!r}{tail}"
+    return f"unknown UAV type {quoted(name)}{tail}"
 
 
 def resolve_uav(

@@ -169,10 +169,10 @@ def _load(
         registry = discover()
     model = mission_model(registry)
     file = doc.file
-    problems = [*doc.problems, *_non_finite(doc.data, ())]
+    problems = [*doc.problems, *_unrepresentable(doc.data, ())]
     notes: list[Problem] = []  # warnings of the validators (an imported zone repaired, ...)
     try:
-        spec = _validate(model, doc.data, _folder(file), notes)
+        spec = _validate(model, _without_surrogates(doc.data), _folder(file), notes)
     except ValidationError as exc:
         bad = [p.path for p in problems]
         problems += [
@@ -280,15 +280,45 @@ def _folder(file: str) -> Path:
     return path.parent if path.is_file() else Path.cwd()
 
 
-def _non_finite(data: Any, path: YamlPath) -> list[Problem]:
-    """``.nan`` and ``.inf`` anywhere: no value of a mission may be infinite or undefined."""
+_SURROGATE = re.compile("[\ud800-\udfff]")
+
+
+def _unrepresentable(data: Any, path: YamlPath) -> list[Problem]:
+    """Values no mission may hold: ``.nan`` and ``.inf`` (no value may be infinite or
+    undefined), and text with a lone UTF-16 surrogate (a ``"\\udc80"`` escape is no character:
+    it cannot be written to JSON, UTF-8 or any export)."""
     if isinstance(data, float) and not math.isfinite(data):
         return [error(path, f"must be a finite number, got {data}")]
+    if isinstance(data, str):
+        found = _SURROGATE.search(data)
+        if found is None:
+            return []
+        code = f"\\u{ord(found.group()):04x}"
+        return [
+            error(
+                path,
+                f"the text holds the escape {code}, half of a UTF-16 surrogate pair and no "
+                f"character (at position {found.start()}); remove it or write the character",
+            )
+        ]
     if isinstance(data, dict):
-        return [p for k, v in data.items() for p in _non_finite(v, (*path, k))]
+        out = [p for k, v in data.items() for p in _unrepresentable(v, (*path, k))]
+        return out + [p for k in data if isinstance(k, str) for p in _unrepresentable(k, path)]
     if isinstance(data, list):
-        return [p for i, v in enumerate(data) for p in _non_finite(v, (*path, i))]
+        return [p for i, v in enumerate(data) for p in _unrepresentable(v, (*path, i))]
     return []
+
+
+def _without_surrogates(data: Any) -> Any:
+    """``data`` with every lone surrogate replaced by U+FFFD, so that the rest of a mission that
+    :func:`_unrepresentable` refuses is still validated (JSON cannot carry a lone surrogate)."""
+    if isinstance(data, str):
+        return _SURROGATE.sub("\ufffd", data)
+    if isinstance(data, dict):
+        return {_without_surrogates(k): _without_surrogates(v) for k, v in data.items()}
+    if isinstance(data, list):
+        return [_without_surrogates(v) for v in data]
+    return data
 
 
 def _position(p: Problem) -> tuple[int, int]:

@@ -16,7 +16,7 @@ from typing import Any
 
 import yaml
 
-from uavdsl.mission.problems import MissionError, Problem, YamlPath, error
+from uavdsl.mission.problems import MissionError, Problem, YamlPath, error, quoted
 from uavdsl.safe_read import UnreadableFile, read_limited
 
 #: Upper bound on the number of values produced from one document, aliases expanded.
@@ -138,6 +138,11 @@ class _Converter:
         if node.tag not in _PLAIN_TAGS:
             self._unsupported(node, path)
             return None
+        if node.style is None and node.tag in (f"{_CORE}int", f"{_CORE}float"):
+            trap = _yaml11_number_trap(node.value)
+            if trap is not None:
+                self.problems.append(self._at(node, path, trap))
+                return None
         try:
             return self._scalar_loader.construct_object(node, deep=True)
         except Exception:  # e.g. `!!int x`, `!!bool maybe`: ValueError, KeyError, ...
@@ -192,6 +197,31 @@ class _Converter:
     def _at(self, node: yaml.Node, path: YamlPath, message: str) -> Problem:
         line, column = _pos(node.start_mark)
         return Problem(tuple(path), message, line=line, column=column)
+
+
+#: Plain numbers that YAML 1.1 (PyYAML) reads differently from YAML 1.2 and from what a
+#: reader expects: ``1:30`` is the sexagesimal 90, ``010`` the octal 8, ``0b11`` binary 3.
+_SEXAGESIMAL = re.compile(r"^[-+]?[0-9][0-9_]*(?::[0-5]?[0-9])+(?:\.[0-9_]*)?$")
+_OCTAL = re.compile(r"^[-+]?0[0-7_]+$")
+_BINARY = re.compile(r"^[-+]?0b[01_]+$")
+
+
+def _yaml11_number_trap(text: str) -> str | None:
+    """Why a plain scalar that YAML 1.1 resolves as a number must not be read as one."""
+    shown = quoted(text)
+    if _SEXAGESIMAL.match(text):
+        return (
+            f"{shown} is a sexagesimal number to YAML 1.1 (1:30 reads as 90), not a time of "
+            "day or a duration; write the value with a unit, e.g. '1.5 h' or '90 min'"
+        )
+    if _OCTAL.match(text) and text.strip("+-0_"):
+        return (
+            f"{shown} has a leading zero, which YAML 1.1 reads as an octal number "
+            f"({text} would be {int(text.replace('_', ''), 8)}); write it without the zero"
+        )
+    if _BINARY.match(text):
+        return f"{shown} is a binary number in YAML 1.1 only; write it in decimal"
+    return None
 
 
 class _TooLarge(Exception):
