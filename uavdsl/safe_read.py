@@ -28,14 +28,15 @@ _CHUNK = 1 << 20
 
 
 class UnreadableFile(ValueError):
-    """A file that cannot or must not be read; ``reason`` says why, without the path (the
-    caller names the file as the user wrote it)."""
+    """A file that cannot or must not be read. ``reason`` says why without the path, so a
+    caller can name the file as the user wrote it; ``str()`` is ``path: reason``."""
 
-    def __init__(self, reason: str, kind: str = "unreadable") -> None:
-        super().__init__(reason)
+    def __init__(self, reason: str, kind: str = "unreadable", path: str | Path = "") -> None:
+        super().__init__(f"{path}: {reason}" if str(path) else reason)
         self.reason = reason
         self.kind = kind
         """``missing``, ``special``, ``too-large``, ``permission`` or ``unreadable``."""
+        self.path = str(path)
 
 
 def kind_of(mode: int) -> str | None:
@@ -54,6 +55,13 @@ def read_limited(
     (``is a named pipe (FIFO), not {what}; {hint}``), a file of more than ``limit`` bytes and
     any other error of the operating system.
     """
+    try:
+        return _read(path, limit, what, hint)
+    except UnreadableFile as exc:
+        raise UnreadableFile(exc.reason, exc.kind, path) from None
+
+
+def _read(path: str | Path, limit: int, what: str, hint: str) -> bytes:
     try:
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | os.O_CLOEXEC)
     except FileNotFoundError:
@@ -100,7 +108,9 @@ def read_text_limited(path: str | Path, limit: int, what: str = "a file") -> str
         line = raw.count(b"\n", 0, exc.start) + 1
         kind = "a binary file" if b"\0" in raw else "not UTF-8 text"
         raise UnreadableFile(
-            f"line {line}: {kind}: byte 0x{raw[exc.start]:02x} cannot be decoded", "unreadable"
+            f"line {line}: {kind}: byte 0x{raw[exc.start]:02x} cannot be decoded",
+            "unreadable",
+            path,
         ) from None
 
 

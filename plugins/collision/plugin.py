@@ -331,8 +331,8 @@ def _passing_pairs(
         over = [m for m in moves if m[0] > limit]
         if not over:
             return None
-        worst = max(over, key=lambda m: m[0])
-        return len(over), worst[0], worst[1], worst[2], limit
+        top, u, v = max(over, key=lambda m: m[0])
+        return len(over), top, u, v, limit
     if len(ids) < 2:
         return None
     ranked = sorted(ids, key=lambda u: -speed[u])

@@ -46,7 +46,10 @@ NonNegativeKm = Annotated[Km, Field(ge=0)]
 ALTITUDE_FIELDS = ("antenna_height", "earth_radius", "C", "rho_alt", "rho_init")
 
 
-class RangeTable(PerUav[Km]):
+PositiveKm = Annotated[Km, Field(gt=0)]
+
+
+class RangeTable(PerUav[PositiveKm]):
     """Range per UAV: ``default``, overridden per type name, overridden per UAV id (km)."""
 
 
@@ -60,7 +63,7 @@ class OperatingRangeConfig(Section):
     mode: Literal["constant", "altitude"] = "constant"
     """``constant``: (2.3) with a fixed range per UAV; ``altitude``: (2.3'), the range grows
     linearly with the altitude (the least-squares line (8) of the radio horizon)."""
-    range: Km | RangeTable = Field(default=DEFAULT_RANGE_KM)
+    range: PositiveKm | RangeTable = Field(default=DEFAULT_RANGE_KM)
     """Range ``ϱ_u`` (km) of mode ``constant``: one value, or ``{default, types, uavs}``."""
     antenna_height: NonNegativeKm | AntennaTable = Field(default=DEFAULT_ANTENNA_KM)
     """Mode ``altitude``: height ``A_u`` of the ground station's antenna (km, default 5 m):
@@ -248,7 +251,7 @@ class OperatingRangePlugin(Plugin):
     def _check_altitude_inputs(mission: LoadedMission, cfg: OperatingRangeConfig) -> list[Problem]:
         """(8) is fitted on ``[0, C]``: above ``C`` the line is no approximation of (9) at all."""
         out: list[Problem] = []
-        if uses_fit(cfg) and cfg.C >= cfg.earth_radius:
+        if uses_fit(cfg) and cfg.earth_radius <= cfg.C:
             out.append(
                 error(
                     ("operating_range", "earth_radius"),

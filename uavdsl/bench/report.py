@@ -19,6 +19,8 @@ from uavdsl.bench.spec import BenchSpec
 
 #: Objective tolerance of the bound check (HiGHS's absolute gap plus rounding in the CSV).
 BOUND_TOL = 1e-4
+#: Largest documentation page whose tables ``--doc`` refills.
+MAX_DOC_BYTES = 8 * 2**20
 #: A plan counts for the anytime target when its score equals the best within this.
 SCORE_TOL = 1e-6
 
@@ -256,8 +258,9 @@ def fill_doc(doc: Path, name: str, table: str) -> None:
     """Replace the text between ``<!-- bench:NAME -->`` and ``<!-- /bench:NAME -->``."""
     from uavdsl.mission.problems import MissionError, Problem
     from uavdsl.results.files import write_text_atomic
+    from uavdsl.safe_read import read_text_limited
 
-    text = doc.read_text(encoding="utf-8")
+    text = read_text_limited(doc, MAX_DOC_BYTES, "a documentation page")
     start, end = f"<!-- bench:{name} -->", f"<!-- /bench:{name} -->"
     if start not in text or end not in text:
         raise MissionError(str(doc), [Problem((), f"no `{start}` … `{end}` markers to fill")])

@@ -11,6 +11,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import io
+import os
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -21,6 +22,9 @@ from uavdsl.batch import Done, Job, peak_rss_mb, run_batch
 from uavdsl.bench.spec import BenchSpec, MissionRef, Setting
 
 #: Columns of results.csv, in order.
+#: Largest results.csv read back (--resume, reports): a row is about 300 bytes.
+MAX_RESULTS_BYTES = 256 * 2**20
+
 COLUMNS = (
     "mission",
     "setting",
@@ -159,10 +163,12 @@ def run_one(args: RunArgs) -> dict[str, Any]:
 
 def read_rows(path: Path) -> list[dict[str, str]]:
     """The rows of a results.csv (empty when there is none)."""
-    if not path.exists():
+    from uavdsl.safe_read import read_text_limited
+
+    if not os.path.lexists(path):
         return []
-    with path.open(newline="", encoding="utf-8") as f:
-        return list(csv.DictReader(f))
+    text = read_text_limited(path, MAX_RESULTS_BYTES, "a results table")
+    return list(csv.DictReader(io.StringIO(text, newline="")))
 
 
 def csv_text(rows: list[dict[str, Any]]) -> str:

@@ -155,8 +155,13 @@ def frame_of(info: ValidationInfo) -> LocalFrame | None:
     return frame if isinstance(frame, LocalFrame) else None
 
 
+#: How the error that a geographic value needs an ``origin`` ends (the loader drops it where
+#: the mission has an origin that is itself invalid: one error at the origin says it all).
+NEEDS_ORIGIN = "needs the mission's top-level `origin: {lat, lon, alt}`"
+
+
 def _needs_origin(what: str = "a {lat, lon} position") -> ValueError:
-    return ValueError(f"{what} needs the mission's top-level `origin: {{lat, lon, alt}}`")
+    return ValueError(f"{what} {NEEDS_ORIGIN}")
 
 
 def point3(value: Any, info: ValidationInfo) -> Any:

@@ -30,7 +30,7 @@ from pydantic import BaseModel, ValidationError, create_model
 from uavdsl.contract.plugin import PluginError, call
 from uavdsl.contract.registry import Registry, discover, replacements
 from uavdsl.mission.fleet import UavParams, resolve_type_specs, resolve_uav
-from uavdsl.mission.geo import AREA_KEY, BASE_KEY, FRAME_KEY, NOTES_KEY, frame_for
+from uavdsl.mission.geo import AREA_KEY, BASE_KEY, FRAME_KEY, NEEDS_ORIGIN, NOTES_KEY, frame_for
 from uavdsl.mission.model import CoreMission, SolverOptions
 from uavdsl.mission.problems import MissionError, Problem, YamlPath, error, warning
 from uavdsl.mission.source import SourceMap, YamlDocument, parse_document, read_document
@@ -180,6 +180,8 @@ def _load(
             for p in pydantic_problems(exc, doc.data, model)
             if not any(p.path[: len(b)] == b for b in bad)
         ]
+    if any(p.path[:1] == ("origin",) for p in problems):  # the follow-ups of a bad origin
+        problems = [p for p in problems if not p.message.endswith(NEEDS_ORIGIN)]
     if problems:
         raise MissionError(file, _place(doc.source, problems))
     problems += notes

@@ -238,8 +238,9 @@ class SolverOptions(Section):
 
     time_limit: Seconds | None = Field(default=None, gt=0)
     """Wall-clock limit (seconds, or e.g. ``"10 min"``); the best incumbent is kept."""
-    gap: float = Field(default=1.0e-4, ge=0)
-    """Relative MIP gap at which the search stops."""
+    gap: float = Field(default=1.0e-4, ge=0, lt=1)
+    """Relative MIP gap at which the search stops (a fraction: ``0.01`` is 1 %; a gap of 1 would
+    call any plan optimal)."""
     threads: int | None = Field(default=None, ge=1)
     """HiGHS threads (the MIP search itself is single-threaded); at most the CPU cores available
     on the machine that validates the mission."""

@@ -1,0 +1,13 @@
+a: &a [x, x, x, x, x, x, x, x, x, x]
+b: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]
+c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]
+d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]
+e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]
+f: [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]
+name: hostile
+time: {steps: 8, dt: 6 min, fine_steps: 1}
+area: {min: [0, 0, 0], max: [200, 200, 14]}
+uavs:
+  - {id: UAV-1, type: heron-tp, start: [20, 20, 0]}
+waypoints:
+  - {id: harbour, position: [60, 30, 0], window: [0.2, 0.6]}

@@ -1,0 +1,8 @@
+name: hostile
+time: {steps: 8, dt: 6 min, fine_steps: 1}
+area: {min: [0, 0, 0], max: [200, 200, 14]}
+uavs:
+  - {id: UAV-1, type: heron-tp, start: [20, 20, 0]}
+waypoints:
+  - {id: harbour, position: [60, 30, 0], window: [0.2, 0.6]}
+operating_range: {mode: altitude, earth_radius: 1 km}
