@@ -278,3 +278,35 @@ def test_the_starter_and_shipped_missions_still_validate() -> None:
     for path in sorted((ROOT / "missions").glob("*.yaml")):
         result = validate(path)
         assert result.exit_code == EXIT_OK, (path, result.output)
+
+
+# --- libyaml and PyYAML read the same -------------------------------------------------------
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "missions").glob("*.yaml")), ids=lambda p: p.stem)
+def test_libyaml_and_pyyaml_give_the_same_data_and_marks(
+    path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from uavdsl.mission import source
+
+    text = path.read_text(encoding="utf-8")
+    fast = source.parse_document(text, path.name)
+    monkeypatch.setattr(source, "_CLoader", None)
+    slow = source.parse_document(text, path.name)
+    assert fast.data == slow.data
+    assert fast.source.marks == slow.source.marks
+
+
+def test_a_large_file_with_a_late_syntax_error_is_placed(tmp_path: Path) -> None:
+    """Above EXACT_ERRORS_BELOW libyaml's own message is shown, at the right line."""
+    from uavdsl.mission.source import EXACT_ERRORS_BELOW
+
+    filler = "".join(f"# comment line {i} of a large mission\n" for i in range(3000))
+    text = BASE + filler + "objective: {M_air: 1\n"
+    assert len(text) > EXACT_ERRORS_BELOW
+    path = tmp_path / "late.yaml"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(MissionError) as exc:
+        load_mission(path)
+    (problem,) = exc.value.problems
+    assert problem.line == BASE.count("\n") + 3000 + 2 and "not valid YAML" in problem.message

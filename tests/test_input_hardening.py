@@ -344,7 +344,11 @@ def test_limits_are_configurable(tmp_path: Path) -> None:
 
 
 SHIPPED = sorted(
-    [*(ROOT / "missions").glob("*.yaml"), *DATA.glob("**/*.yaml")], key=lambda p: str(p)
+    [
+        *(ROOT / "missions").glob("*.yaml"),
+        *(p for p in DATA.glob("**/*.yaml") if "hostile" not in p.parts),  # refused on purpose
+    ],
+    key=lambda p: str(p),
 )
 
 

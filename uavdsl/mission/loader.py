@@ -32,7 +32,7 @@ from uavdsl.contract.registry import Registry, discover, replacements
 from uavdsl.mission.fleet import UavParams, resolve_type_specs, resolve_uav
 from uavdsl.mission.geo import AREA_KEY, BASE_KEY, FRAME_KEY, NEEDS_ORIGIN, NOTES_KEY, frame_for
 from uavdsl.mission.model import CoreMission, SolverOptions
-from uavdsl.mission.problems import MissionError, Problem, YamlPath, error, warning
+from uavdsl.mission.problems import MissionError, Problem, YamlPath, error, quoted, warning
 from uavdsl.mission.source import SourceMap, YamlDocument, parse_document, read_document
 from uavdsl.timegrid import TimeGrid
 
@@ -155,9 +155,13 @@ def load_mission_data(
     clean = {k: v for k, v in data.items() if k not in ("resolved_uavs", "active_plugins")}
     disabled: list[str] = []
     if "active_plugins" in data:
+        names = data["active_plugins"]
+        if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+            message = f"must be a list of plugin names, got {quoted(names)}"
+            raise MissionError(file, [error(("active_plugins",), message)])
         if registry is None:
             registry = discover()
-        was_on = set(data["active_plugins"])
+        was_on = set(names)
         disabled = [p.name for p in registry if p.name != "core" and p.name not in was_on]
     return _load(YamlDocument(clean, SourceMap(), file), registry, disabled, to_solve=False)
 

@@ -21,7 +21,8 @@ from uavdsl.safe_read import UnreadableFile, read_limited
 
 #: Upper bound on the number of values produced from one document, aliases expanded.
 MAX_NODES = 200_000
-#: Upper bound on the mission file size in bytes (PyYAML composes about 150 kB/s).
+#: Upper bound on the mission file size in bytes (libyaml composes about 500 kB/s, pure-Python
+#: PyYAML 35 kB/s).
 MAX_BYTES = 1_000_000
 #: Upper bound on the nesting depth of mappings and lists (a mission needs less than ten).
 MAX_DEPTH = 50
@@ -52,11 +53,26 @@ class _Loader(yaml.SafeLoader):
             self.depth -= 1
 
 
-_Loader.add_implicit_resolver(
-    f"{_CORE}float",
-    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
-    list("-+0123456789."),
-)
+#: ``1e5``, ``2.5E-3``: numbers to YAML 1.2 and to every reader, text to YAML 1.1.
+_EXPONENT_FLOAT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$")
+_Loader.add_implicit_resolver(f"{_CORE}float", _EXPONENT_FLOAT, list("-+0123456789."))
+
+
+def _c_loader() -> Any:
+    """libyaml's parser and composer (``yaml.CSafeLoader``) with :class:`_Loader`'s resolver
+    for ``1e5``; ``None`` where PyYAML was built without libyaml."""
+    base = getattr(yaml, "CSafeLoader", None)
+    if base is None:
+        return None
+    loader: Any = type("_CLoader", (base,), {})  # add_implicit_resolver copies the table
+    loader.add_implicit_resolver(f"{_CORE}float", _EXPONENT_FLOAT, list("-+0123456789."))
+    return loader
+
+
+_CLoader: Any = _c_loader()
+#: Below this size a text that is not valid YAML is parsed again by pure-Python PyYAML, whose
+#: messages are more precise; above it libyaml's message is shown (no 25 s for a message).
+EXACT_ERRORS_BELOW = 64_000
 
 
 @dataclass
@@ -138,7 +154,7 @@ class _Converter:
         if node.tag not in _PLAIN_TAGS:
             self._unsupported(node, path)
             return None
-        if node.style is None and node.tag in (f"{_CORE}int", f"{_CORE}float"):
+        if not node.style and node.tag in (f"{_CORE}int", f"{_CORE}float"):  # plain: None or ""
             trap = _yaml11_number_trap(node.value)
             if trap is not None:
                 self.problems.append(self._at(node, path, trap))
@@ -274,6 +290,50 @@ def _separator_line(text: str, first: yaml.Node, second: yaml.Node | None) -> in
     return text.count("\n", 0, at) + 1 if at >= 0 else second.start_mark.line + 1
 
 
+def _compose(text: str, file: str) -> list[yaml.Node | None]:
+    """The node graph of every document in ``text``.
+
+    libyaml's C composer is used where it is available (a 1 MB mission composes in 2 s, where
+    pure-Python PyYAML takes 25 s); PyYAML composes when the text is deeper than
+    :data:`MAX_DEPTH` (it stops at the first level too deep) and for the error message of a
+    small file that is not valid YAML (its messages name more, e.g. the tab that cannot start
+    a token). The nodes are the same either way: the resolver is the same Python one."""
+    if _CLoader is not None:
+        try:
+            nodes: list[yaml.Node | None] = list(yaml.compose_all(text, Loader=_CLoader))
+        except yaml.YAMLError as exc:
+            if len(text) > EXACT_ERRORS_BELOW:
+                raise MissionError(file, [_syntax_problem(exc, text)]) from None
+        else:
+            if _shallow(nodes):
+                return nodes
+    try:
+        return list(yaml.compose_all(text, Loader=_Loader))
+    except yaml.YAMLError as exc:
+        raise MissionError(file, [_syntax_problem(exc, text)]) from None
+    except RecursionError:
+        raise MissionError(file, [error((), "YAML nesting is too deep")]) from None
+
+
+def _shallow(nodes: list[yaml.Node | None]) -> bool:
+    """Whether no node lies deeper than :data:`MAX_DEPTH` (aliases followed; a recursive one
+    counts as too deep, and the converter names it)."""
+    deepest: dict[int, int] = {}
+    stack = [(n, 0) for n in nodes if n is not None]
+    while stack:
+        node, depth = stack.pop()
+        if depth > MAX_DEPTH:
+            return False
+        if deepest.get(id(node), -1) >= depth:
+            continue
+        deepest[id(node)] = depth
+        if isinstance(node, yaml.MappingNode):
+            stack += [(n, depth + 1) for pair in node.value for n in pair]
+        elif isinstance(node, yaml.SequenceNode):
+            stack += [(n, depth + 1) for n in node.value]
+    return True
+
+
 def parse_yaml(text: str, file: str = "<string>") -> YamlDocument:
     """Parse one YAML document; every problem is raised as :class:`MissionError`."""
     return _strict(parse_document(text, file))
@@ -294,12 +354,7 @@ def parse_document(text: str, file: str = "<string>") -> YamlDocument:
     """Like :func:`parse_yaml`, but problems that leave a usable mapping (a duplicate key, an
     unsupported tag) come back in ``problems`` so that validation can report them with the rest.
     """
-    try:
-        nodes = list(yaml.compose_all(text, Loader=_Loader))
-    except yaml.YAMLError as exc:
-        raise MissionError(file, [_syntax_problem(exc, text)]) from None
-    except RecursionError:
-        raise MissionError(file, [error((), "YAML nesting is too deep")]) from None
+    nodes = _compose(text, file)
     if not nodes or nodes[0] is None:
         message = "the file is empty; a mission is a YAML mapping (name, time, area, uavs, ...)"
         raise MissionError(file, [Problem((), message, line=1, column=1)])
