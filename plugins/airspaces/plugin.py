@@ -40,14 +40,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import ConfigDict, Field, ValidationInfo, model_validator
+from pydantic import ConfigDict, Field, ValidationError, ValidationInfo, model_validator
 
 from uavdsl.assembly.context import BuildContext
 from uavdsl.assembly.outside import OutsideOneFace, arc_control, flight_points, position
 from uavdsl.contract.plugin import BuildError, MapZone, PlanningHints, Plugin, Views, family
 from uavdsl.mission.base import Km, Section
 from uavdsl.mission.fleet import given_endpoints
-from uavdsl.mission.geo import AREA_KEY, BASE_KEY, FRAME_KEY
+from uavdsl.mission.geo import AREA_KEY, BASE_KEY, FRAME_KEY, note_warning
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.model import Identifier
 from uavdsl.mission.problems import Problem, error, warning
@@ -95,7 +95,9 @@ class AirspacesConfig(Section):
     @model_validator(mode="after")
     def _imported(self, info: ValidationInfo) -> AirspacesConfig:
         """Read every ``import`` into ``zones`` once: what is solved (and embedded in
-        solution.json) holds the prisms, not the files."""
+        solution.json) holds the prisms, not the files. A validator can only raise errors, so
+        the import's warnings (repairs, clipping) go through ``note_warning``, placed at the
+        import."""
         if not self.imports:
             return self
         context = info.context if isinstance(info.context, dict) else {}
@@ -103,12 +105,19 @@ class AirspacesConfig(Section):
         added: list[Airspace] = []
         for i, spec in enumerate(self.imports):
             try:
-                entries = import_airspaces(
-                    spec, base, context.get(FRAME_KEY), context.get(AREA_KEY)
-                )
+                result = import_airspaces(spec, base, context.get(FRAME_KEY), context.get(AREA_KEY))
             except ImportFailure as exc:
                 raise ValueError(f"import[{i}]: {exc}") from None
-            added += [Airspace.model_validate(e, context=info.context) for e in entries]
+            for message in result.warnings:  # repairs, clipping: the user must hear of them
+                note_warning(info.context, ("airspaces", "import", i), message)
+            for e in result.entries:
+                try:
+                    added.append(Airspace.model_validate(e, context=info.context))
+                except ValidationError as exc:  # a bug of the import, still a message
+                    reason = exc.errors()[0]["msg"] if exc.errors() else str(exc)
+                    raise ValueError(
+                        f"import[{i}]: {e.get('source')}: prism {e.get('id')}: {reason}"
+                    ) from None
         return self.model_copy(update={"zones": [*self.zones, *added], "imports": []})
 
 

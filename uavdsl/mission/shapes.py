@@ -31,6 +31,8 @@ if TYPE_CHECKING:
 
 HalfSpace3 = tuple[tuple[float, float, float], float]
 
+#: Most half-spaces of a hand-written ``halfspaces`` shape (its clipping is cubic in them).
+MAX_HALFSPACES = 64
 #: Tolerance (h) of the ``active`` window's edges against a coarse step's time.
 TIME_EDGE_TOL = 1e-9
 
@@ -87,8 +89,11 @@ class PrismSpec(Section):
 class ShapeSpec(Section):
     """A convex polyhedron: give exactly one of ``halfspaces``, ``box`` or ``prism``."""
 
-    halfspaces: list[HalfSpaceSpec] | None = Field(default=None, min_length=1)
-    """Half-spaces ``normal · x ≤ offset`` whose intersection is the shape."""
+    halfspaces: list[HalfSpaceSpec] | None = Field(
+        default=None, min_length=1, max_length=MAX_HALFSPACES
+    )
+    """Half-spaces ``normal · x ≤ offset`` whose intersection is the shape (at most 64; a
+    polygon with more sides is a ``prism``)."""
     box: BoxSpec | None = None
     """Axis-parallel box shorthand."""
     prism: PrismSpec | None = None
@@ -216,22 +221,124 @@ def signed_depth(halfspaces: Sequence[HalfSpace3], p: Sequence[float]) -> float:
     return max(sum(n[a] * p[a] for a in range(3)) - o for n, o in halfspaces)
 
 
+#: A plane counts as vertical (or horizontal) when its normal's z (or x and y) is below this.
+_AXIS_TOL = 1e-12
+#: A point satisfies ``n · x ≤ o`` when ``n · x − o`` is at most this (km).
+_CLIP_TOL = 1e-7
+
+
 def clip_to_box(
     halfspaces: Sequence[HalfSpace3], lo: Sequence[float], hi: Sequence[float]
 ) -> list[np.ndarray]:
-    """Vertices of the shape intersected with the box ``[lo, hi]`` (empty: they do not meet)."""
+    """Vertices of the shape intersected with the box ``[lo, hi]`` (empty: they do not meet).
+
+    A prism (every plane vertical or horizontal: boxes, prisms, imported zones, moving ones)
+    is clipped in the plane, one edge at a time, linear in its corners; any other shape by
+    every triple of its planes at once (numpy), which is cubic in the planes but only
+    hand-written shapes take that way, and they have few (:data:`MAX_HALFSPACES`)."""
+    prism = _prism_clip(halfspaces, lo, hi)
+    if prism is not None:
+        return prism
     planes = [*halfspaces, *box_halfspaces(lo, hi)]
     a = np.array([n for n, _ in planes], dtype=float)
     b = np.array([o for _, o in planes], dtype=float)
-    verts = []
-    for combo in itertools.combinations(range(len(planes)), 3):
-        sub = a[list(combo)]
-        if abs(np.linalg.det(sub)) < 1e-10:
-            continue
-        x = np.linalg.solve(sub, b[list(combo)])
-        if np.all(a @ x <= b + 1e-7):
-            verts.append(x)
-    return verts
+    triples = np.array(list(itertools.combinations(range(len(planes)), 3)), dtype=int)
+    sub = a[triples]
+    regular = np.abs(np.linalg.det(sub)) >= 1e-10
+    x = np.linalg.solve(sub[regular], b[triples[regular]][..., None])[..., 0]
+    inside = np.all(x @ a.T <= b + _CLIP_TOL, axis=1)
+    return list(x[inside])
+
+
+def _prism_clip(
+    halfspaces: Sequence[HalfSpace3], lo: Sequence[float], hi: Sequence[float]
+) -> list[np.ndarray] | None:
+    """:func:`clip_to_box` of a prism: its footprint clipped to the box's rectangle, times the
+    altitude range; ``None`` when some plane is neither vertical nor horizontal."""
+    z_lo, z_hi = float(lo[2]), float(hi[2])
+    lines: list[tuple[float, float, float]] = []
+    for (nx, ny, nz), o in halfspaces:
+        if abs(nz) < _AXIS_TOL:
+            lines.append((nx, ny, o))
+        elif abs(nx) < _AXIS_TOL and abs(ny) < _AXIS_TOL:
+            if nz > 0:
+                z_hi = min(z_hi, o / nz)
+            else:
+                z_lo = max(z_lo, o / nz)
+        else:
+            return None
+    if z_lo > z_hi + _CLIP_TOL:
+        return []
+    rectangle = [(1.0, 0.0, hi[0]), (-1.0, 0.0, -lo[0]), (0.0, 1.0, hi[1]), (0.0, -1.0, -lo[1])]
+    polygon = _edges_polygon(lines)
+    if polygon is None:  # some line bounds no edge: cut the rectangle by each line instead
+        polygon, cuts = (
+            np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]]),
+            lines,
+        )
+    else:
+        cuts = rectangle
+    for nx, ny, o in cuts:
+        polygon = _clip_polygon(polygon, nx, ny, o)
+        if not len(polygon):
+            return []
+    return [np.array([x, y, z]) for x, y in polygon for z in (z_lo, z_hi)]
+
+
+def _edges_polygon(lines: Sequence[tuple[float, float, float]]) -> np.ndarray | None:
+    """The corners of ``{nx x + ny y ≤ o}`` (counter-clockwise) when every line bounds an edge
+    of it, as a prism's footprint does: the lines sorted by the normal's angle, each cut with
+    the next, in one pass. ``None`` when the lines leave it open or one of them is redundant
+    (then its edge would run backwards), for the general cut."""
+    if len(lines) < 3:
+        return None
+    arr = np.array(lines, dtype=float)
+    angle = np.arctan2(arr[:, 1], arr[:, 0])
+    order = np.argsort(angle, kind="stable")
+    arr, angle = arr[order], angle[order]
+    if np.any(np.diff(np.append(angle, angle[0] + 2 * math.pi)) >= math.pi - 1e-9):
+        return None  # a gap of 180° or more in the normals: unbounded
+    nxt = np.roll(arr, -1, axis=0)
+    det = arr[:, 0] * nxt[:, 1] - arr[:, 1] * nxt[:, 0]
+    if np.any(np.abs(det) < 1e-12):
+        return None
+    corners = np.stack(
+        [
+            (arr[:, 2] * nxt[:, 1] - arr[:, 1] * nxt[:, 2]) / det,
+            (arr[:, 0] * nxt[:, 2] - arr[:, 2] * nxt[:, 0]) / det,
+        ],
+        axis=1,
+    )  # corner i: lines i and i + 1
+    along = np.stack([-arr[:, 1], arr[:, 0]], axis=1)  # each line's edge direction
+    length = np.sum((corners - np.roll(corners, 1, axis=0)) * along, axis=1)
+    if np.any(length < -_CLIP_TOL):
+        return None
+    return corners
+
+
+def _clip_polygon(polygon: np.ndarray, nx: float, ny: float, o: float) -> np.ndarray:
+    """The convex ``polygon`` (k×2, in order) cut by ``nx x + ny y ≤ o`` (Sutherland–Hodgman;
+    the corners inside a line are one run, so the cut keeps a slice plus two new corners)."""
+    d = polygon @ np.array([nx, ny]) - o
+    inside = d <= _CLIP_TOL
+    if inside.all():
+        return polygon
+    if not inside.any():
+        return polygon[:0]
+    k = len(polygon)
+    leave = np.flatnonzero(inside & ~np.roll(inside, -1))  # edges i → i+1 that go out
+    enter = np.flatnonzero(~inside & np.roll(inside, -1))  # edges i → i+1 that come in
+    if len(leave) != 1 or len(enter) != 1:  # not one run (rounding): keep every inside corner
+        return polygon[inside]
+
+    def crossing(i: int) -> np.ndarray:
+        j = (i + 1) % k
+        t = min(max(d[i] / (d[i] - d[j]), 0.0), 1.0)
+        return np.asarray(polygon[i] + t * (polygon[j] - polygon[i]))
+
+    first, last = (int(enter[0]) + 1) % k, int(leave[0])
+    run = np.arange(first, first + (last - first) % k + 1) % k
+    return np.vstack([crossing(int(enter[0])), polygon[run], crossing(last)])
 
 
 def box_halfspaces(lo: Sequence[float], hi: Sequence[float]) -> list[HalfSpace3]:
