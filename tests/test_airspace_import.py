@@ -29,8 +29,9 @@ from uavdsl.mission.geo import LocalFrame
 from uavdsl.mission.loader import LoadedMission, load_mission
 from uavdsl.mission.problems import MissionError
 from uavdsl.mission.shapes import PrismSpec
-from uavdsl_plugins.airspaces import imports
-from uavdsl_plugins.airspaces.imports import AirspaceImport, convex_pieces, import_airspaces
+from uavdsl_plugins.airspaces import decompose, imports
+from uavdsl_plugins.airspaces.decompose import convex_pieces
+from uavdsl_plugins.airspaces.imports import AirspaceImport, import_airspaces
 from uavdsl_plugins.airspaces.plugin import Airspace
 
 DATA = Path(__file__).parent / "data" / "airspace"
@@ -176,8 +177,34 @@ def test_bad_imports_name_the_file_and_line(tmp_path: Path, imports: str, messag
     with pytest.raises(MissionError) as exc:
         load_mission(path)
     lines = [p.format(str(path)) for p in exc.value.problems]
-    assert any(message in line and "airspaces" in line for line in lines), lines
+    # at the import's own entry (line 9 of the mission), not at `airspaces:`
+    assert any(
+        line.startswith(f"{path}:9:7: airspaces.import[0]: ") and message in line for line in lines
+    ), lines
     assert all(line.startswith(f"{path}:") for line in lines)
+
+
+def test_each_import_error_is_placed_at_its_own_entry(tmp_path: Path) -> None:
+    """Two imports, the second bad: the error is at `airspaces.import[1]`, on its line; two bad
+    ones are two errors, each at its entry."""
+    (tmp_path / "lat91.geojson").write_text(_gj(_corners("91")))
+    path = _mission(tmp_path, "    - {file: zones.geojson}\n    - {file: lat91.geojson}\n")
+    with pytest.raises(MissionError) as exc:
+        load_mission(path)
+    (problem,) = exc.value.problems
+    assert problem.path == ("airspaces", "import", 1)
+    assert (problem.line, problem.column) == (10, 7)
+    assert problem.message == (
+        "lat91.geojson: feature 0, ring 0, corner 2: latitude 91.0 is outside [-90, 90]"
+    )
+    path = _mission(tmp_path, "    - {file: missing.geojson}\n    - {file: lat91.geojson}\n")
+    with pytest.raises(MissionError) as exc:
+        load_mission(path)
+    placed = {(p.path, p.line): p.message for p in exc.value.problems}
+    assert placed == {
+        (("airspaces", "import", 0), 9): "missing.geojson: no such file",
+        (("airspaces", "import", 1), 10): problem.message,
+    }
 
 
 def test_import_needs_an_origin(tmp_path: Path) -> None:
@@ -486,7 +513,7 @@ def test_decomposing_3000_corners_is_linear_work_with_hertel_mehlhorn_quality(
          enumerate(star.exterior.coords[:-1])]
     )  # fmt: skip
     calls = {"orient": 0, "triangulate": 0}
-    orient, triangulate = imports._orient, shapely.constrained_delaunay_triangles
+    orient, triangulate = decompose.orient2d, shapely.constrained_delaunay_triangles
 
     def counted_orient(*a: Any) -> int:
         calls["orient"] += 1
@@ -496,7 +523,7 @@ def test_decomposing_3000_corners_is_linear_work_with_hertel_mehlhorn_quality(
         calls["triangulate"] += 1
         return triangulate(g)
 
-    monkeypatch.setattr(imports, "_orient", counted_orient)
+    monkeypatch.setattr(decompose, "orient2d", counted_orient)
     monkeypatch.setattr(shapely, "constrained_delaunay_triangles", counted_triangulate)
     result = convex_pieces(star)
     assert calls["triangulate"] == 1
@@ -513,9 +540,9 @@ def test_decomposing_3000_corners_is_linear_work_with_hertel_mehlhorn_quality(
 def test_hertel_mehlhorn_joins_an_l_into_two_pieces() -> None:
     points = [(0.0, 0.0), (2.0, 0.0), (2.0, 1.0), (1.0, 1.0), (1.0, 2.0), (0.0, 2.0)]
     triangles = [(0, 1, 2), (0, 2, 3), (0, 3, 5), (3, 4, 5)]
-    pieces = imports.hertel_mehlhorn(points, triangles)
+    pieces = decompose.hertel_mehlhorn(points, triangles)
     assert sorted(len(p) for p in pieces) == [4, 4]
-    assert sum(imports._shoelace([points[i] for i in p]) for p in pieces) == pytest.approx(3.0)
+    assert sum(decompose.shoelace([points[i] for i in p]) for p in pieces) == pytest.approx(3.0)
 
 
 def test_a_sliver_zone_and_a_db_sector_are_kept_whole(tmp_path: Path) -> None:
@@ -593,7 +620,7 @@ def test_a_second_load_reports_the_cached_warnings_again(tmp_path: Path) -> None
     hits = imports._cached.cache_info().hits
     second = [w.message for w in load_mission(path).warnings]
     assert imports._cached.cache_info().hits == hits + 1
-    assert any("HOS-B: invalid polygon" in m for m in first)
+    assert sum("HOS-B: invalid polygon" in m for m in first) == 1  # once, not per validator
     assert second == first
 
 
@@ -779,8 +806,8 @@ def test_every_hostile_file_is_refused_with_the_file_zone_and_value(
     (tmp_path / name).write_text(text)
     with pytest.raises(MissionError) as exc:
         load_mission(path)
-    found = [p.message for p in exc.value.problems]
-    assert any(f"import[0]: {name}" in m and message in m for m in found), found
+    found = [p.message for p in exc.value.problems if p.path == ("airspaces", "import", 0)]
+    assert any(m.startswith(f"{name}") and message in m for m in found), exc.value.problems
 
 
 def test_a_zone_beyond_the_corner_or_prism_limit_is_refused(
@@ -839,7 +866,7 @@ def test_a_fifo_or_a_device_is_refused_with_exit_2(
     proc = _validate(_mission(tmp_path, f"    - {{file: {file}}}\n"))
     out = proc.stdout + proc.stderr
     assert proc.returncode == 2, out
-    assert message in out and "airspaces: import[0]" in out
+    assert message in out and "airspaces.import[0]: " in out
     assert "internal error" not in out and "Traceback" not in out
 
 
@@ -853,4 +880,5 @@ def test_the_command_line_warns_of_a_repair_and_refuses_latitude_91(tmp_path: Pa
     proc = _validate(_mission(tmp_path, "    - {file: lat91.geojson}\n"))
     out = proc.stdout + proc.stderr
     assert proc.returncode == 2, out
-    assert "lat91.geojson: feature 0, ring 0, corner 2: latitude 91.0 is outside [-90, 90]" in out
+    assert "m.yaml:9:7: airspaces.import[0]: lat91.geojson: feature 0, ring 0, corner 2: " in out
+    assert "latitude 91.0 is outside [-90, 90]" in out

@@ -7,12 +7,21 @@ a deep copy and asserts which check fires and by how much, so a verifier that ac
 
 from __future__ import annotations
 
+import csv
+import io
 import math
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
+from typer.testing import CliRunner
 
+from uavdsl.cli import EXIT_INVALID, EXIT_SOLVER_ERROR, app
 from uavdsl.mission.loader import LoadedMission, load_mission_text
 from uavdsl.pipeline import Solved, solve_text
+from uavdsl.results.files import solution_json, trajectory_csv
 from uavdsl.results.solution import Solution, UavTrajectory, Visit
 from uavdsl.verify import (
     MAX_VIOLATION_LINES,
@@ -21,6 +30,7 @@ from uavdsl.verify import (
     arc_interior,
     segment_depth,
     segment_interior,
+    verify_result,
     verify_solution,
 )
 
@@ -47,6 +57,18 @@ airspaces:
   inter_sample: true
   zones:
     - {id: A, box: {min: [45, 0, 0], max: [55, 35, 14]}}
+"""
+
+#: A waypoint on the start (window from 0 h): the UAV stands on it before take-off.
+HOME = """
+name: verify-home
+time: {steps: 6, dt: 0.1, fine_steps: 1}
+area: {min: [0, 0, 0], max: [200, 200, 14]}
+uavs:
+  - {id: UAV-1, type: heron-tp, start: [20, 20, 0]}
+waypoints:
+  - {id: home, position: [20, 20, 0], score: 5, window: [0, 0.3]}
+  - {id: W1, position: [60, 40, 5], score: 10}
 """
 
 #: The box of AIRSPACE, for the geometric assertions.
@@ -499,3 +521,270 @@ def test_arc_bulging_into_a_box_is_flagged_though_its_chord_is_outside() -> None
     # the same arc bulging away, and a straight "arc" (control point on the chord), stay out
     assert arc_interior(UNIT_BOX, p0, (0.5, 2.2, 0.5), p2) is None
     assert arc_interior(UNIT_BOX, p0, (0.5, 1.2, 0.5), p2) is None
+
+
+# --- 5. a visit is airborne ----------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def home() -> Solved:
+    solved = solve_text(HOME)
+    assert solved.solution.status == "optimal"
+    return solved
+
+
+@pytest.mark.parametrize("formulation", ["strong", "paper"])
+def test_a_waypoint_at_the_start_is_visited_in_the_air(home: Solved, formulation: str) -> None:
+    """Before ``core.visit_in_flight`` the solve scored ``home`` at 0 h, still on the ground."""
+    solved = home if formulation == "strong" else solve_text(HOME + "formulation: paper\n")
+    sol = solved.solution
+    (traj,) = sol.uavs
+    assert sol.status == "optimal"
+    visits = {v.waypoint: v for v in traj.visits}
+    assert set(visits) == {"home", "W1"}  # both scored: home from the air
+    assert visits["home"].step >= 1
+    assert all(traj.airborne[v.step] == 1 for v in traj.visits)
+    assert sol.objective_terms["core.objective.score"] == pytest.approx(15.0)
+    assert verify_solution(sol).ok
+
+
+def test_a_waypoint_seen_only_from_the_ground_is_not_visited() -> None:
+    """A window that closes before the UAV can be airborne (only step 0): no visit, no score."""
+    sol = solve_text(HOME.replace("window: [0, 0.3]", "window: [0, 0.05]")).solution
+    assert sol.status == "optimal"
+    assert [v.waypoint for v in sol.uavs[0].visits] == ["W1"]
+    assert sol.objective_terms["core.objective.score"] == pytest.approx(10.0)
+
+
+def test_the_model_ties_every_visit_to_its_airborne_flag(home: Solved) -> None:
+    core = home.built.model.core
+    keys = list(core.d)
+    assert ("UAV-1", "home", 0) in keys  # the window and the reach box allow it: the row decides
+    assert sorted(core.visit_in_flight) == sorted(keys)
+    row = core.visit_in_flight["UAV-1", "home", 0]
+    assert row.upper == 0 and row.lower is None
+    assert str(row.body) == "core.d[UAV-1,home,0] - core.b[UAV-1,0]"
+
+
+def test_a_grounded_visit_is_caught(home: Solved) -> None:
+    sol, traj = _copy(home)
+    visit = next(v for v in traj.visits if v.waypoint == "home")
+    visit.step, visit.time = 0, 0.0
+    visit.distance = math.dist((traj.x[0], traj.y[0], traj.z[0]), (20.0, 20.0, 0.0))
+    report = verify_solution(sol)
+    (found,) = report.violations
+    assert (found.check, found.uav, found.t, found.excess) == ("visits", "UAV-1", 0.0, 1.0)
+    assert found.message == "home: visited on the ground (airborne flag 0 at step 0, z = 0 km)"
+    assert found.line().startswith("UAV-1 t=0.000 h visits: home: visited on the ground")
+
+
+def test_a_visit_after_landing_is_caught(home: Solved) -> None:
+    sol, traj = _copy(home)
+    landed = next(
+        k for k in range(1, len(traj.airborne)) if traj.airborne[k - 1] > traj.airborne[k]
+    )
+    per = _per_coarse(sol)
+    visit = next(v for v in traj.visits if v.waypoint == "home")
+    t = landed * per
+    visit.step, visit.time = landed, sol.time_grid.coarse_t[landed]
+    visit.distance = math.dist((traj.x[t], traj.y[t], traj.z[t]), (20.0, 20.0, 0.0))
+    wide = load_mission_text(HOME.replace("window: [0, 0.3]", "window: [0, 0.6]"))
+    grounded = [v for v in verify_solution(sol, wide).of("visits") if "on the ground" in v.message]
+    assert [(v.uav, v.t) for v in grounded] == [("UAV-1", pytest.approx(landed * 0.1))]
+
+
+# --- 6. the table beside the solution ------------------------------------------------------------
+
+
+def _folder(solved: Solved, where: Path, table: str | None = None) -> Path:
+    """A result folder as ``uavdsl solve`` writes it (``table``: another trajectory.csv)."""
+    where.mkdir(parents=True, exist_ok=True)
+    sol = solved.solution
+    (where / "solution.json").write_text(solution_json(sol), encoding="utf-8")
+    text = trajectory_csv(sol) if table is None else table
+    (where / "trajectory.csv").write_text(text, encoding="utf-8")
+    return where
+
+
+def _table(sol: Solution) -> list[list[str]]:
+    return list(csv.reader(io.StringIO(trajectory_csv(sol), newline="")))
+
+
+def _text(rows: list[list[str]]) -> str:
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerows(rows)
+    return buf.getvalue()
+
+
+def test_a_folder_has_its_table_checked(basic: Solved, tmp_path: Path) -> None:
+    folder = _folder(basic, tmp_path / "out")
+    report = verify_result(folder)
+    assert report.ok, "\n".join(report.lines())
+    assert report.checks["trajectory.csv"] == len(basic.solution.uavs[0].t)
+    (folder / "trajectory.csv").unlink()
+    report = verify_result(folder)
+    assert report.ok
+    assert report.skipped["trajectory.csv"] == "the folder holds none"
+    assert "trajectory.csv" not in report.checks
+
+
+def test_edited_cells_are_named_by_uav_time_column_and_amount(
+    basic: Solved, tmp_path: Path
+) -> None:
+    sol = basic.solution
+    rows = _table(sol)
+    header = rows[0]
+    p = _per_coarse(sol)
+    t = _airborne_fine(sol, sol.uavs[0])[1]
+    band = rows[1 + t][header.index("altitude_band")]
+    rows[1 + t][header.index("altitude_band")] = "band-9"
+    rows[1 + t + 1][header.index("fuel_kg")] = repr(
+        float(rows[1 + t + 1][header.index("fuel_kg")]) - 7.5
+    )
+    rows[1 + t + 2][header.index("vx_kmh")] = "fast"
+    report = verify_result(_folder(basic, tmp_path / "out", _text(rows)))
+    found = {v.message.split(" ")[0]: v for v in report.of("trajectory.csv")}
+    assert set(found) == {"altitude_band", "fuel_kg", "vx_kmh"}
+    assert len(report.violations) == 3
+    assert found["altitude_band"].message.startswith(
+        f"altitude_band is 'band-9', solution.json gives {band!r}"
+    )
+    assert (found["altitude_band"].t, found["altitude_band"].excess) == (sol.uavs[0].t[t], 1.0)
+    assert found["fuel_kg"].t == sol.uavs[0].t[t + 1]
+    assert found["fuel_kg"].excess == pytest.approx(7.5)
+    assert found["vx_kmh"].message.startswith("vx_kmh is 'fast', solution.json gives ")
+    assert all(v.uav == "UAV-1" for v in found.values())
+    assert t // p >= 1  # a band of a flight, not the ground's empty cell
+
+
+def test_a_changed_header_or_foreign_rows_are_caught(basic: Solved, tmp_path: Path) -> None:
+    sol = basic.solution
+    rows = _table(sol)
+    rows[0][rows[0].index("z_km")] = "z_m"
+    report = verify_result(_folder(basic, tmp_path / "renamed", _text(rows)))
+    (found,) = report.violations
+    assert (
+        found.message
+        == "header differs from the writer's (missing z_km; not written by uavdsl: z_m)"
+    )
+    assert (found.uav, found.t, found.excess) == (None, None, 2.0)
+
+    rows = _table(sol)
+    rows[3] = rows[3][:-1]  # a cell short
+    rows.append(["UAV-9", *rows[1][1:]])  # a UAV the solution does not have
+    rows[5][1] = repr(float(rows[5][1]) + 0.013)  # a time on no fine step
+    report = verify_result(_folder(basic, tmp_path / "rows", _text(rows)))
+    lines = [v.line() for v in report.violations]
+    n = len(sol.uavs[0].t)
+    times = sol.uavs[0].t
+    assert lines == [
+        f"trajectory.csv: {n + 1} data rows, solution.json gives {n} "
+        "(one per UAV and fine step) (+1)",
+        f"UAV-1 t={times[2]:.3f} h trajectory.csv: line 4 has {len(rows[0]) - 1} cells, the header "
+        f"{len(rows[0])} (+1)",
+        f"UAV-9 trajectory.csv: line {n + 2}: a row solution.json does not have (+1)",
+        f"UAV-1 t={times[4]:.3f} h trajectory.csv: t_h is {rows[5][1]!r}, solution.json gives "
+        f"{times[4]!r} (differs on 1 of {n} rows of UAV-1) (+0.013)",
+    ]
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs named pipes")
+@pytest.mark.parametrize("kind", ["fifo", "device"])
+def test_a_table_that_is_no_regular_file_is_refused_without_blocking(
+    basic: Solved, tmp_path: Path, kind: str
+) -> None:
+    folder = _folder(basic, tmp_path / "out")
+    (folder / "trajectory.csv").unlink()
+    if kind == "fifo":
+        target = tmp_path / "pipe"
+        os.mkfifo(target)  # no writer: a blocking open would hang
+        what = "a named pipe (FIFO)"
+    else:
+        target = Path("/dev/zero")  # never ends
+        what = "a character device"
+    (folder / "trajectory.csv").symlink_to(target)
+    uavdsl = Path(sys.executable).with_name("uavdsl")
+    proc = subprocess.run(  # a subprocess: a read that blocked would hang the test run
+        [str(uavdsl), "verify", str(folder)], capture_output=True, text=True, timeout=120
+    )
+    assert proc.returncode == EXIT_INVALID, proc.stdout + proc.stderr
+    assert proc.stderr.startswith(
+        f"error: {folder / 'trajectory.csv'} is not a regular file (is {what}, not the "
+        "trajectory table of this solution"
+    ), proc.stderr
+    assert "Traceback" not in proc.stderr
+
+
+def test_a_table_far_larger_than_the_solution_is_refused(basic: Solved, tmp_path: Path) -> None:
+    table = trajectory_csv(basic.solution)
+    cap = 2 * len(table.encode()) + 64 * 1024
+    folder = _folder(basic, tmp_path / "out", table + "\n" * cap)
+    result = CliRunner().invoke(app, ["verify", str(folder)])
+    assert result.exit_code == EXIT_INVALID, result.output
+    assert f"trajectory.csv is larger than {cap} bytes" in result.stderr
+    folder = _folder(basic, tmp_path / "fits", table + "\n" * (cap - len(table.encode())))
+    result = CliRunner().invoke(app, ["verify", str(folder)])
+    assert result.exit_code == EXIT_SOLVER_ERROR, result.output  # read, and found wanting
+    assert "error:" not in result.stderr
+    assert "trajectory.csv: line " in result.stdout  # the blank lines are rows of nothing
+
+
+# --- 7. the requested gap -------------------------------------------------------------------------
+
+
+def test_the_solution_records_the_gap_it_was_asked_for(basic: Solved) -> None:
+    from uavdsl.pipeline import settings_for
+    from uavdsl.results.extract import requested_gap
+
+    rg = basic.solution.requested_gap
+    assert rg is not None
+    assert (rg.relative, rg.absolute, rg.source) == (1e-4, 1e-6, "mission")
+    assert basic.solution.version == 2
+    asked = load_mission_text(BASIC + "solver: {gap: 0.002, options: {mip_abs_gap: 0.5}}\n")
+    own = requested_gap(asked, settings_for(asked))
+    assert (own.relative, own.absolute, own.source) == (0.002, 0.5, "mission")
+    flag = requested_gap(asked, settings_for(asked, gap=0.01))  # `uavdsl solve --gap 0.01`
+    assert (flag.relative, flag.absolute, flag.source) == (0.01, 0.5, "override")
+
+
+def test_an_optimal_beyond_the_missions_gap_is_caught(basic: Solved) -> None:
+    """Whatever the file records as requested: with ``source: mission`` the mission decides."""
+    sol, _ = _copy(basic)
+    assert sol.objective is not None and sol.requested_gap is not None
+    sol.bound = sol.objective * 1.003
+    sol.gap = 0.003
+    report = verify_solution(sol)
+    (found,) = report.violations
+    assert found.message == (
+        "status optimal with gap 0.003 above the mission's requested gap 0.0001 (absolute 1e-06)"
+    )
+    assert found.excess == pytest.approx(0.0029)
+    sol.requested_gap.relative = 0.01
+    sol.solver["gap"] = 0.01
+    messages = [v.message for v in verify_solution(sol).of("summary")]
+    assert messages == [
+        "requested gap 0.01 (absolute 1e-06) is not the 0.0001 (absolute 1e-06) that the "
+        "mission's solver section asks for",
+        "status optimal with gap 0.003 above the mission's requested gap 0.0001 (absolute 1e-06)",
+    ]
+    sol.status = "feasible"  # no claim of optimality: only the record is wrong
+    assert [v.message for v in verify_solution(sol).of("summary")] == messages[:1]
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs named pipes")
+def test_a_table_is_not_compared_with_a_solution_that_cannot_have_one(
+    basic: Solved, tmp_path: Path
+) -> None:
+    """Series of other lengths than the times (a hostile solution.json): the format check fails
+    the file, and the table, which no writer could have made of it, is not even read."""
+    sol, traj = _copy(basic)
+    traj.band.pop()
+    folder = tmp_path / "out"
+    folder.mkdir()
+    (folder / "solution.json").write_text(solution_json(sol), encoding="utf-8")
+    os.mkfifo(folder / "trajectory.csv")  # reading it would be an error (exit 2): not touched
+    report = verify_result(folder)
+    assert report.skipped["trajectory.csv"] == (
+        "not compared: the series band of UAV-1 do not fit its 21 times"
+    )
+    assert [v.check for v in report.violations] == ["format"]

@@ -160,6 +160,7 @@ def handled(fn: F) -> F:
         from uavdsl.exports.plan import ExportError
         from uavdsl.mission.problems import MissionError, condense
         from uavdsl.results.files import FilesError
+        from uavdsl.safe_read import UnreadableFile
         from uavdsl.solver.highs import Interrupted
 
         try:
@@ -170,7 +171,7 @@ def handled(fn: F) -> F:
             n = sum(p.is_error for p in exc.problems)
             err.print(f"{exc.file}: {n} error{'s' if n != 1 else ''}", markup=False)
             raise typer.Exit(EXIT_INVALID) from None
-        except (PluginError, BuildError, FilesError, ExportError) as exc:
+        except (PluginError, BuildError, FilesError, ExportError, UnreadableFile) as exc:
             err.print(f"error: {exc}", markup=False, soft_wrap=True)
             raise typer.Exit(EXIT_INVALID) from None
         except PluginCrash as exc:
@@ -555,7 +556,7 @@ def solve(
     cores = available_cores()
     for name, value, ok, rule in (
         ("--time-limit", time_limit, time_limit is None or time_limit > 0, "> 0"),
-        ("--gap", gap, gap is None or gap >= 0, ">= 0"),
+        ("--gap", gap, gap is None or 0 <= gap < 1, ">= 0 and < 1 (a fraction: 0.01 is 1 %)"),
         (
             "--threads",
             threads,
@@ -711,17 +712,19 @@ def verify(
     ] = None,
     as_json: JsonOpt = False,
 ) -> None:
-    """Replay a solution with true Euclidean norms and physics; list every violation."""
-    from uavdsl.results.files import MAX_SOLUTION_BYTES, read_solution, solution_size_cap
-    from uavdsl.verify import verify_solution
+    """Replay a solution with true Euclidean norms and physics; list every violation.
+
+    A result folder (or its solution.json) also has its trajectory.csv checked against the
+    solution, row by row."""
+    from uavdsl.results.files import MAX_SOLUTION_BYTES, solution_size_cap
+    from uavdsl.verify import verify_result
 
     loaded = _load(mission, None) if mission else None
     cap = MAX_SOLUTION_BYTES
     if loaded is not None:  # a tighter cap from its grid, fleet and size
         embedded = len(json.dumps(loaded.normalised(), indent=1))
         cap = solution_size_cap(len(loaded.uavs), len(loaded.grid.T_f), embedded)
-    sol = read_solution(solution, cap)
-    report = verify_solution(sol, loaded)
+    report = verify_result(solution, loaded, max_bytes=cap)
     if as_json:
         from dataclasses import asdict
 

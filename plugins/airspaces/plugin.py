@@ -38,9 +38,16 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import ConfigDict, Field, ValidationError, ValidationInfo, model_validator
+from pydantic import (
+    AfterValidator,
+    ConfigDict,
+    Field,
+    ValidationError,
+    ValidationInfo,
+    model_validator,
+)
 
 from uavdsl.assembly.context import BuildContext
 from uavdsl.assembly.outside import OutsideOneFace, arc_control, flight_points, position
@@ -62,7 +69,8 @@ from uavdsl.mission.shapes import (
 )
 from uavdsl.verify.context import VerifyContext
 from uavdsl.verify.report import Violation
-from uavdsl_plugins.airspaces.imports import AirspaceImport, ImportFailure, import_airspaces
+from uavdsl_plugins.airspaces.imports import AirspaceImport, import_airspaces
+from uavdsl_plugins.airspaces.raw_zones import ImportFailure
 
 
 class Airspace(ShapeSpec):
@@ -72,6 +80,26 @@ class Airspace(ShapeSpec):
     """Unique name."""
     source: str | None = None
     """Where an imported airspace comes from (``file:line``), set by ``import``."""
+
+
+def _import_entry(spec: AirspaceImport, info: ValidationInfo) -> AirspaceImport:
+    """Read one ``import`` entry into airspaces as it is validated, so that a refusal is placed
+    at the entry (``airspaces.import[i]``), not at the section; once per file version (the
+    import is cached)."""
+    context = info.context if isinstance(info.context, dict) else {}
+    base = context.get(BASE_KEY) or Path.cwd()
+    try:
+        result = import_airspaces(spec, base, context.get(FRAME_KEY), context.get(AREA_KEY))
+    except ImportFailure as exc:
+        raise ValueError(str(exc)) from None
+    added: list[Airspace] = []
+    for e in result.entries:
+        try:
+            added.append(Airspace.model_validate(e, context=info.context))
+        except ValidationError as exc:  # a bug of the import, still a message
+            reason = exc.errors()[0]["msg"] if exc.errors() else str(exc)
+            raise ValueError(f"{e.get('source')}: prism {e.get('id')}: {reason}") from None
+    return spec.with_result(added, result.warnings)
 
 
 class AirspacesConfig(Section):
@@ -88,36 +116,24 @@ class AirspacesConfig(Section):
     per UAV, the most a flown arc can leave the straight line between samples."""
     zones: list[Airspace] = Field(default_factory=list)
     """The airspaces."""
-    imports: list[AirspaceImport] = Field(default_factory=list, alias="import")
+    imports: list[Annotated[AirspaceImport, AfterValidator(_import_entry)]] = Field(
+        default_factory=list, alias="import"
+    )
     """Airspace files (GeoJSON, OpenAir, ED-269) whose zones are added to ``zones`` as convex
     prisms when the mission is loaded (``imports.py``; needs ``origin``)."""
 
     @model_validator(mode="after")
     def _imported(self, info: ValidationInfo) -> AirspacesConfig:
-        """Read every ``import`` into ``zones`` once: what is solved (and embedded in
-        solution.json) holds the prisms, not the files. A validator can only raise errors, so
-        the import's warnings (repairs, clipping) go through ``note_warning``, placed at the
-        import."""
+        """Merge the airspaces every ``import`` gave (:func:`_import_entry`) into ``zones``:
+        what is solved (and embedded in solution.json) holds the prisms, not the files. A
+        validator can only raise errors, so the imports' warnings (repairs, clipping) go
+        through ``note_warning``, placed at each import."""
         if not self.imports:
             return self
-        context = info.context if isinstance(info.context, dict) else {}
-        base = context.get(BASE_KEY) or Path.cwd()
-        added: list[Airspace] = []
         for i, spec in enumerate(self.imports):
-            try:
-                result = import_airspaces(spec, base, context.get(FRAME_KEY), context.get(AREA_KEY))
-            except ImportFailure as exc:
-                raise ValueError(f"import[{i}]: {exc}") from None
-            for message in result.warnings:  # repairs, clipping: the user must hear of them
+            for message in spec.warnings:  # repairs, clipping: the user must hear of them
                 note_warning(info.context, ("airspaces", "import", i), message)
-            for e in result.entries:
-                try:
-                    added.append(Airspace.model_validate(e, context=info.context))
-                except ValidationError as exc:  # a bug of the import, still a message
-                    reason = exc.errors()[0]["msg"] if exc.errors() else str(exc)
-                    raise ValueError(
-                        f"import[{i}]: {e.get('source')}: prism {e.get('id')}: {reason}"
-                    ) from None
+        added = [a for spec in self.imports for a in spec.airspaces]  # Airspace, each
         return self.model_copy(update={"zones": [*self.zones, *added], "imports": []})
 
 

@@ -425,6 +425,21 @@ class CorePlugin(Plugin):
             doc="(2.14) one visit",
         )
 
+    @family("(2.13)")
+    def visit_in_flight(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """d_{u,w}(k) ≤ b_u(k): a visit is made in flight, never on the ground.
+
+        (2.13) alone lets a grounded UAV "see" a waypoint within δ of where it stands (at its
+        start before take-off, after landing): a score for nothing. A visit is airborne
+        (docs/model.md), so its step's ``b`` is 1 and (2.4), (2.8) hold the UAV at altitude and
+        speed there. Part of the model, not a cut: ``formulation: paper`` builds it too.
+        """
+        m.visit_in_flight = pyo.Constraint(
+            ctx.index.visits,
+            rule=lambda _m, u, w, k: m.d[u, w, k] <= m.b[u, k],
+            doc="(2.13) a visit is made airborne: b = 1, so (2.4) and (2.8) hold there",
+        )
+
     @family("(2.13) valid inequality")
     def visit_airborne(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
         """Σ_{t ∈ S} d_{u,w}(t) ≤ b_u(t'): a visit needs the UAV airborne long enough (a cut).

@@ -604,9 +604,9 @@ def check_fuel_balance(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:
 
 
 def check_visits(ctx: VerifyContext) -> list[Violation]:
-    """Each visit: a known waypoint, on a coarse step of its window, within ``δ_{u,w}`` (true
-    3-D distance) and airborne at that step, reported distance, time and score correct; every
-    waypoint at most once (2.14)."""
+    """Each visit: a known waypoint, on a coarse step of its window, made airborne (``b = 1`` at
+    that step: a grounded UAV visits nothing, see docs/model.md), within ``δ_{u,w}`` (true 3-D
+    distance), reported distance, time and score correct; every waypoint at most once (2.14)."""
     from uavdsl_plugins.core.plugin import sensor_radius
 
     g, spec, out = ctx.grid, ctx.mission.spec, []
@@ -635,6 +635,10 @@ def check_visits(ctx: VerifyContext) -> list[Violation]:
             if at < opens - TIME_TOL or at > closes + TIME_TOL:
                 msg = f"{wp.id}: visited outside its window [{opens:g}, {closes:g}] h"
                 out.append(ctx.violation("visits", u.id, t, msg, max(opens - at, at - closes)))
+            if not u.airborne(k):
+                z = u.position(t)[2]
+                msg = f"{wp.id}: visited on the ground (airborne flag 0 at step {k}, z = {z:g} km)"
+                out.append(ctx.violation("visits", u.id, t, msg, 1.0))
             dist = math.dist(u.position(t), wp.position)
             radius = sensor_radius(ctx.mission, wi, u.params)
             if dist > radius + DISTANCE_TOL:

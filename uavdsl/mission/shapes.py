@@ -329,7 +329,7 @@ def _clip_polygon(polygon: np.ndarray, nx: float, ny: float, o: float) -> np.nda
     leave = np.flatnonzero(inside & ~np.roll(inside, -1))  # edges i → i+1 that go out
     enter = np.flatnonzero(~inside & np.roll(inside, -1))  # edges i → i+1 that come in
     if len(leave) != 1 or len(enter) != 1:  # not one run (rounding): keep every inside corner
-        return polygon[inside]
+        return np.asarray(polygon[inside])
 
     def crossing(i: int) -> np.ndarray:
         j = (i + 1) % k

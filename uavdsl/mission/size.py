@@ -181,7 +181,7 @@ def _core(mission: LoadedMission, u: UavParams, sphere: int, t: _Tally) -> None:
         for w in mission.spec.waypoints
     )
     t.add(visits * sphere, 4)  # visit distance
-    t.add(2 * visits, 3)  # visit once, airborne long enough
+    t.add(3 * visits, 3)  # visit once, in flight, airborne long enough
     t.add(binaries=visits)
 
 

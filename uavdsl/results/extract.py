@@ -4,14 +4,22 @@ from __future__ import annotations
 
 import datetime as _dt
 import math
-from typing import Any
+from typing import Any, Literal
 
 import pyomo.environ as pyo
 
 from uavdsl import __version__
 from uavdsl.assembly.builder import BuiltModel
 from uavdsl.contract.plugin import call
-from uavdsl.results.solution import Band, Solution, TimeGridData, UavTrajectory, Visit
+from uavdsl.mission.loader import LoadedMission
+from uavdsl.results.solution import (
+    Band,
+    RequestedGap,
+    Solution,
+    TimeGridData,
+    UavTrajectory,
+    Visit,
+)
 from uavdsl.solver.highs import SolveOutcome, SolveSettings
 
 
@@ -37,6 +45,16 @@ def model_size(built: BuiltModel) -> dict[str, int]:
         cols += 1
         binaries += int(v.is_binary())
     return {"rows": rows, "columns": cols, "binaries": binaries}
+
+
+def requested_gap(mission: LoadedMission, settings: SolveSettings) -> RequestedGap:
+    """The gap ``settings`` ask HiGHS for, and whether that is the mission's own (so that
+    ``uavdsl verify`` can hold an ``optimal`` to the gap the mission asks for)."""
+    asked = mission.spec.solver
+    used = RequestedGap.asked(settings.gap, settings.options)
+    own = used == RequestedGap.asked(asked.gap, asked.options)
+    source: Literal["mission", "override"] = "mission" if own else "override"
+    return RequestedGap(relative=used[0], absolute=used[1], source=source)
 
 
 def extract_solution(built: BuiltModel, outcome: SolveOutcome, settings: SolveSettings) -> Solution:
@@ -140,6 +158,7 @@ def extract_solution(built: BuiltModel, outcome: SolveOutcome, settings: SolveSe
                 else round(outcome.score_proof_seconds, 3)
             ),
         },
+        requested_gap=requested_gap(mission, settings),
         model_size=model_size(built),
         time_grid=TimeGridData(
             steps=grid.steps,

@@ -17,12 +17,14 @@ import json
 import os
 import shutil
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 from types import TracebackType
+from typing import Any, NamedTuple
 
 from pydantic import ValidationError
 
-from uavdsl.results.solution import Solution
+from uavdsl.results.solution import TRAJECTORY_COLUMNS, TRAJECTORY_SERIES, Solution
 from uavdsl.safe_read import UnreadableFile, read_limited
 
 OUTPUT_FILES = ("solution.json", "trajectory.csv", "solver.log")
@@ -298,58 +300,51 @@ def solution_json(solution: Solution) -> str:
     return json.dumps(solution.model_dump(mode="json"), indent=1, allow_nan=False) + "\n"
 
 
-def trajectory_csv(solution: Solution) -> str:
-    """One row per UAV and fine step, with the coarse step's airborne flag and bands."""
-    buf = io.StringIO()
-    extra = sorted({name for u in solution.uavs for name in u.series})
-    fields = [
-        "uav",
-        "t_h",
-        "x_km",
-        "y_km",
-        "z_km",
-        "vx_kmh",
-        "vy_kmh",
-        "speed_kmh",
-        "climb_kmh",
-        "descent_kmh",
-        "ax_kmh2",
-        "ay_kmh2",
-        "fuel_kg",
-        "airborne",
-        "altitude_band",
-        "throttle_band",
-        *extra,
-    ]
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(fields)
+class TrajectoryRow(NamedTuple):
+    """One data row of ``trajectory.csv``: whose, which fine step, and its cells as values (the
+    ``csv`` module prints them: ``str`` of each, ``""`` for ``None``)."""
+
+    uav: str
+    step: int
+    cells: list[Any]
+
+
+def trajectory_header(solution: Solution) -> list[str]:
+    """The header of ``trajectory.csv``: the core's columns, then every plugin series by name."""
+    return [*TRAJECTORY_COLUMNS, *sorted({name for u in solution.uavs for name in u.series})]
+
+
+def trajectory_rows(solution: Solution) -> Iterator[TrajectoryRow]:
+    """The rows of ``trajectory.csv``: one per UAV and fine step, with the coarse step's airborne
+    flag and bands (``""`` on the ground) and every fine-step plugin series (``""`` for a series
+    of another length). The writer and ``uavdsl verify`` both use it, so the check of a handed-out
+    file compares with exactly what was written."""
+    extra = trajectory_header(solution)[len(TRAJECTORY_COLUMNS) :]
     per = solution.time_grid.fine_steps + 1
     for u in solution.uavs:
+        series = [getattr(u, attr) for attr in TRAJECTORY_SERIES.values()]
         for t in range(len(u.t)):
             k = t // per
             band = u.band[k]
-            row = [
+            cells: list[Any] = [
                 u.id,
-                u.t[t],
-                u.x[t],
-                u.y[t],
-                u.z[t],
-                u.vx[t],
-                u.vy[t],
-                u.speed[t],
-                u.climb[t],
-                u.descent[t],
-                u.ax[t],
-                u.ay[t],
-                u.fuel[t],
+                *(values[t] for values in series),
                 u.airborne[k],
                 band.altitude if band else "",
                 band.throttle if band else "",
             ]
             for name in extra:
                 values = u.series.get(name, [])
-                row.append(values[t] if t < len(values) and len(values) == len(u.t) else "")
-            w.writerow(row)
+                cells.append(values[t] if t < len(values) and len(values) == len(u.t) else "")
+            yield TrajectoryRow(u.id, t, cells)
+
+
+def trajectory_csv(solution: Solution) -> str:
+    """``trajectory.csv``: :func:`trajectory_header` and :func:`trajectory_rows`."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(trajectory_header(solution))
+    w.writerows(row.cells for row in trajectory_rows(solution))
     return buf.getvalue()
 
 

@@ -8,6 +8,7 @@ the interval ``[t, t+1)``; their last entry (at ``t = (n_f+1)T``) is 0. Series o
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
@@ -17,6 +18,30 @@ if TYPE_CHECKING:
     import xarray as xr
 
 Status = Literal["optimal", "feasible", "infeasible", "no_solution", "error"]
+
+#: HiGHS's default ``mip_abs_gap`` (``uavdsl.solver.highs.HIGHS_ABS_GAP``): the absolute gap a
+#: solve asks for unless the mission's ``solver.options`` set another.
+DEFAULT_ABS_GAP = 1e-6
+
+#: The fine-step columns of ``trajectory.csv`` and :meth:`Solution.to_dataframe` (after ``uav``,
+#: before ``airborne`` and the bands) → the :class:`UavTrajectory` series each holds: one list,
+#: so the writer, the table and the verifier's check of the file cannot drift apart.
+TRAJECTORY_SERIES: dict[str, str] = {
+    "t_h": "t",
+    "x_km": "x",
+    "y_km": "y",
+    "z_km": "z",
+    "vx_kmh": "vx",
+    "vy_kmh": "vy",
+    "speed_kmh": "speed",
+    "climb_kmh": "climb",
+    "descent_kmh": "descent",
+    "ax_kmh2": "ax",
+    "ay_kmh2": "ay",
+    "fuel_kg": "fuel",
+}
+#: The core's columns of ``trajectory.csv`` in file order; plugin series follow, sorted by name.
+TRAJECTORY_COLUMNS = ("uav", *TRAJECTORY_SERIES, "airborne", "altitude_band", "throttle_band")
 
 
 class _Data(BaseModel):
@@ -62,6 +87,28 @@ class Band(_Data):
     throttle: str
 
 
+class RequestedGap(_Data):
+    """The gap the solve was asked to prove; ``optimal`` claims the bound lies within it, so
+    ``uavdsl verify`` needs it, and needs to know whether the mission asked for it."""
+
+    relative: float
+    """Relative MIP gap (``solver.gap``; HiGHS's ``mip_rel_gap``)."""
+    absolute: float
+    """Absolute MIP gap (HiGHS's ``mip_abs_gap``: ``solver.options.mip_abs_gap``, else 1e-6)."""
+    source: Literal["mission", "override"]
+    """``mission``: both as the mission's ``solver`` section asks; ``override``: the solve used
+    others (``uavdsl solve --gap``, a bench setting, the Python API's ``gap=``)."""
+
+    @staticmethod
+    def asked(gap: float, options: Mapping[str, Any]) -> tuple[float, float]:
+        """(relative, absolute) that a ``gap`` setting and raw HiGHS ``options`` ask for; the
+        one rule the solution's writer and the verifier share."""
+        absolute = options.get("mip_abs_gap", DEFAULT_ABS_GAP)
+        if isinstance(absolute, bool) or not isinstance(absolute, int | float):
+            absolute = DEFAULT_ABS_GAP  # the loader refuses such options; be safe anyway
+        return float(gap), float(absolute)
+
+
 class UavTrajectory(_Data):
     """The planned flight of one UAV."""
 
@@ -100,7 +147,8 @@ class Solution(_Data):
     """Result of ``uavdsl solve``."""
 
     format: Literal["uavdsl-solution"] = "uavdsl-solution"
-    version: int = 1
+    version: int = 2
+    """Format version: 2 added ``requested_gap`` (a version-1 file has none)."""
     mission_name: str
     status: Status
     """``optimal`` (gap within tolerance), ``feasible`` (a solution, not proven optimal),
@@ -119,6 +167,8 @@ class Solution(_Data):
     solve_seconds: float
     solver: dict[str, Any]
     """Solver name, version and the settings used."""
+    requested_gap: RequestedGap | None = None
+    """The gap the solve was asked for and where it came from (``null``: a version-1 file)."""
     model_size: dict[str, int]
     """Rows, columns, binaries of the model."""
     time_grid: TimeGridData
@@ -165,28 +215,12 @@ class Solution(_Data):
         plugin series by name: fine-step series by step, coarse-step ones (like ``airborne``)
         repeated on the fine steps of their coarse step, other lengths missing."""
         pd = self._optional("pandas", "Solution.to_dataframe()")
-        fine = {
-            "x_km": "x",
-            "y_km": "y",
-            "z_km": "z",
-            "vx_kmh": "vx",
-            "vy_kmh": "vy",
-            "speed_kmh": "speed",
-            "climb_kmh": "climb",
-            "descent_kmh": "descent",
-            "ax_kmh2": "ax",
-            "ay_kmh2": "ay",
-            "fuel_kg": "fuel",
-        }
+        fine = TRAJECTORY_SERIES
         extra = sorted({name for u in self.uavs for name in u.series})
-        columns: dict[str, list[Any]] = {
-            c: []
-            for c in ("uav", "t_h", *fine, "airborne", "altitude_band", "throttle_band", *extra)
-        }
+        columns: dict[str, list[Any]] = {c: [] for c in (*TRAJECTORY_COLUMNS, *extra)}
         for u in self.uavs:
             ks = self._coarse_index(u)
             columns["uav"] += [u.id] * len(u.t)
-            columns["t_h"] += u.t
             for column, attr in fine.items():
                 columns[column] += getattr(u, attr)
             columns["airborne"] += [u.airborne[k] for k in ks]

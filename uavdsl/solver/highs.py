@@ -452,6 +452,14 @@ def solve_model(
     return outcome
 
 
+def _float_option(options: dict[str, Any], name: str, default: float) -> float:
+    """A numeric HiGHS option as asked for (validated at load time), else HiGHS's default."""
+    value = options.get(name, default)
+    return (
+        float(value) if isinstance(value, int | float) and not isinstance(value, bool) else default
+    )
+
+
 def _outcome(
     opt: Any, model: Any, res: Any, settings: SolveSettings, stream: LogStream, version: str
 ) -> SolveOutcome:
@@ -470,9 +478,10 @@ def _outcome(
     termination = "interrupted" if interrupted and not converged else str(term.name)
     if has:
         res.solution_loader.load_vars()
+        abs_gap = _float_option(settings.options, "mip_abs_gap", HIGHS_ABS_GAP)
         within = gap is not None and (
             gap <= settings.gap * (1 + 1e-6) + 1e-12
-            or abs((bound or 0.0) - (obj or 0.0)) <= HIGHS_ABS_GAP  # HiGHS's own second criterion
+            or abs((bound or 0.0) - (obj or 0.0)) <= abs_gap  # HiGHS's own second criterion
         )
         status = "optimal" if converged and (within or bound is None) else "feasible"
         worst = max_violation(opt, model)

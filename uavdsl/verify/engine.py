@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Any
 
 from uavdsl.contract.plugin import call
 from uavdsl.mission.loader import LoadedMission, load_mission_data
-from uavdsl.results.solution import Solution, UavTrajectory
+from uavdsl.results.solution import DEFAULT_ABS_GAP, RequestedGap, Solution, UavTrajectory
 from uavdsl.verify.context import ReplayUav, VerifyContext
 from uavdsl.verify.report import OBJECTIVE_TOL, TIME_TOL, VerifyReport, Violation
 
@@ -33,8 +33,10 @@ if TYPE_CHECKING:
 
 #: Fine-step series of every trajectory, in the order of ``solution.json``.
 FINE_SERIES = ("t", "x", "y", "z", "vx", "vy", "climb", "descent", "ax", "ay", "fuel", "speed")
-#: HiGHS also stops when the absolute gap falls below this (its ``mip_abs_gap``).
-ABS_GAP = 1e-6
+#: HiGHS also stops when the absolute gap falls below this (its default ``mip_abs_gap``).
+ABS_GAP = DEFAULT_ABS_GAP
+#: Relative slack of "the gap lies within the requested one" (the adapter's own test).
+GAP_SLACK = 1e-6
 
 
 def verify_solution(
@@ -80,6 +82,14 @@ def _check_format(sol: Solution, mission: LoadedMission, report: VerifyReport) -
     """
     grid, tg = mission.grid, sol.time_grid
     report.checks["format"] = 1
+    embedded = sol.mission.get("name")
+    if sol.mission_name != embedded:
+        _fail(
+            report,
+            None,
+            None,
+            f"mission_name {sol.mission_name!r} is not the embedded mission's name {embedded!r}",
+        )
     if (tg.steps, tg.fine_steps) != (grid.steps, grid.fine_steps) or not (
         math.isfinite(tg.dt) and math.isclose(tg.dt, grid.dt, rel_tol=1e-12)
     ):
@@ -290,23 +300,98 @@ def _check_summary(ctx: VerifyContext, plugins: list[Any]) -> list[Violation]:
                     abs((gap or 0.0) - (sol.gap or 0.0)),
                 )
             )
+    found, wanted = _requested_gap(ctx)
+    out += found
     if sol.status == "optimal":
-        wanted = float(sol.solver.get("gap", 1e-4) or 0.0)
-        absolute = None if sol.bound is None else abs(sol.bound - sol.objective)
-        proven = sol.gap is not None and (
-            sol.gap <= wanted * (1 + 1e-6) + 1e-12 or (absolute is not None and absolute <= ABS_GAP)
-        )
-        if not proven:
-            out.append(
-                ctx.violation(
-                    "summary",
-                    None,
-                    None,
-                    f"status optimal with gap {sol.gap!r} above the requested {wanted:g}",
-                    (sol.gap or 1.0) - wanted,
-                )
-            )
+        out += _check_optimal(ctx, wanted)
     return out
+
+
+def _check_optimal(ctx: VerifyContext, wanted: tuple[float, float, str]) -> list[Violation]:
+    """``optimal`` only when the bound lies within the gap the solve was asked for: the
+    mission's own (recomputed from the mission, whatever the file records) unless the file
+    says the solve overrode it; then at least the recorded requested gap."""
+    sol, out = ctx.solution, list[Violation]()
+    relative, absolute, what = wanted
+    gap = None if sol.bound is None or sol.objective is None else _gap(sol.objective, sol.bound)
+    distance = None if sol.bound is None or sol.objective is None else sol.bound - sol.objective
+    proven = gap is not None and (
+        gap <= relative * (1 + GAP_SLACK) + 1e-12
+        or (distance is not None and abs(distance) <= absolute * (1 + GAP_SLACK) + 1e-12)
+    )
+    if not proven:
+        shown = "undefined" if gap is None else f"{gap:.6g}"
+        out.append(
+            ctx.violation(
+                "summary",
+                None,
+                None,
+                f"status optimal with gap {shown} above {what} {relative:g} "
+                f"(absolute {absolute:g})",
+                1.0 if gap is None else gap - relative,
+            )
+        )
+    return out
+
+
+def _requested_gap(ctx: VerifyContext) -> tuple[list[Violation], tuple[float, float, str]]:
+    """The checks of ``requested_gap`` and the (relative, absolute, wording) gap that
+    ``optimal`` must meet. A version-1 file records none: the gap is unknown (a note), and its
+    ``solver.gap`` is all there is to hold it to."""
+    sol, out = ctx.solution, list[Violation]()
+    section = ctx.mission.spec.solver
+    mission_rel, mission_abs = RequestedGap.asked(section.gap, section.options)
+    rg = sol.requested_gap
+    recorded = sol.solver.get("gap")
+    if rg is None:
+        if sol.version >= 2:
+            msg = f"requested_gap is missing from a version-{sol.version} solution"
+            out.append(ctx.violation("summary", None, None, msg, 1.0))
+            return out, (mission_rel, mission_abs, "the mission's requested gap")
+        ctx.skip(
+            "summary",
+            "requested gap unknown: a version-1 file records none, so `optimal` is held to its "
+            "solver.gap, which may have come from the command line",
+        )
+        wanted = _number(recorded)
+        return out, (1e-4 if wanted is None else wanted, ABS_GAP, "the recorded solver.gap")
+    if not all(math.isfinite(x) and x >= 0 for x in (rg.relative, rg.absolute)):
+        msg = f"requested gap {rg.relative!r} (absolute {rg.absolute!r}) is not a number >= 0"
+        out.append(ctx.violation("summary", None, None, msg, 1.0))
+        return out, (mission_rel, mission_abs, "the mission's requested gap")
+    if recorded is not None and _number(recorded) != rg.relative:
+        msg = f"solver.gap {recorded!r} is not the requested gap {rg.relative:g}"
+        value = _number(recorded)
+        out.append(
+            ctx.violation(
+                "summary", None, None, msg, abs(value - rg.relative) if value is not None else 1.0
+            )
+        )
+    if rg.source == "override":
+        return out, (rg.relative, rg.absolute, "the requested gap (an override)")
+    if not (
+        math.isclose(rg.relative, mission_rel, rel_tol=1e-12)
+        and math.isclose(rg.absolute, mission_abs, rel_tol=1e-12)
+    ):
+        out.append(
+            ctx.violation(
+                "summary",
+                None,
+                None,
+                f"requested gap {rg.relative:g} (absolute {rg.absolute:g}) is not the "
+                f"{mission_rel:g} (absolute {mission_abs:g}) that the mission's solver section "
+                "asks for",
+                max(abs(rg.relative - mission_rel), abs(rg.absolute - mission_abs)),
+            )
+        )
+    return out, (mission_rel, mission_abs, "the mission's requested gap")
+
+
+def _number(x: object) -> float | None:
+    """``x`` as a finite float, ``None`` if it is none (a hostile file may hold anything)."""
+    if isinstance(x, bool) or not isinstance(x, int | float) or not math.isfinite(x):
+        return None
+    return float(x)
 
 
 def _gap(objective: float, bound: float) -> float | None:

@@ -42,6 +42,11 @@ SERIES_TOL = 1e-4
 OBJECTIVE_TOL = 1e-6
 #: A segment or arc crosses an airspace when the parameter interval inside is longer than this.
 SEGMENT_MIN_LENGTH = 1e-9
+#: A number of trajectory.csv against solution.json (absolute part, and relative to the value):
+#: the writer prints every float exactly (``repr``), so this only forgives a re-print of the
+#: file with 9 decimals (the precision of solution.json) or 12 significant digits.
+CSV_ABS_TOL = 1e-9
+CSV_REL_TOL = 1e-11
 #: Violation lines printed by :meth:`VerifyReport.lines` before "… N more".
 MAX_VIOLATION_LINES = 50
 

@@ -2,9 +2,11 @@
 
 Solves ``mission.yaml`` into ``valid.json`` (a plan ``uavdsl verify`` accepts) and writes one
 file per tampering next to it, each changing the plan in one way a hostile or careless edit
-would, plus ``corpus.json``: per file what it changes and the check, UAV, time (h) and least
-amount the verifier must report. Run it again after a change of the model or the solution
-format (then review the diff: the expectations are asserted by tests/test_tampered.py).
+would; a tampering of the table ``trajectory.csv`` is a result folder (``csv_*/``: the valid
+``solution.json`` and the edited table). ``corpus.json`` says per file or folder what it changes
+and the check, UAV, time (h) and least amount the verifier must report. Run it again after a
+change of the model or the solution format (then review the diff: the expectations are asserted
+by tests/test_tampered.py).
 """
 
 from __future__ import annotations
@@ -18,6 +20,8 @@ from typing import Any
 
 HERE = Path(__file__).resolve().parent
 Plan = dict[str, Any]
+Table = list[list[str]]
+"""trajectory.csv as rows of cells, the header first."""
 
 
 def _uav(plan: Plan) -> dict[str, Any]:
@@ -75,9 +79,14 @@ def stall(plan: Plan) -> dict[str, Any]:
     return {"check": "stall", "t": _at(plan, t), "excess": 29.9}
 
 
+def _visit(plan: Plan, waypoint: str) -> dict[str, Any]:
+    visit: dict[str, Any] = next(v for v in _uav(plan)["visits"] if v["waypoint"] == waypoint)
+    return visit
+
+
 def visit_outside_window(plan: Plan) -> dict[str, Any]:
-    """The first visit claimed on coarse step 1 (t = 0.1 h), before its window opens at 0.3 h."""
-    visit = _uav(plan)["visits"][0]
+    """The visit of east claimed on coarse step 1 (t = 0.1 h), before its window opens at 0.3 h."""
+    visit = _visit(plan, "east")
     visit["step"], visit["time"] = 1, 0.1
     return {"check": "visits", "t": 0.1, "excess": 0.19}
 
@@ -121,7 +130,8 @@ def all_nan(plan: Plan) -> dict[str, Any]:
 
 def deleted_visit(plan: Plan) -> dict[str, Any]:
     """A visit removed, the summary kept (the score no longer adds up)."""
-    del _uav(plan)["visits"][0]
+    visits = _uav(plan)["visits"]
+    visits.remove(_visit(plan, "east"))
     return {"check": "objective", "uav": None, "t": None, "excess": 0.99}
 
 
@@ -145,6 +155,67 @@ def faked_gap(plan: Plan) -> dict[str, Any]:
     return {"check": "summary", "uav": None, "t": None, "excess": 0.49}
 
 
+def requested_gap_edited(plan: Plan) -> dict[str, Any]:
+    """The requested gap edited to 1 % (solver.gap too) to pass a 0.5 % gap off as optimal."""
+    plan["requested_gap"]["relative"] = plan["solver"]["gap"] = 0.01
+    plan["bound"] = plan["objective"] * 1.005
+    plan["gap"] = 0.005
+    return {"check": "summary", "uav": None, "t": None, "excess": 0.0099}
+
+
+def mission_name_edited(plan: Plan) -> dict[str, Any]:
+    """mission_name changed; the embedded mission is still tampered-base."""
+    plan["mission_name"] = "another-mission"
+    return {"check": "format", "uav": None, "t": None, "excess": 1.0}
+
+
+def grounded_visit(plan: Plan) -> dict[str, Any]:
+    """The visit of home moved to step 0 (t = 0 h), where the UAV still stands on it."""
+    u = _uav(plan)
+    visit = _visit(plan, "home")
+    visit["step"], visit["time"] = 0, 0.0
+    visit["distance"] = math.dist((u["x"][0], u["y"][0], u["z"][0]), (20.0, 75.0, 0.0))
+    return {"check": "visits", "t": 0.0, "excess": 1.0}
+
+
+def _row(plan: Plan, table: Table, t: int) -> int:
+    """Index in ``table`` of UAV-1's row at fine step ``t`` (the header is row 0)."""
+    assert table[1 + t][:2] == ["UAV-1", repr(_at(plan, t))], table[1 + t]
+    return 1 + t
+
+
+def csv_dropped_row(plan: Plan, table: Table) -> dict[str, Any]:
+    """One row of trajectory.csv deleted."""
+    t = _inner(plan)[2]
+    del table[_row(plan, table, t)]
+    return {"check": "trajectory.csv", "t": _at(plan, t), "excess": 1.0}
+
+
+def csv_duplicated_row(plan: Plan, table: Table) -> dict[str, Any]:
+    """One row of trajectory.csv written twice."""
+    t = _inner(plan)[3]
+    i = _row(plan, table, t)
+    table.insert(i, list(table[i]))
+    return {"check": "trajectory.csv", "t": _at(plan, t), "excess": 1.0}
+
+
+def csv_x_plus_5km(plan: Plan, table: Table) -> dict[str, Any]:
+    """x of one row of trajectory.csv moved 5 km east."""
+    t = _inner(plan)[4]
+    row = table[_row(plan, table, t)]
+    row[2] = repr(float(row[2]) + 5.0)
+    return {"check": "trajectory.csv", "t": _at(plan, t), "excess": 4.99}
+
+
+def csv_z_in_metres(plan: Plan, table: Table) -> dict[str, Any]:
+    """Every altitude of trajectory.csv written in metres (the header still says z_km)."""
+    z = _uav(plan)["z"]
+    for row in table[1:]:
+        row[4] = repr(float(row[4]) * 1000.0)
+    top = max(range(len(z)), key=lambda t: z[t])  # the first highest point: the worst row
+    return {"check": "trajectory.csv", "t": _at(plan, top), "excess": 999.0 * z[top] - 0.01}
+
+
 TAMPERINGS: list[Callable[[Plan], dict[str, Any]]] = [
     into_airspace,
     edited_drift,
@@ -160,12 +231,25 @@ TAMPERINGS: list[Callable[[Plan], dict[str, Any]]] = [
     faked_objective,
     faked_status,
     faked_gap,
+    requested_gap_edited,
+    mission_name_edited,
+    grounded_visit,
+]
+#: Tamperings of the table: each a folder with the valid solution.json and its edited table.
+TABLE_TAMPERINGS: list[Callable[[Plan, Table], dict[str, Any]]] = [
+    csv_dropped_row,
+    csv_duplicated_row,
+    csv_x_plus_5km,
+    csv_z_in_metres,
 ]
 
 
 def main() -> None:
+    import csv
+    import io
+
     from uavdsl.pipeline import solve_file
-    from uavdsl.results.files import solution_json
+    from uavdsl.results.files import solution_json, trajectory_csv
     from uavdsl.verify import verify_solution
 
     solved = solve_file(HERE / "mission.yaml")
@@ -175,9 +259,13 @@ def main() -> None:
         raise SystemExit(
             "the base plan is not an optimal, verified plan:\n" + "\n".join(report.lines())
         )
+    home = next(v for v in sol.uavs[0].visits if v.waypoint == "home")
+    if not sol.uavs[0].airborne[home.step]:
+        raise SystemExit("the base plan visits home on the ground")
     text = solution_json(sol)
     (HERE / "valid.json").write_text(text, encoding="utf-8")
     base = json.loads(text)
+    table = list(csv.reader(io.StringIO(trajectory_csv(sol), newline="")))
     corpus = []
     for tamper in TAMPERINGS:
         plan = copy.deepcopy(base)
@@ -185,8 +273,18 @@ def main() -> None:
         name = f"{tamper.__name__}.json"
         (HERE / name).write_text(json.dumps(plan, indent=1) + "\n", encoding="utf-8")
         corpus.append({"file": name, "what": (tamper.__doc__ or "").strip(), **expect})
+    for edit in TABLE_TAMPERINGS:
+        rows = copy.deepcopy(table)
+        expect = {"uav": "UAV-1", **edit(copy.deepcopy(base), rows)}
+        folder = HERE / edit.__name__
+        folder.mkdir(exist_ok=True)
+        (folder / "solution.json").write_text(text, encoding="utf-8")
+        buf = io.StringIO()
+        csv.writer(buf, lineterminator="\n").writerows(rows)
+        (folder / "trajectory.csv").write_text(buf.getvalue(), encoding="utf-8")
+        corpus.append({"file": edit.__name__, "what": (edit.__doc__ or "").strip(), **expect})
     (HERE / "corpus.json").write_text(json.dumps(corpus, indent=1) + "\n", encoding="utf-8")
-    print(f"wrote valid.json and {len(corpus)} tampered files")
+    print(f"wrote valid.json and {len(corpus)} tampered files and folders")
 
 
 if __name__ == "__main__":
