@@ -32,8 +32,8 @@ DATA = Path(__file__).parent / "data" / "cli"
 CORE_FAMILIES = {
     "start", "end", "altitude_limits", "motion_horizontal", "velocity_update", "motion_vertical",
     "speed_limits", "acceleration_limits", "airborne_definition", "landing_once", "takeoff_once",
-    "visit_distance", "visit_once", "visit_in_flight", "visit_airborne", "fuel_start",
-    "fuel_balance", "band_choice", "speed_definition", "altitude_bands", "visit_conflicts",
+    "visit_distance", "visit_once", "visit_airborne", "fuel_start", "fuel_balance",
+    "band_choice", "speed_definition", "altitude_bands", "visit_conflicts",
 }  # fmt: skip
 SIZE_RE = re.compile(r"(?P<rows>\d+) rows, (?P<columns>\d+) columns, (?P<binaries>\d+) binaries")
 

@@ -560,7 +560,10 @@ def test_the_model_ties_every_visit_to_its_airborne_flag(home: Solved) -> None:
     core = home.built.model.core
     keys = list(core.d)
     assert ("UAV-1", "home", 0) in keys  # the window and the reach box allow it: the row decides
-    assert sorted(core.visit_in_flight) == sorted(keys)
+    # Only a waypoint whose sensor ball holds the start or the end can be seen from the ground;
+    # W1 is far from both, and (2.13) alone keeps a grounded UAV from it.
+    assert sorted(core.visit_in_flight) == sorted(k for k in keys if k[1] == "home")
+    assert any(k[1] == "W1" for k in keys)
     row = core.visit_in_flight["UAV-1", "home", 0]
     assert row.upper == 0 and row.lower is None
     assert str(row.body) == "core.d[UAV-1,home,0] - core.b[UAV-1,0]"

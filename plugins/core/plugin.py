@@ -433,9 +433,23 @@ class CorePlugin(Plugin):
         start before take-off, after landing): a score for nothing. A visit is airborne
         (docs/model.md), so its step's ``b`` is 1 and (2.4), (2.8) hold the UAV at altitude and
         speed there. Part of the model, not a cut: ``formulation: paper`` builds it too.
+
+        A grounded UAV stands at its start or its end (no motion on the ground, (2.8)), and the
+        visit polyhedron of (2.13) lies inside the sensor ball, so only the visits of waypoints
+        whose ball holds the start or the end need the row; elsewhere (2.13) already keeps a
+        grounded UAV from the visit, and the model stays as it was.
         """
+        wps = {wp.id: (i, wp) for i, wp in enumerate(ctx.mission.spec.waypoints)}
+
+        def near_ground(u: str, w: str) -> bool:
+            i, wp = wps[w]
+            p = ctx.uavs[u]
+            radius = sensor_radius(ctx.mission, i, p) * (1 + 1e-6) + 1e-6
+            return any(math.dist(home, wp.position) <= radius for home in (p.start, p.end))
+
+        near = {(u, w) for u, w, _ in ctx.index.visits if near_ground(u, w)}
         m.visit_in_flight = pyo.Constraint(
-            ctx.index.visits,
+            [key for key in ctx.index.visits if key[:2] in near],
             rule=lambda _m, u, w, k: m.d[u, w, k] <= m.b[u, k],
             doc="(2.13) a visit is made airborne: b = 1, so (2.4) and (2.8) hold there",
         )
