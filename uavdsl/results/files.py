@@ -25,7 +25,7 @@ from typing import Any, NamedTuple
 from pydantic import ValidationError
 
 from uavdsl.results.solution import TRAJECTORY_COLUMNS, TRAJECTORY_SERIES, Solution
-from uavdsl.safe_read import UnreadableFile, read_limited
+from uavdsl.safe_read import UnreadableFile, read_limited, read_text_limited
 
 OUTPUT_FILES = ("solution.json", "trajectory.csv", "solver.log")
 #: Files of a result folder a re-solve replaces (``uavdsl plot`` adds plot.png).
@@ -386,13 +386,26 @@ def read_bounded(path: Path, limit: int, what: str = "a solution of this size") 
     try:
         return read_limited(path, limit, what)
     except UnreadableFile as exc:
-        if exc.kind == "missing":
-            raise SolutionReadError(f"{path}: no such file") from None
-        if exc.kind == "special":
-            raise SolutionReadError(f"{path} is not a regular file ({exc.reason})") from None
-        if exc.kind == "too-large":
-            raise SolutionReadError(f"{path} is {exc.reason}") from None
-        raise SolutionReadError(f"cannot read {path}: {exc.reason}") from None
+        raise read_error(path, exc) from None
+
+
+def read_bounded_text(path: Path, limit: int, what: str) -> str:
+    """:func:`read_bounded` as UTF-8 text (a result folder's table, say)."""
+    try:
+        return read_text_limited(path, limit, what)
+    except UnreadableFile as exc:
+        raise read_error(path, exc) from None
+
+
+def read_error(path: Path, exc: UnreadableFile) -> SolutionReadError:
+    """The message of a result file that cannot be read, naming the file."""
+    if exc.kind == "missing":
+        return SolutionReadError(f"{path}: no such file")
+    if exc.kind == "special":
+        return SolutionReadError(f"{path} is not a regular file ({exc.reason})")
+    if exc.kind == "too-large":
+        return SolutionReadError(f"{path} is {exc.reason}")
+    return SolutionReadError(f"cannot read {path}: {exc.reason}")
 
 
 def read_solution(path: Path, max_bytes: int | None = None) -> Solution:

@@ -22,14 +22,13 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from uavdsl.results.files import (
-    SolutionReadError,
+    read_bounded_text,
     read_solution,
     trajectory_csv,
     trajectory_header,
     trajectory_rows,
 )
 from uavdsl.results.solution import TRAJECTORY_SERIES
-from uavdsl.safe_read import UnreadableFile, read_text_limited
 from uavdsl.verify.engine import verify_solution
 from uavdsl.verify.report import CSV_ABS_TOL, CSV_REL_TOL, VerifyReport, Violation
 
@@ -109,16 +108,7 @@ def size_cap(solution: Solution) -> int:
 def read_trajectory(path: Path, solution: Solution) -> str:
     """The text of ``path``, bounded by :func:`size_cap`; an unreadable, special or oversized
     file is a :class:`~uavdsl.results.files.SolutionReadError` (the CLI: a message, exit 2)."""
-    try:
-        return read_text_limited(path, size_cap(solution), "the trajectory table of this solution")
-    except UnreadableFile as exc:
-        if exc.kind == "missing":
-            raise SolutionReadError(f"{path}: no such file (a dangling link?)") from None
-        if exc.kind == "special":
-            raise SolutionReadError(f"{path} is not a regular file ({exc.reason})") from None
-        if exc.kind == "too-large":
-            raise SolutionReadError(f"{path} is {exc.reason}") from None
-        raise SolutionReadError(f"cannot read {path}: {exc.reason}") from None
+    return read_bounded_text(path, size_cap(solution), "the trajectory table of this solution")
 
 
 def check_trajectory(text: str, solution: Solution, report: VerifyReport) -> None:
