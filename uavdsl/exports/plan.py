@@ -141,10 +141,10 @@ def geo_plan(solution: Solution, registry: Registry | None = None) -> GeoPlan:
     """The plan of ``solution`` against the mission embedded in it, with the ``registry``'s
     plugins (default: the installed ones) contributing their zones."""
     from uavdsl.contract.registry import discover
-    from uavdsl.mission.loader import load_mission_data
+    from uavdsl.mission.loader import EMBEDDED, load_mission_data
 
     registry = registry or discover()
-    mission = load_mission_data(solution.mission, "<solution.json mission>", registry)
+    mission = load_mission_data(solution.mission, EMBEDDED, registry)
     if not solution.uavs:
         raise ExportError(
             f"the solution holds no plan to export (status {solution.status}: "

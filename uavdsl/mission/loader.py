@@ -142,6 +142,10 @@ def load_mission_text(
     return _load(parse_document(text, file), registry, disabled, to_solve=True)
 
 
+#: How problems of the mission embedded in a solution.json name their file.
+EMBEDDED = "<solution.json mission>"
+
+
 def load_mission_data(
     data: dict[str, Any], file: str = "<data>", registry: Registry | None = None
 ) -> LoadedMission:

@@ -69,7 +69,7 @@ def solution_figure(sol: Solution, ax: Any = None, registry: Registry | None = N
 
     from uavdsl.contract.plugin import Views, call
     from uavdsl.contract.registry import discover
-    from uavdsl.mission.loader import load_mission_data
+    from uavdsl.mission.loader import EMBEDDED, load_mission_data
 
     if ax is None:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -91,7 +91,7 @@ def solution_figure(sol: Solution, ax: Any = None, registry: Registry | None = N
         views = Views(map=ax)
         fig = ax.figure
     registry = registry or discover()
-    mission = load_mission_data(sol.mission, registry=registry)
+    mission = load_mission_data(sol.mission, EMBEDDED, registry)
     texts = _core_layers(sol, mission, views)
     for plugin in registry.ordered(mission.active):
         call(plugin, "draw", mission, sol, mission.configs[plugin.name], views)

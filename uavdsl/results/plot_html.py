@@ -25,10 +25,10 @@ def html_figure(sol: Solution, registry: Registry | None = None) -> Any:
     from uavdsl.contract.plugin import call
     from uavdsl.contract.registry import discover
     from uavdsl.exports.plan import uav_colour
-    from uavdsl.mission.loader import load_mission_data
+    from uavdsl.mission.loader import EMBEDDED, load_mission_data
 
     registry = registry or discover()
-    mission = load_mission_data(sol.mission, registry=registry)
+    mission = load_mission_data(sol.mission, EMBEDDED, registry)
     fig = make_subplots(
         rows=3,
         cols=2,

@@ -23,7 +23,7 @@ import math
 from typing import TYPE_CHECKING, Any
 
 from uavdsl.contract.plugin import call
-from uavdsl.mission.loader import LoadedMission, load_mission_data
+from uavdsl.mission.loader import EMBEDDED, LoadedMission, load_mission_data
 from uavdsl.results.solution import DEFAULT_ABS_GAP, RequestedGap, Solution, UavTrajectory
 from uavdsl.verify.context import ReplayUav, VerifyContext
 from uavdsl.verify.report import OBJECTIVE_TOL, TIME_TOL, VerifyReport, Violation
@@ -50,7 +50,7 @@ def verify_solution(
     from uavdsl.contract.registry import discover, replacements
 
     registry = registry or discover()
-    loaded = mission if mission is not None else load_mission_data(sol.mission, registry=registry)
+    loaded = mission if mission is not None else load_mission_data(sol.mission, EMBEDDED, registry)
     plugins = registry.ordered(loaded.active)
     replaced = replacements(plugins, registry)
     report = VerifyReport()
