@@ -38,10 +38,10 @@ def test_full_size_missions_validate_and_build(name: str) -> None:
     assert built.seconds < 30
 
 
-#: The short limit: the route start gets half of it; on an idle 2-core machine it flies plans of
-#: 2-5 visits on all four missions within that, on a loaded one it may fall back to the grounded
+#: The short limit: the route start gets half of it; on an idle 2-core machine it flies plans
+#: with visits on all four missions within that, on a loaded one it may fall back to the grounded
 #: plan, so the visits are not asserted (the benchmark measures them: docs/performance.md).
-SHORT_LIMIT = 40.0
+SHORT_LIMIT = 25.0
 
 
 @pytest.mark.slow
