@@ -218,6 +218,8 @@ def test_condense_keeps_five_of_a_kind_and_sums_up_the_rest() -> None:
 def test_long_values_are_shortened_in_messages() -> None:
     assert quoted("abc") == "'abc'"
     assert quoted("x" * 500) == "'" + "x" * 40 + "'… (500 characters)"
+    assert quoted(10**400) == "1" + "0" * 39 + "… (401 characters)"  # no quotes: a number
+    assert quoted(10**5000) == "a number of thousands of digits"
     long = Problem(("k" * 300,), "m" * 5000)
     text = long.format("f.yaml")
     assert len(text) < 1300 and "(5000 characters)" in text and "(300 characters)" in text

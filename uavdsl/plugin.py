@@ -62,7 +62,7 @@ from uavdsl.mission.base import (
 from uavdsl.mission.fleet import UavParams
 from uavdsl.mission.loader import LoadedMission
 from uavdsl.mission.model import Identifier
-from uavdsl.mission.problems import Problem, YamlPath, error, warning
+from uavdsl.mission.problems import Problem, YamlPath, error, quoted, warning
 from uavdsl.mission.shapes import (
     HalfSpace3,
     ShapeSpec,
@@ -140,6 +140,7 @@ __all__ = [
     "per_uav",
     "position",
     "prism_halfspaces",
+    "quoted",
     "read_limited",
     "read_text_limited",
     "segment_depth",

@@ -32,6 +32,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from uavdsl.mission.geo import LocalFrame
+from uavdsl.plugin import quoted
 from uavdsl_plugins.airspaces.raw_zones import ImportFailure, LatLon, Notes, RawZone
 
 #: Largest angle (degrees) one side of a circle's or arc's polyline spans.
@@ -55,19 +56,14 @@ Kind = Literal["auto", "geojson", "openair", "ed269"]
 def _number(value: Any, what: str, where: str) -> float:
     """A finite JSON number (not a boolean, not a text) as a float."""
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ImportFailure(f"{where}: {what} must be a number, got {_short(value)}")
+        raise ImportFailure(f"{where}: {what} must be a number, got {quoted(value)}")
     try:
         out = float(value)
     except OverflowError:
-        raise ImportFailure(f"{where}: {what} {_short(value)} is too large a number") from None
+        raise ImportFailure(f"{where}: {what} {quoted(value)} is too large a number") from None
     if not math.isfinite(out):
         raise ImportFailure(f"{where}: {what} {value} is not a finite number")
     return out
-
-
-def _short(value: Any) -> str:
-    text = repr(value)
-    return text if len(text) <= 40 else text[:37] + "..."
 
 
 def _latlon(lat: float, lon: float, where: str) -> LatLon:
@@ -98,7 +94,7 @@ def _name(value: Any, fallback: str, where: str) -> str:
         return value
     if isinstance(value, int | float) and not isinstance(value, bool):
         return str(value)
-    raise ImportFailure(f"{where}: the name must be a text, got {_short(value)}")
+    raise ImportFailure(f"{where}: the name must be a text, got {quoted(value)}")
 
 
 # --- altitudes --------------------------------------------------------------------------------
@@ -115,7 +111,7 @@ def altitude(text: Any, frame: LocalFrame, where: str) -> float:
     """An altitude as ``z`` (km above the origin's altitude; ``math.inf`` for ``UNL``); see the
     module docstring."""
     if isinstance(text, bool) or not isinstance(text, str | int | float):
-        raise ImportFailure(f"{where}: altitude {_short(text)} is not a text such as '3500 ft MSL'")
+        raise ImportFailure(f"{where}: altitude {quoted(text)} is not a text such as '3500 ft MSL'")
     if not isinstance(text, str):
         raise ImportFailure(
             f"{where}: altitude {text!r} has no unit; write e.g. '{text} ft MSL' or '{text} m AGL'"
@@ -220,7 +216,7 @@ def _lonlat_ring(coords: Any, where: str) -> list[LatLon]:
     for k, c in enumerate(coords):
         at = f"{where}, corner {k}"
         if not isinstance(c, list) or len(c) < 2:
-            raise ImportFailure(f"{at}: a position must be [lon, lat], got {_short(c)}")
+            raise ImportFailure(f"{at}: a position must be [lon, lat], got {quoted(c)}")
         lon, lat = _number(c[0], "longitude", at), _number(c[1], "latitude", at)
         ring.append(_latlon(lat, lon, at))
     return ring
@@ -268,7 +264,7 @@ def read_geojson(text: str, label: str, frame: LocalFrame) -> list[RawZone]:
                 raise ImportFailure(f"{where}: property {key!r} is missing (e.g. '3500 ft MSL')")
         floor = altitude(props["floor"], frame, where)
         ceiling = altitude(props["ceiling"], frame, where)
-        written = (_short(props["floor"]), _short(props["ceiling"]))
+        written = (quoted(props["floor"]), quoted(props["ceiling"]))
         for j, (at, rings) in enumerate(polygons):
             suffix = f"-{j}" if len(polygons) > 1 else ""
             out.append(RawZone(f"{name}{suffix}", rings, floor, ceiling, at, written))
@@ -387,7 +383,7 @@ def read_openair(
         shells = ([ring] if ring else []) + circles
         if not shells:
             raise ImportFailure(f"{where}: airspace {name!r} has no area (no DP, DA, DB or DC)")
-        written = (_short(record.get("floor")), _short(record.get("ceiling")))
+        written = (quoted(record.get("floor")), quoted(record.get("ceiling")))
         for k, shell in enumerate(shells):
             suffix = f"-{k}" if len(shells) > 1 else ""
             out.append(RawZone(f"{name}{suffix}", [shell], limits[0], limits[1], where, written))
@@ -467,7 +463,7 @@ def read_ed269(text: str, label: str, frame: LocalFrame, classes: set[str] | Non
                 raise ImportFailure(f"{at}: horizontalProjection must be a Polygon or Circle")
             suffix = f"-{j}" if len(geometry) > 1 else ""
             written = tuple(
-                _short(f"{g.get(f'{k}Limit')} {unit} {g.get(f'{k}VerticalReference', 'AMSL')}")
+                quoted(f"{g.get(f'{k}Limit')} {unit} {g.get(f'{k}VerticalReference', 'AMSL')}")
                 for k in ("lower", "upper")
             )
             out.append(

@@ -66,10 +66,14 @@ def shorten(text: str, limit: int) -> str:
 
 def quoted(value: object, limit: int = 40) -> str:
     """A user's value quoted for a message (``repr``), shortened when long."""
-    text = str(value)
+    try:
+        text = str(value)
+    except ValueError:  # an int beyond Python's 4300-digit limit for str()
+        return "a number of thousands of digits"
     if len(text) <= limit:
         return repr(value) if isinstance(value, str) else text
-    return repr(text[:limit]) + f"… ({len(text)} characters)"
+    head = repr(text[:limit]) if isinstance(value, str) else text[:limit]
+    return f"{head}… ({len(text)} characters)"
 
 
 _VARYING = re.compile(r"'[^']*'|\"[^\"]*\"|\S*\d\S*")
