@@ -991,13 +991,22 @@ def generate(
     types: Annotated[
         str, typer.Option("--types", help="UAV types, comma-separated, cycled over the fleet.")
     ] = "heron-tp",
+    model: Annotated[
+        str,
+        typer.Option(
+            "--model",
+            help="extended: the paper's Sect. 4 model and objective (3'); basic: (2) and (3).",
+        ),
+    ] = "extended",
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Write an instance of the paper's Sect. 4.1.1 family (docs/performance.md)."""
     from uavdsl.bench.family import Family, FamilyError, mission_text
     from uavdsl.results.files import check_new_file, write_text_atomic
 
-    family = Family(seed, fine_steps, uavs, steps, waypoints, airspaces, tuple(types.split(",")))
+    family = Family(
+        seed, fine_steps, uavs, steps, waypoints, airspaces, tuple(types.split(",")), model
+    )
     try:
         text = mission_text(family)
     except FamilyError as exc:

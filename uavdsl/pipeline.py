@@ -26,7 +26,7 @@ def settings_for(
     method: str | None = None,
 ) -> SolveSettings:
     """The mission's ``solver`` section with command-line values winning; ``formulation:
-    paper`` starts from nothing unless a start is asked for."""
+    paper`` starts from nothing unless a start is asked for, and gets no score bound."""
     s = mission.spec.solver
     if start is None and mission.spec.formulation == "paper":
         start = "none"
@@ -39,6 +39,7 @@ def settings_for(
         start=s.start if start is None else start,
         race=s.race if race is None else race,
         method=s.method if method is None else method,
+        score_bound=s.score_bound and mission.spec.formulation != "paper",
     )
 
 

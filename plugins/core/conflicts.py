@@ -17,31 +17,16 @@ only if no other row's visits contain its visits.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 
 import networkx as nx
 
+from uavdsl.assembly.visit_gaps import pair_gaps
+
+__all__ = ["MAX_WINDOW", "clique_window", "conflict_cliques", "pair_gaps"]
+
 Visit = tuple[str, int]
 """(waypoint, coarse step)."""
-
-
-def pair_gaps(
-    positions: Mapping[str, tuple[float, float]],
-    radius: Mapping[str, float],
-    speed: float,
-    dt: float,
-) -> dict[tuple[str, str], int]:
-    """Per unordered pair (sorted ids) the fewest coarse steps between two visits; pairs that
-    may be visited at the same step are left out."""
-    ids = sorted(positions)
-    out = {}
-    for i, a in enumerate(ids):
-        for b in ids[i + 1 :]:
-            far = math.dist(positions[a], positions[b]) - radius[a] - radius[b]
-            if far > 0:
-                out[(a, b)] = math.ceil(far / (speed * dt) - 1e-9)
-    return out
 
 
 #: Longest window (coarse steps) of a clique row. Longer windows tighten the root bound of the

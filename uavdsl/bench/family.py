@@ -16,6 +16,11 @@ and n_f = 0..9 fine steps, and leaves the rest open. Our choices (docs/performan
   every waypoint more than the sensor radius outside — the UAV must fly round them, a visit
   never has to happen inside.
 
+Two models (``model``): ``extended`` (the default), the paper's Sect. 4 model — (2.3') with
+``C = 15 km``, ``E = 6371 km``, ``A_u = 0.005 km``, the flight dynamics of Sect. 2.1 and the mass
+dependencies of Sect. 2.2 with ``φ^{alt,1} = 0.5``, ``φ^{alt,2} = 1``, ``φ^fuel = 0`` and ``φ^acc``
+from eq. (4), objective (3'); ``basic``, model (2) with objective (3) and the constant range.
+
 All draws come from one ``random.Random(seed)`` (Mersenne Twister: the same numbers on every
 machine and Python version) and coordinates are rounded to 1 m, so a seed gives the same file
 everywhere. Fine steps, fleet and horizon do not change the draws of the positions: instances
@@ -42,6 +47,16 @@ ZONE_CORNERS = (5, 7)
 #: of the built-in types (heron-tp: 10 km) plus a margin.
 CLEARANCE = 12.0
 MAX_DRAWS = 10_000
+#: The models an instance can be written in (``extended`` is the paper's Sect. 4).
+MODELS = ("extended", "basic")
+#: The sections that turn the basic model into the paper's extended one (Sect. 4 data).
+EXTENDED_SECTIONS = (
+    "# The paper's extended model (Sect. 4): (2.3') with its C, E and A_u, the flight dynamics",
+    "# of Sect. 2.1 (required by mass_dynamics) and the mass dependencies of Sect. 2.2 with the",
+    "# paper's phi values (phi_acc from eq. (4)); objective (3').",
+    "operating_range: {mode: altitude, antenna_height: 0.005 km, C: 15 km, earth_radius: 6371 km}",
+    "mass_dynamics: {phi_fuel: 0, phi_alt1: 0.5, phi_alt2: 1}",
+)
 
 
 class FamilyError(ValueError):
@@ -59,10 +74,13 @@ class Family:
     waypoints: int = 15
     airspaces: int = 2
     types: tuple[str, ...] = field(default=("heron-tp",))
+    model: str = "extended"
+    """``extended`` (the paper's Sect. 4) or ``basic`` (model (2), objective (3))."""
 
     @property
     def name(self) -> str:
-        return f"toptw-s{self.seed}-f{self.fine_steps}-u{self.uavs}-t{self.steps}"
+        base = f"toptw-s{self.seed}-f{self.fine_steps}-u{self.uavs}-t{self.steps}"
+        return base if self.model == "extended" else f"{base}-{self.model}"
 
     def check(self) -> None:
         for label, value, low in (
@@ -77,6 +95,8 @@ class Family:
                 raise FamilyError(f"{label} must be >= {low}, got {value}")
         if not self.types:
             raise FamilyError("at least one UAV type")
+        if self.model not in MODELS:
+            raise FamilyError(f"model must be one of {', '.join(MODELS)}, got {self.model!r}")
 
 
 Point = tuple[float, float]
@@ -163,18 +183,25 @@ def mission_text(family: Family) -> str:
     )
     if family.types != ("heron-tp",):
         cmd += f" --types {','.join(family.types)}"
+    if family.model != "extended":
+        cmd += f" --model {family.model}"
+    model = (
+        "the paper's extended model, objective (3')"
+        if family.model == "extended"
+        else "the basic model (2), objective (3)"
+    )
     lines = [
         "# yaml-language-server: $schema=../schemas/mission.schema.json",
         "# Benchmark instance of the paper's Sect. 4.1.1 family (Schmidt & Fügenschuh 2023):",
         f"# {family.uavs} UAV(s) at a hub, {family.waypoints} windowed waypoints, "
         f"{family.steps} steps of 0.1 h,",
-        f"# {family.airspaces} restricted airspaces, n_f = {family.fine_steps}. "
-        "Generated (same seed, same file everywhere) by",
+        f"# {family.airspaces} restricted airspaces, n_f = {family.fine_steps}; {model}.",
+        "# Generated (same seed, same file everywhere) by",
         f"#     {cmd}",
         "# The choices the paper leaves open are listed in docs/performance.md.",
         f"name: {family.name}",
         f"description: Sect. 4.1.1 family, seed {family.seed}, n_f = {family.fine_steps}, "
-        f"{family.uavs} UAV(s), T = {family.steps}",
+        f"{family.uavs} UAV(s), T = {family.steps}, {family.model} model",
         f"time: {{steps: {family.steps}, dt: {DT:g}, fine_steps: {family.fine_steps}}}",
         f"area: {{min: [0, 0, 0], max: [{AREA[0]:g}, {AREA[1]:g}, {AREA[2]:g}]}}",
         "uavs:",
@@ -195,5 +222,7 @@ def mission_text(family: Family) -> str:
                 f"    - id: R-{i + 1}",
                 f"      prism: {{footprint: [{corners}], floor: 0, ceiling: {AREA[2]:g}}}",
             ]
+    if family.model == "extended":
+        lines += EXTENDED_SECTIONS
     lines += ["solver:", "  time_limit: 10 min"]
     return "\n".join(lines) + "\n"

@@ -20,6 +20,10 @@ from uavdsl.mission.model import Identifier
 from uavdsl.mission.problems import MissionError, Problem
 
 
+FamilyModel = Literal["extended", "basic"]
+EXTENDED: FamilyModel = "extended"
+
+
 class FamilyEntry(Section):
     """A product of Sect. 4.1.1 instances (every combination of the lists)."""
 
@@ -37,6 +41,8 @@ class FamilyEntry(Section):
     """Restricted airspaces per instance."""
     types: list[str] = Field(default_factory=lambda: ["heron-tp"], min_length=1)
     """UAV types, cycled over the fleet."""
+    models: list[FamilyModel] = Field(default_factory=lambda: [EXTENDED], min_length=1)
+    """``extended`` (the paper's Sect. 4 model and objective (3')) and/or ``basic`` ((2), (3))."""
 
     @model_validator(mode="after")
     def _ranges(self) -> FamilyEntry:
@@ -53,8 +59,10 @@ class FamilyEntry(Section):
 
     def instances(self) -> list[Family]:
         return [
-            Family(s, f, u, t, self.waypoints, self.airspaces, tuple(self.types))
-            for s, f, u, t in itertools.product(self.seeds, self.fine_steps, self.uavs, self.steps)
+            Family(s, f, u, t, self.waypoints, self.airspaces, tuple(self.types), model)
+            for model, s, f, u, t in itertools.product(
+                self.models, self.seeds, self.fine_steps, self.uavs, self.steps
+            )
         ]
 
 

@@ -242,8 +242,9 @@ class SolverOptions(Section):
     """Relative MIP gap at which the search stops (a fraction: ``0.01`` is 1 %; a gap of 1 would
     call any plan optimal)."""
     threads: int | None = Field(default=None, ge=1)
-    """HiGHS threads (the MIP search itself is single-threaded); at most the CPU cores available
-    on the machine that validates the mission."""
+    """HiGHS threads; at most the CPU cores available on the machine that validates the
+    mission. With ``options: {parallel: "on"}`` HiGHS ≥ 1.15 runs its tree search on that many
+    workers (measured: no gain over one on the Sect. 4.1.1 family, docs/performance.md)."""
     seed: int = Field(default=0, ge=0, le=2**31 - 1)
     """Random seed (HiGHS's ``random_seed``)."""
     start: Literal["routes", "grounded", "none"] = "routes"
@@ -255,6 +256,11 @@ class SolverOptions(Section):
     optimise (3) at that score (the same optimum whenever the subordinate terms cannot outweigh
     a score step, else ``direct``). ``auto``: ``direct`` (measured faster to full proof,
     docs/performance.md)."""
+    score_bound: bool = True
+    """Bound the score with the route master of :mod:`uavdsl.solver.score_bound` before the
+    search: ``score ≤ S̄`` joins the model (the score is fixed at ``S̄`` once a plan flies it) and
+    the reported bound is at most ``S̄`` plus the most the other terms can add. Off under
+    ``formulation: paper``."""
     race: int = Field(default=1, ge=1, le=64)
     """Racers: that many HiGHS searches with seeds ``seed``, ``seed + 1``, … on as many cores,
     the first to settle the model wins (``uavdsl.solver.race``); 1 solves in this process."""

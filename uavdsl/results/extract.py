@@ -157,6 +157,12 @@ def extract_solution(built: BuiltModel, outcome: SolveOutcome, settings: SolveSe
                 if outcome.score_proof_seconds is None
                 else round(outcome.score_proof_seconds, 3)
             ),
+            "score_bound": outcome.score_bound,
+            "score_bound_seconds": (
+                None
+                if outcome.score_bound_seconds is None
+                else round(outcome.score_bound_seconds, 3)
+            ),
         },
         requested_gap=requested_gap(mission, settings),
         model_size=model_size(built),

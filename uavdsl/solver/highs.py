@@ -149,6 +149,7 @@ class SolveSettings:
     start: str = "routes"
     race: int = 1
     method: str = "auto"
+    score_bound: bool = True
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -159,6 +160,7 @@ class SolveSettings:
             "start": self.start,
             "race": self.race,
             "method": self.method,
+            "score_bound": self.score_bound,
             "options": dict(self.options),
         }
 
@@ -173,6 +175,8 @@ class Progress:
     gap: str | None = None
     nodes: int | None = None
     phase: str = "presolve"
+    score_bound: float | None = None
+    """``S̄`` of the route master, shown beside HiGHS's bound."""
 
     @property
     def elapsed(self) -> float:
@@ -206,6 +210,10 @@ class SolveOutcome:
     first_plan_seconds: float | None = None
     """Seconds from the start of the solve (its starting heuristic included) to the first
     feasible plan: the start's, else HiGHS's first incumbent; ``None`` without any."""
+    score_bound: float | None = None
+    """``S̄`` of :mod:`uavdsl.solver.score_bound`: no plan scores more (``None``: not computed)."""
+    score_bound_seconds: float | None = None
+    """Seconds the route master took."""
 
     @property
     def has_solution(self) -> bool:

@@ -41,6 +41,14 @@ from uavdsl.solver.lexicographic import solve_prepared
 from uavdsl.solver.relaxed import complete, solve_relaxed
 from uavdsl.solver.route_mip import plan_routes_exact
 from uavdsl.solver.routes import PLANNING_SPEED_SHARE, PlanningUav, Route, plan_routes
+from uavdsl.solver.score_bound import (
+    bound_budget,
+    clamp,
+    progress_with,
+    score_bound,
+    score_rows,
+    start_score,
+)
 from uavdsl.timegrid import TimeGrid
 
 #: Share of the route start's time left that one exact route plan may take (usually < 5 s).
@@ -413,6 +421,11 @@ def solve_with_start(
     model = built.model
     t0 = time.perf_counter()
     start, used, solver = None, None, None
+    bound = (
+        score_bound(built, bound_budget(settings.time_limit))
+        if settings.score_bound and built.mission.spec.waypoints
+        else None
+    )
     if settings.start in ("routes", "grounded"):
         # without waypoints the start is the speed relaxation, which also settles infeasibility:
         # most of the time goes there
@@ -453,6 +466,7 @@ def solve_with_start(
     spent = time.perf_counter() - t0
     if settings.time_limit is not None:
         settings = dataclasses.replace(settings, time_limit=max(1.0, settings.time_limit - spent))
+    flown = start_score(built, start)
     if settings.race > 1:
         from uavdsl.solver.race import race
 
@@ -461,7 +475,17 @@ def solve_with_start(
         )
     else:
         solver = None  # free the start's instance before the main search loads its own
-        outcome = solve_prepared(built, settings, log_path, on_progress, start)
+        with score_rows(built, bound, flown):
+            outcome = solve_prepared(
+                built, settings, log_path, progress_with(on_progress, built, bound), start
+            )
+    if bound is not None:
+        clamp(outcome, built, bound, settings.gap)
+        if flown is not None and flown >= bound.score - 1e-6:
+            outcome.score_proof_seconds = spent
+        elif outcome.has_solution and start_score(built, _values(model) or None) == bound.score:
+            # the search flew S̄: proven by its end at the latest
+            outcome.score_proof_seconds = outcome.seconds + spent
     outcome.seconds += spent
     outcome.start = used if start is not None else None
     outcome.start_seconds = spent
