@@ -67,8 +67,11 @@ figures: $(STAMP)
 	  cp out/figures/$$n/plot.png docs/figures/missions/$$n.png && echo "figure: $$n"'
 
 ## performance: run (or --resume) the benchmarks of docs/performance.md and refill its tables
-## (about 2 h on 2 cores; the runs stay in out/bench-*, so an interrupted run resumes)
+## (about 2.7 h on 2 cores; the runs stay in out/bench-*, so an interrupted run resumes)
 performance: $(STAMP)
+	$(BIN)/uavdsl bench benchmarks/proof.yaml -o out/bench-proof --resume --doc docs/performance.md
+	$(BIN)/uavdsl bench benchmarks/fleet4.yaml -o out/bench-fleet4 --resume --doc docs/performance.md
+	$(BIN)/uavdsl bench benchmarks/threads.yaml -o out/bench-threads --workers 1 --resume --doc docs/performance.md
 	$(BIN)/uavdsl bench benchmarks/quick.yaml -o out/bench-quick --resume --doc docs/performance.md
 	$(BIN)/uavdsl bench benchmarks/medium.yaml -o out/bench-medium --resume --doc docs/performance.md
 	$(BIN)/uavdsl bench benchmarks/paper-long.yaml -o out/bench-paper-long --resume --doc docs/performance.md

@@ -79,8 +79,10 @@ class Family:
 
     @property
     def name(self) -> str:
-        base = f"toptw-s{self.seed}-f{self.fine_steps}-u{self.uavs}-t{self.steps}"
-        return base if self.model == "extended" else f"{base}-{self.model}"
+        name = f"toptw-s{self.seed}-f{self.fine_steps}-u{self.uavs}-t{self.steps}"
+        if self.types != ("heron-tp",):
+            name += "-" + "+".join(self.types)
+        return name if self.model == "extended" else f"{name}-{self.model}"
 
     def check(self) -> None:
         for label, value, low in (

@@ -19,7 +19,6 @@ from uavdsl.mission.base import Seconds, Section
 from uavdsl.mission.model import Identifier
 from uavdsl.mission.problems import MissionError, Problem
 
-
 FamilyModel = Literal["extended", "basic"]
 EXTENDED: FamilyModel = "extended"
 
