@@ -242,6 +242,9 @@ def test_solver_section_of_the_yaml_is_used_without_flags(small: Run) -> None:
     assert solver.pop("method_used") == "direct"  # auto
     score_proof = solver.pop("score_proof_seconds")
     assert score_proof is None or 0 < score_proof <= small.sol["solve_seconds"]
+    visited = sum(1 for u in small.sol["uavs"] for _ in u["visits"])
+    assert solver.pop("score_ceiling") >= visited  # every score 1 here
+    assert 0 <= solver.pop("score_ceiling_seconds") <= small.sol["solve_seconds"]
     assert solver == {
         "name": "highs",
         "version": highspy.Highs().version(),
@@ -252,6 +255,8 @@ def test_solver_section_of_the_yaml_is_used_without_flags(small: Run) -> None:
         "start": "routes",
         "race": 1,
         "method": "auto",
+        "score_bound": True,
+        "symmetry": True,
         "formulation": "strong",
         "options": {},
     }
@@ -452,7 +457,9 @@ def test_force_overwrites(small: Run, tmp_path: Path) -> None:
     log = (folder / "solver.log").read_text(encoding="utf-8")
     # rewritten, not appended: one report per search (lexicographic: two phases)
     assert log.count("Solving report") == 1 + log.count("===== phase 2")
-    assert f"MIP has {sol['model_size']['rows']} rows" in log  # the tiny mission's model
+    # the tiny mission's model, and the search's row of the score bound
+    assert sol["solver"]["score_ceiling"] is not None
+    assert f"MIP has {sol['model_size']['rows'] + 1} rows" in log
 
 
 def test_default_folder_is_named_after_the_mission(
@@ -900,7 +907,24 @@ def test_solve_settings_as_dict() -> None:
         "start": "routes",
         "race": 1,
         "method": "auto",
+        "score_bound": True,
+        "symmetry": True,
         "options": {"a": 1},
     }
     d["options"]["b"] = 2
     assert s.options == {"a": 1}  # a copy
+
+
+def test_time_limit_is_the_budget_to_the_written_result() -> None:
+    from uavdsl.pipeline import MIN_SOLVE_SECONDS, within_budget
+
+    asked = SolveSettings(time_limit=60.0)
+    budget, note = within_budget(asked, used=10.0)
+    assert budget.time_limit == pytest.approx(60.0 - 10.0 - 3.0)  # 5 % kept for writing
+    assert note is None and asked.time_limit == 60.0
+    budget, note = within_budget(SolveSettings(time_limit=600.0), used=100.0)
+    assert budget.time_limit == pytest.approx(600.0 - 100.0 - 5.0)  # at most 5 s kept
+    budget, note = within_budget(SolveSettings(time_limit=10.0), used=12.0)
+    assert budget.time_limit == MIN_SOLVE_SECONDS
+    assert note is not None and "12.0 s of the 10 s time limit" in note
+    assert within_budget(SolveSettings(), used=99.0) == (SolveSettings(), None)

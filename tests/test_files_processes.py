@@ -552,8 +552,9 @@ def test_solution_that_breaks_the_rows_is_an_error(
 
     def corrupting_primals(self: Any, vars_to_load: Any = None) -> Any:
         values = get_primals(self, vars_to_load)
+        core = getattr(self._model, "core", None)  # the main model, not the route master's
         for v in values:  # every x position 30 km off, as a loader bug might do it
-            if v.parent_component() is self._model.core.x:
+            if core is not None and v.parent_component() is core.x:
                 values[v] += 30.0
         return values
 

@@ -10,6 +10,7 @@ formulation).
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 import random
 from pathlib import Path
@@ -68,7 +69,7 @@ def test_master_optimum_is_at_least_every_plan_of_the_leg_bound(seed: int) -> No
     assert len({s.waypoint for s in stops}) == len(stops)
     for s in stops:
         assert s.step in steps[("U", s.waypoint)]
-    for a, b in zip(stops, stops[1:], strict=False):
+    for a, b in itertools.pairwise(stops):
         assert b.step - a.step >= _gap(gaps, a.waypoint, b.waypoint)
 
 
@@ -96,7 +97,7 @@ def test_bound_holds_on_solved_missions(name: str) -> None:
     solved = solve_loaded(mission, settings)
     sol = solved.solution
     assert sol.status in ("optimal", "feasible")
-    bound = sol.solver["score_bound"]
+    bound = sol.solver["score_ceiling"]
     assert bound is not None
     flown = sum(w.score for w in mission.spec.waypoints if w.id in set(sol.visited()))
     assert flown <= bound + 1e-9
@@ -109,7 +110,7 @@ def test_bound_holds_on_solved_missions(name: str) -> None:
     for uid, p in built.ctx.uavs.items():
         mine = sorted((k, w) for u, w, k in _visit_steps(sol) if u == uid)
         speed = built.ctx.envelopes[uid].max_ground_speed
-        for (k1, a), (k2, b) in zip(mine, mine[1:], strict=False):
+        for (k1, a), (k2, b) in itertools.pairwise(mine):
             far = math.dist(pos[a], pos[b]) - 2 * p.sensor_radius
             assert (k2 - k1) * built.ctx.grid.dt * speed >= far - 1e-6, (a, b)
 
@@ -126,7 +127,7 @@ def test_score_is_fixed_and_proven_when_the_start_flies_the_bound() -> None:
     mission = load_mission(MISSIONS / "quickstart.yaml")
     settings = dataclasses.replace(settings_for(mission, time_limit=600), options={**NODES})
     sol = solve_loaded(mission, settings).solution
-    assert sol.solver["score_bound"] == 3
+    assert sol.solver["score_ceiling"] == 3
     assert sol.solver["score_proof_seconds"] is not None
     assert sorted(sol.visited()) == ["bridge", "harbour", "lighthouse"]
 
@@ -152,7 +153,7 @@ def test_paper_formulation_gets_no_score_bound() -> None:
     settings = settings_for(mission, time_limit=600)
     assert settings.score_bound is False
     solved = solve_loaded(mission, dataclasses.replace(settings, options={**NODES}))
-    assert solved.solution.solver["score_bound"] is None
+    assert solved.solution.solver["score_ceiling"] is None
 
 
 def test_generated_models() -> None:

@@ -423,9 +423,20 @@ def test_margin_violation(airspace: Solved) -> None:
 
 
 def _zone_between_samples(sol: Solution) -> tuple[int, str]:
-    """A small box around the midpoint of one flown segment that contains neither end."""
+    """A small box around the midpoint of one flown segment that contains neither end: the
+    segment of least acceleration, so the flown arc (bulging ``|a| Δt_f² / 8`` from the chord)
+    passes through the box too."""
     traj = sol.uavs[0]
-    t = _airborne_fine(sol, traj)[1]
+    dt = sol.time_grid.dt_fine
+
+    def length(t: int) -> float:
+        return math.dist(
+            (traj.x[t], traj.y[t], traj.z[t]), (traj.x[t + 1], traj.y[t + 1], traj.z[t + 1])
+        )
+
+    steps = [t for t in _airborne_fine(sol, traj) if length(t) > 4.0]
+    t = min(steps, key=lambda t: math.hypot(traj.ax[t], traj.ay[t]))
+    assert math.hypot(traj.ax[t], traj.ay[t]) * dt * dt / 8 < 0.5  # the arc stays in the box
     a = (traj.x[t], traj.y[t], traj.z[t])
     b = (traj.x[t + 1], traj.y[t + 1], traj.z[t + 1])
     assert math.dist(a, b) > 4.0

@@ -24,6 +24,7 @@ import json
 import os
 import signal
 import sys
+import time
 from collections.abc import Callable
 from enum import StrEnum
 from pathlib import Path
@@ -549,10 +550,11 @@ def solve(
     complete; SIGINT/SIGTERM stop HiGHS and keep its best plan (exit 130/143).
     """
     from uavdsl.assembly.builder import build_model
-    from uavdsl.pipeline import settings_for
+    from uavdsl.pipeline import settings_for, within_budget
     from uavdsl.results.files import OutputFolder, default_output_dir
     from uavdsl.solver.highs import InterruptGuard
 
+    began = time.perf_counter()  # the time limit is the budget from here to the written result
     cores = available_cores()
     for name, value, ok, rule in (
         ("--time-limit", time_limit, time_limit is None or time_limit > 0, "> 0"),
@@ -593,8 +595,13 @@ def solve(
                 loaded, time_limit, gap, threads, seed, start.value if start else None, race
             )
             built = build_model(loaded)
+            budget, late = within_budget(settings, time.perf_counter() - began)
+            if late is not None:
+                err.print(f"warning: {late}", markup=False)
             with guard.deferred():  # from here a signal stops HiGHS, never our own writing
-                solution = _solve_into(target, built, settings, guard, quiet or as_json, as_json)
+                solution = _solve_into(
+                    target, built, settings, guard, quiet or as_json, as_json, budget
+                )
         if exports and solution.uavs:
             _write_exports(solution, exports, target.target, None, force, quiet=as_json)
         if plot_to is not None and solution.uavs:
@@ -609,9 +616,12 @@ def _solve_into(
     guard: InterruptGuard,
     quiet: bool,
     as_json: bool = False,
+    budget: SolveSettings | None = None,
 ) -> Solution:
     """Solve with the live log in the staging folder, write and commit the result, print the
-    summary; after SIGINT/SIGTERM keep the incumbent (exit 128 + signal) or write nothing."""
+    summary; after SIGINT/SIGTERM keep the incumbent (exit 128 + signal) or write nothing.
+    ``budget``: the settings with the time left of the limit (``settings`` as asked are
+    recorded)."""
     from uavdsl.results.extract import extract_solution
     from uavdsl.results.files import OutputWriteError
     from uavdsl.solver.highs import Interrupted
@@ -620,7 +630,9 @@ def _solve_into(
 
     staging = target.stage()  # only now: a build error leaves no folder behind
     with ProgressDisplay(enabled=not quiet, name=built.mission.name) as display:
-        outcome = solve_with_start(built, settings, staging / "solver.log", display.update)
+        outcome = solve_with_start(
+            built, budget or settings, staging / "solver.log", display.update
+        )
     if guard.signum is not None and not outcome.has_solution:
         raise Interrupted(guard.signum)  # nothing worth keeping
     solution = extract_solution(built, outcome, settings)

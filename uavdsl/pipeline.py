@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,7 +27,8 @@ def settings_for(
     method: str | None = None,
 ) -> SolveSettings:
     """The mission's ``solver`` section with command-line values winning; ``formulation:
-    paper`` starts from nothing unless a start is asked for, and gets no score bound."""
+    paper`` starts from nothing unless a start is asked for, and gets no score bound and no
+    symmetry rows."""
     s = mission.spec.solver
     if start is None and mission.spec.formulation == "paper":
         start = "none"
@@ -40,7 +42,33 @@ def settings_for(
         race=s.race if race is None else race,
         method=s.method if method is None else method,
         score_bound=s.score_bound and mission.spec.formulation != "paper",
+        symmetry=s.symmetry and mission.spec.formulation != "paper",
     )
+
+
+#: Share of a time limit kept for extracting and writing the result, and its cap (seconds).
+WRITE_SHARE = 0.05
+WRITE_SECONDS = 5.0
+#: The least a solve gets when loading and building used up the limit: the start's grounded
+#: plan still fits (a written plan beats none).
+MIN_SOLVE_SECONDS = 1.0
+
+
+def within_budget(settings: SolveSettings, used: float) -> tuple[SolveSettings, str | None]:
+    """The solve's share of a wall-clock time limit of which loading and building took
+    ``used`` seconds: what is left, less the share kept for writing the result; with a note
+    when the build left less than :data:`MIN_SOLVE_SECONDS` (the solve then gets that)."""
+    if settings.time_limit is None:
+        return settings, None
+    limit = settings.time_limit
+    left = limit - used - min(WRITE_SECONDS, WRITE_SHARE * limit)
+    note = None
+    if left < MIN_SOLVE_SECONDS:
+        note = (
+            f"loading and building took {used:.1f} s of the {limit:g} s time limit: the solve "
+            f"gets {MIN_SOLVE_SECONDS:g} s, the result comes later than the limit asks"
+        )
+    return dataclasses.replace(settings, time_limit=max(MIN_SOLVE_SECONDS, left)), note
 
 
 @dataclass

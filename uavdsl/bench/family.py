@@ -81,7 +81,7 @@ class Family:
     def name(self) -> str:
         name = f"toptw-s{self.seed}-f{self.fine_steps}-u{self.uavs}-t{self.steps}"
         if self.types != ("heron-tp",):
-            name += "-" + "+".join(self.types)
+            name += "-" + "_".join(self.types)
         return name if self.model == "extended" else f"{name}-{self.model}"
 
     def check(self) -> None:

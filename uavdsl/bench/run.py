@@ -46,7 +46,7 @@ COLUMNS = (
     "verified",
     "first_plan_seconds",
     "score_proof_seconds",
-    "score_bound",
+    "score_ceiling",
     "proof_seconds",
     "solve_seconds",
     "build_seconds",
@@ -110,6 +110,9 @@ def run_one(args: RunArgs) -> dict[str, Any]:
     )
     if s.options:
         settings = dataclasses.replace(settings, options={**settings.options, **s.options})
+    for knob in ("score_bound", "symmetry"):  # ablations of the solve engine
+        if getattr(s, knob) is not None:
+            settings = dataclasses.replace(settings, **{knob: getattr(s, knob)})
     t0 = time.perf_counter()
     built = build_model(mission)
     size = model_size(built)
@@ -148,7 +151,7 @@ def run_one(args: RunArgs) -> dict[str, Any]:
         "verified": verified,
         "first_plan_seconds": outcome.first_plan_seconds,
         "score_proof_seconds": outcome.score_proof_seconds,
-        "score_bound": outcome.score_bound,
+        "score_ceiling": outcome.score_ceiling,
         "proof_seconds": outcome.seconds if solution.status == "optimal" else None,
         "solve_seconds": outcome.seconds,
         "build_seconds": build_seconds,

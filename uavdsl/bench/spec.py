@@ -101,6 +101,10 @@ class Setting(Section):
     """Solve method (``solver.method``): score first, or one direct search on (3)."""
     race: int | None = Field(default=None, ge=1, le=64)
     """Racers per run (``solver.race``): each takes a core, so run fewer runs at once."""
+    score_bound: bool | None = None
+    """``solver.score_bound``: the route master's score bound (default: the mission's)."""
+    symmetry: bool | None = None
+    """``solver.symmetry``: ordering rows for identical UAVs (default: the mission's)."""
     options: dict[str, bool | int | float | str] = Field(default_factory=dict)
     """Raw HiGHS options."""
 

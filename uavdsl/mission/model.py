@@ -261,6 +261,10 @@ class SolverOptions(Section):
     search: ``score ≤ S̄`` joins the model (the score is fixed at ``S̄`` once a plan flies it) and
     the reported bound is at most ``S̄`` plus the most the other terms can add. Off under
     ``formulation: paper``."""
+    symmetry: bool = True
+    """Order identical UAVs (same type, start, end, no per-UAV setting) by their visits while
+    the search runs (:mod:`uavdsl.solver.symmetry`): a fleet of k of them has k! copies of
+    every plan. Off under ``formulation: paper``."""
     race: int = Field(default=1, ge=1, le=64)
     """Racers: that many HiGHS searches with seeds ``seed``, ``seed + 1``, … on as many cores,
     the first to settle the model wins (``uavdsl.solver.race``); 1 solves in this process."""

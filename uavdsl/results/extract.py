@@ -157,11 +157,11 @@ def extract_solution(built: BuiltModel, outcome: SolveOutcome, settings: SolveSe
                 if outcome.score_proof_seconds is None
                 else round(outcome.score_proof_seconds, 3)
             ),
-            "score_bound": outcome.score_bound,
-            "score_bound_seconds": (
+            "score_ceiling": outcome.score_ceiling,
+            "score_ceiling_seconds": (
                 None
-                if outcome.score_bound_seconds is None
-                else round(outcome.score_bound_seconds, 3)
+                if outcome.score_ceiling_seconds is None
+                else round(outcome.score_ceiling_seconds, 3)
             ),
         },
         requested_gap=requested_gap(mission, settings),

@@ -150,6 +150,7 @@ class SolveSettings:
     race: int = 1
     method: str = "auto"
     score_bound: bool = True
+    symmetry: bool = True
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -161,6 +162,7 @@ class SolveSettings:
             "race": self.race,
             "method": self.method,
             "score_bound": self.score_bound,
+            "symmetry": self.symmetry,
             "options": dict(self.options),
         }
 
@@ -175,7 +177,7 @@ class Progress:
     gap: str | None = None
     nodes: int | None = None
     phase: str = "presolve"
-    score_bound: float | None = None
+    score_ceiling: float | None = None
     """``S̄`` of the route master, shown beside HiGHS's bound."""
 
     @property
@@ -210,9 +212,9 @@ class SolveOutcome:
     first_plan_seconds: float | None = None
     """Seconds from the start of the solve (its starting heuristic included) to the first
     feasible plan: the start's, else HiGHS's first incumbent; ``None`` without any."""
-    score_bound: float | None = None
+    score_ceiling: float | None = None
     """``S̄`` of :mod:`uavdsl.solver.score_bound`: no plan scores more (``None``: not computed)."""
-    score_bound_seconds: float | None = None
+    score_ceiling_seconds: float | None = None
     """Seconds the route master took."""
 
     @property

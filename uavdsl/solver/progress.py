@@ -59,7 +59,7 @@ class ProgressDisplay:
         )
         bnd = "-" if p.bound is None or abs(p.bound) == float("inf") else f"{p.bound:.6g}"
         nodes = "" if p.nodes is None else f"  nodes {p.nodes}"
-        score = "" if p.score_bound is None else f"  score ≤ {p.score_bound:g}"
+        score = "" if p.score_ceiling is None else f"  score ≤ {p.score_ceiling:g}"
         return Text(
             f"solving {self.name}: {p.elapsed:6.1f} s  {p.phase}  incumbent {inc}  bound {bnd}  "
             f"gap {p.gap or '-'}{nodes}{score}"

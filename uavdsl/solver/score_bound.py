@@ -186,12 +186,12 @@ def score_rows(built: BuiltModel, bound: ScoreBound | None, flown: float | None)
 
 
 def clamp(outcome: SolveOutcome, built: BuiltModel, bound: ScoreBound, wanted_gap: float) -> None:
-    """Report ``min(HiGHS's bound, S̄ + R)``, its gap, and ``optimal`` when that closes the
-    user's gap."""
-    outcome.score_bound = bound.score
-    outcome.score_bound_seconds = bound.seconds
+    """Record ``S̄``; report ``min(HiGHS's bound, S̄ + R)``, its gap, and ``optimal`` when that
+    closes the user's gap (not for an infeasible model or an error)."""
+    outcome.score_ceiling = bound.score
+    outcome.score_ceiling_seconds = bound.seconds
     cap = objective_bound(built, bound.score)
-    if cap is None:
+    if cap is None or outcome.status in ("infeasible", "error"):  # no plan: no bound to report
         return
     if outcome.bound is None or cap < outcome.bound:
         outcome.bound = cap
@@ -215,7 +215,7 @@ def progress_with(
     report = on_progress
 
     def show(p: Progress) -> None:
-        p.score_bound = bound.score
+        p.score_ceiling = bound.score
         if cap is not None and (p.bound is None or cap < p.bound):
             p.bound = cap
         report(p)

@@ -19,6 +19,7 @@ choices rarely fit. Two starts help:
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import time
@@ -49,6 +50,7 @@ from uavdsl.solver.score_bound import (
     score_rows,
     start_score,
 )
+from uavdsl.solver.symmetry import order_routes, symmetry_rows
 from uavdsl.timegrid import TimeGrid
 
 #: Share of the route start's time left that one exact route plan may take (usually < 5 s).
@@ -251,6 +253,7 @@ def route_start(
             )
         if routes is None or not any(r.stops for r in routes):
             continue
+        routes = order_routes(built, routes)  # identical UAVs in key order: the symmetry rows
         key = sorted((r.uav, s.waypoint, s.step) for r in routes for s in r.stops)
         if key in tried or (best is not None and plan_score(routes) <= best[0]):
             continue
@@ -475,7 +478,8 @@ def solve_with_start(
         )
     else:
         solver = None  # free the start's instance before the main search loads its own
-        with score_rows(built, bound, flown):
+        ordered = symmetry_rows(built, start) if settings.symmetry else contextlib.nullcontext()
+        with score_rows(built, bound, flown), ordered:
             outcome = solve_prepared(
                 built, settings, log_path, progress_with(on_progress, built, bound), start
             )
