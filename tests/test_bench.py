@@ -593,8 +593,9 @@ def test_smoke_bench_local(local_bench: BenchRun) -> None:
         assert int(by[(mission, "paper")]["binaries"]) >= int(by[(mission, "strong")]["binaries"])
     summary = (local_bench.folder / "summary.md").read_text(encoding="utf-8")
     assert summary.startswith("# Bench smoke")
-    assert re.search(r"^\| strong \| n_f = 1 \| 1 \| 12 \| 2 \| 2 \|", summary, re.M), summary
-    assert re.search(r"^\| paper \| n_f = 1 \| 1 \| 12 \| 2 \| 2 \|", summary, re.M), summary
+    for setting in ("strong", "paper"):  # the family's default model: the paper's extended one
+        row = rf"^\| {setting} \| n_f = 1, extended \| 1 \| 12 \| 2 \| 2 \|"
+        assert re.search(row, summary, re.M), summary
     assert "Bounds: every reported bound is at least the best verified objective" in summary
     for mission, setting in itertools.product(SMOKE_MISSIONS, SMOKE_SETTINGS):
         assert (local_bench.folder / "runs" / f"{mission}--{setting}" / "solution.json").is_file()

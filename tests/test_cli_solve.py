@@ -256,7 +256,7 @@ def test_solver_section_of_the_yaml_is_used_without_flags(small: Run) -> None:
         "race": 1,
         "method": "auto",
         "score_bound": True,
-        "symmetry": True,
+        "symmetry": False,
         "formulation": "strong",
         "options": {},
     }
@@ -457,9 +457,10 @@ def test_force_overwrites(small: Run, tmp_path: Path) -> None:
     log = (folder / "solver.log").read_text(encoding="utf-8")
     # rewritten, not appended: one report per search (lexicographic: two phases)
     assert log.count("Solving report") == 1 + log.count("===== phase 2")
-    # the tiny mission's model, and the search's row of the score bound
-    assert sol["solver"]["score_ceiling"] is not None
-    assert f"MIP has {sol['model_size']['rows'] + 1} rows" in log
+    # the tiny mission's model, and the row fixing the score where the start flies its bound
+    solver = sol["solver"]
+    fixed = solver["score_proof_seconds"] == solver["start_seconds"]
+    assert f"MIP has {sol['model_size']['rows'] + fixed} rows" in log
 
 
 def test_default_folder_is_named_after_the_mission(
@@ -908,7 +909,7 @@ def test_solve_settings_as_dict() -> None:
         "race": 1,
         "method": "auto",
         "score_bound": True,
-        "symmetry": True,
+        "symmetry": False,
         "options": {"a": 1},
     }
     d["options"]["b"] = 2

@@ -43,6 +43,10 @@ class Group:
     uavs: str
     steps: str
     family: bool
+    model: str = ""
+    """``extended``/``basic`` (empty in results of older benches and for files)."""
+    types: str = ""
+    """The family's UAV types (``+``-joined), empty for the default."""
 
 
 @dataclass
@@ -105,6 +109,8 @@ def group_stats(rows: list[Row]) -> dict[Group, GroupStats]:
             r.get("uavs", ""),
             r.get("steps", ""),
             family,
+            r.get("model", ""),
+            "" if r.get("types", "") in ("", "heron-tp") else r.get("types", ""),
         )
         groups[key if family else Group(r["setting"], r["mission"], "", "", False)].append(r)
     out = {}
@@ -151,10 +157,12 @@ def summary_markdown(rows: list[Row]) -> str:
         "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for key in sorted(
-        stats, key=lambda g: (not g.family, g.fine_steps, g.uavs, g.steps, g.setting)
+        stats,
+        key=lambda g: (not g.family, g.model, g.types, g.fine_steps, g.uavs, g.steps, g.setting),
     ):
         s = stats[key]
         what = f"n_f = {key.fine_steps}" if key.family else key.fine_steps
+        what += "".join(f", {x}" for x in (key.model, key.types) if x and key.family)
         gap = "–" if s.median_gap is None else f"{100 * s.median_gap:.1f} %"
         lines.append(
             f"| {key.setting} | {what} | {key.uavs or '–'} | {key.steps or '–'} | {s.runs} "

@@ -258,13 +258,15 @@ class SolverOptions(Section):
     docs/performance.md)."""
     score_bound: bool = True
     """Bound the score with the route master of :mod:`uavdsl.solver.score_bound` before the
-    search: ``score ≤ S̄`` joins the model (the score is fixed at ``S̄`` once a plan flies it) and
-    the reported bound is at most ``S̄`` plus the most the other terms can add. Off under
+    search: the reported bound is at most ``S̄`` plus the most the other terms can add, and the
+    search runs with the score fixed at ``S̄`` once the start flies it. Off under
     ``formulation: paper``."""
-    symmetry: bool = True
+    symmetry: bool = False
     """Order identical UAVs (same type, start, end, no per-UAV setting) by their visits while
     the search runs (:mod:`uavdsl.solver.symmetry`): a fleet of k of them has k! copies of
-    every plan. Off under ``formulation: paper``."""
+    every plan. Off by default: on four-UAV fleets the rows left HiGHS's bound at 5.1–5.4 %
+    where it reached 3.8 % without them (docs/performance.md). Never under ``formulation:
+    paper``."""
     race: int = Field(default=1, ge=1, le=64)
     """Racers: that many HiGHS searches with seeds ``seed``, ``seed + 1``, … on as many cores,
     the first to settle the model wins (``uavdsl.solver.race``); 1 solves in this process."""

@@ -150,7 +150,7 @@ class SolveSettings:
     race: int = 1
     method: str = "auto"
     score_bound: bool = True
-    symmetry: bool = True
+    symmetry: bool = False
 
     def as_dict(self) -> dict[str, Any]:
         return {

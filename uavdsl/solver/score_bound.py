@@ -15,10 +15,9 @@ range), with leg times that every plan the full model can fly respects:
 
 Every plan of the full model maps to a route of the master with the same score, so the
 master's optimum — and HiGHS's dual bound of it, when the master is not solved to the end —
-bounds the full model's score. The solve adds ``score ≤ S̄`` to the full MIP and reports
-``min(HiGHS's bound, S̄ + R)`` with ``R`` the most the subordinate terms can add
-(:func:`objective_bound`). Where a flown plan reaches ``S̄``, the score is proven and the rest of
-the search optimises the subordinate terms at that score.
+bounds the full model's score. The solve reports ``min(HiGHS's bound, S̄ + R)`` with ``R`` the
+most the subordinate terms can add (:func:`objective_bound`). Where the start flies ``S̄``, the
+score is proven and the search runs with ``score = S̄``, optimising the subordinate terms only.
 
 The master can be weaker than the full model (it knows nothing of climbs, bands, airspaces or
 fuel); ``tests/test_score_bound.py`` checks it against solved plans and against random flyable
@@ -48,6 +47,9 @@ SCORE_TERM = "core.objective.score"
 #: The visit families the master stands in for: a plugin that replaces one of them may let a
 #: UAV score where the master's leg bound does not hold, so the bound is then not computed.
 VISIT_FAMILIES = ("core.visit_distance", "core.visit_once", "core.objective.score")
+#: Share of a score quantum a dual bound may fall short of the next multiple and still count
+#: as reaching it (HiGHS's tolerances are ~1e-6; erring high only weakens the bound).
+QUANTUM_SLACK = 1e-3
 
 
 @dataclass(frozen=True)
@@ -121,8 +123,10 @@ def score_bound(built: BuiltModel, time_limit: float) -> ScoreBound | None:
         return None
     bound = plan.bound
     q = score_quantum(built)
-    if q is not None:  # an integral score cannot exceed the largest multiple below the bound
-        bound = math.floor(bound / q + 1e-6) * q
+    if q is not None:
+        # an integral score cannot exceed the largest multiple below the bound; the slack keeps
+        # a dual bound that HiGHS's tolerances put just below a multiple (10.99999) at it
+        bound = math.floor(bound / q + QUANTUM_SLACK) * q
     return ScoreBound(max(plan.score, bound), plan, time.perf_counter() - t0)
 
 
@@ -166,21 +170,29 @@ def start_score(built: BuiltModel, start: list[tuple[Any, float]] | None) -> flo
 
 @contextlib.contextmanager
 def score_rows(built: BuiltModel, bound: ScoreBound | None, flown: float | None) -> Iterator[bool]:
-    """While the search runs: ``score ≤ S̄`` in the model, or ``score = S̄`` where a plan already
-    flies ``S̄`` and (3) is lexicographic (no plan of a lower score can then be optimal, see
-    :mod:`uavdsl.solver.lexicographic`). Yields whether the score is fixed."""
-    model = built.model
-    if bound is None:
+    """While the search runs: ``score = S̄`` where a plan already flies ``S̄`` and (3) is
+    lexicographic (no plan of a lower score can then be optimal, see
+    :mod:`uavdsl.solver.lexicographic`). Yields whether the score is fixed.
+
+    A mere ``score ≤ S̄`` is left out: on two-types-airspace (S̄ = 8, 7 flown) it took HiGHS
+    from 54 s to 95 s to the same optimum, and on the Sect. 4.1.1 family it moved nothing;
+    the bound it would give is reported by :func:`clamp` anyway."""
+    fixed = (
+        bound is not None
+        and flown is not None
+        and flown >= bound.score - 1e-6
+        and score_split(built) is not None
+    )
+    if bound is None or not fixed:
         yield False
         return
-    score = built.objective_terms[SCORE_TERM]
-    fixed = flown is not None and flown >= bound.score - 1e-6 and score_split(built) is not None
+    model = built.model
     model.score_bound = pyo.Constraint(
-        expr=(score == bound.score) if fixed else (score <= bound.score),
-        doc="score bound of the route master (uavdsl.solver.score_bound)",
+        expr=built.objective_terms[SCORE_TERM] == bound.score,
+        doc="score fixed at the route master's bound, which a plan flies (score_bound.py)",
     )
     try:
-        yield fixed
+        yield True
     finally:
         model.del_component("score_bound")
 
