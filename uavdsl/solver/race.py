@@ -1,13 +1,14 @@
 """A race of differently seeded HiGHS searches, one per core (``solver.race``).
 
-HiGHS ≥ 1.15 can run its tree search on several workers (``parallel: on`` with ``threads``), but
-on the Sect. 4.1.1 family neither that nor a race moved the bound in 120 s (docs/performance.md);
-a race searches the same tree differently: every racer is a process of its own that rebuilds
-the model from the normalised mission (deterministically: the same variable names), starts
-from the same starting solution and solves with its own ``random_seed``. MIP run times vary a lot with the seed; the
-race takes the first racer that settles the model (optimal or infeasible) and stops the rest.
-When the time limit ends them all, it keeps the best incumbent and the smallest bound (each
-racer's bound caps every plan, so the smallest does too).
+HiGHS ≥ 1.15 can run its tree search on several workers (``parallel: on`` with ``threads``),
+but on the Sect. 4.1.1 family neither that nor a race moved the bound in 120 s
+(docs/performance.md). A race searches the same tree differently: every racer is a process of
+its own that rebuilds the model from the normalised mission (deterministically: the same
+variable names), starts from the same starting solution and solves with its own
+``random_seed``. MIP run times vary a lot with the seed; the race takes the first racer that
+settles the model (optimal or infeasible) and stops the rest. When the time limit ends them
+all, it keeps the best incumbent and the smallest bound (each racer's bound caps every plan,
+so the smallest does too).
 
 SIGINT/SIGTERM reach the racers through the parent: each stops HiGHS and reports its
 incumbent, the best of which is kept.
