@@ -171,3 +171,21 @@ def test_generated_models() -> None:
     assert Family(2, model="basic").name == "toptw-s2-f1-u1-t40-basic"
     plugins = load_mission_text(mission_text(Family(2))).active
     assert {"flight_dynamics", "mass_dynamics", "operating_range"} <= set(plugins)
+
+
+def test_master_respects_nogoods() -> None:
+    # two waypoints 30 km apart, each visitable at steps 2..6: both fit (legs of 1 step)
+    positions = {"A": (0.0, 0.0), "B": (30.0, 0.0)}
+    gaps = pair_gaps(positions, dict.fromkeys(positions, RADIUS), SPEED, DT)
+    legs = {"U": {(a, b): _gap(gaps, a, b) for a in positions for b in positions if a != b}}
+    steps = {("U", w): list(range(2, 7)) for w in positions}
+    scores = dict.fromkeys(positions, 1.0)
+    free = best_routes(["U"], steps, legs, {"U": 8}, scores, 10.0)
+    assert free is not None and free.score == 2
+    # every pair of visits of A and B cut: one waypoint only
+    cuts = [[("U", "A", i), ("U", "B", j)] for i in range(2, 7) for j in range(2, 7)]
+    cut = best_routes(["U"], steps, legs, {"U": 8}, scores, 10.0, nogoods=cuts)
+    assert cut is not None and cut.score == 1 and cut.proven
+    # a no-good naming a visit the master does not have cuts nothing
+    stray = best_routes(["U"], steps, legs, {"U": 8}, scores, 10.0, nogoods=[[("U", "A", 99)]])
+    assert stray is not None and stray.score == 2
