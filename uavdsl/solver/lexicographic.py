@@ -68,24 +68,26 @@ def score_split(built: BuiltModel) -> ScoreSplit | None:
     if any(abs(s - round(s)) > 1e-9 for s in scores):
         return None
     quantum = float(math.gcd(*(round(s) for s in scores)))
+    spread = subordinate_spread(built)
+    if spread is None or sum(spread) >= quantum * (1 - 1e-6):
+        return None
+    return ScoreSplit(terms[SCORE_TERM], quantum, spread[0], spread[1])
+
+
+def subordinate_spread(built: BuiltModel) -> tuple[float, float] | None:
+    """``(P, R)``: the most the terms of (3) other than the score can take away and add, from
+    the plugins' ``objective_bounds``; ``None`` when a term has none."""
+    mission = built.mission
     replaced = replacements(built.plugins, built.ctx.registry)
     spread: dict[str, tuple[float, float]] = {}
     for p in built.plugins:
         for term, pair in call(p, "objective_bounds", mission, mission.configs[p.name]).items():
             if term not in replaced:
                 spread[term] = pair
-    others = set(terms) - {SCORE_TERM}
+    others = set(built.objective_terms) - {SCORE_TERM}
     if not others <= set(spread):
         return None
-    total = sum(spread[t][0] + spread[t][1] for t in others)
-    if total >= quantum * (1 - 1e-6):
-        return None
-    return ScoreSplit(
-        terms[SCORE_TERM],
-        quantum,
-        sum(spread[t][0] for t in others),
-        sum(spread[t][1] for t in others),
-    )
+    return sum(spread[t][0] for t in others), sum(spread[t][1] for t in others)
 
 
 def solve_prepared(

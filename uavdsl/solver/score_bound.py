@@ -37,10 +37,9 @@ import pyomo.environ as pyo
 
 from uavdsl.assembly.builder import BuiltModel
 from uavdsl.assembly.visit_gaps import pair_gaps
-from uavdsl.contract.plugin import call
 from uavdsl.contract.registry import replacements
 from uavdsl.solver.highs import Progress, SolveOutcome, relative_gap
-from uavdsl.solver.lexicographic import score_split
+from uavdsl.solver.lexicographic import score_split, subordinate_spread
 from uavdsl.solver.route_mip import RoutePlan, best_routes
 
 SCORE_TERM = "core.objective.score"
@@ -134,17 +133,8 @@ def objective_bound(built: BuiltModel, score: float) -> float | None:
     """``S̄ + R``: an upper bound on objective (3)/(3') when the score is at most ``score``;
     ``R`` sums the upper ends of every other term's ``objective_bounds`` (``None`` when a term
     has none)."""
-    mission = built.mission
-    replaced = replacements(built.plugins, built.ctx.registry)
-    spread: dict[str, tuple[float, float]] = {}
-    for p in built.plugins:
-        for term, pair in call(p, "objective_bounds", mission, mission.configs[p.name]).items():
-            if term not in replaced:
-                spread[term] = pair
-    others = set(built.objective_terms) - {SCORE_TERM}
-    if not others <= set(spread):
-        return None
-    return score + sum(spread[t][1] for t in others)
+    spread = subordinate_spread(built)
+    return None if spread is None else score + spread[1]
 
 
 #: Share of the time limit the route master may take (it usually needs 1–10 s), and its cap.
