@@ -25,8 +25,9 @@ from pyproj import Geod
 from shapely.geometry import LineString, Point, Polygon, box
 from shapely.ops import polygonize, unary_union
 
+from uavdsl.loading.loader import load_mission
 from uavdsl.mission.geo import LocalFrame
-from uavdsl.mission.loader import LoadedMission, load_mission
+from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.problems import MissionError
 from uavdsl.mission.shapes import PrismSpec
 from uavdsl_plugins.airspaces import decompose, imports

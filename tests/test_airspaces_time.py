@@ -7,7 +7,7 @@ import itertools
 
 import pytest
 
-from uavdsl.mission.loader import load_mission_text
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.problems import MissionError, format_path
 from uavdsl.mission.shapes import HalfSpace3, ShapeSpec, halfspaces_at_step, halfspaces_per_step
 from uavdsl.pipeline import solve_loaded

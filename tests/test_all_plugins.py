@@ -9,7 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from uavdsl.contract.registry import builtin_registry
-from uavdsl.mission.loader import load_mission
+from uavdsl.loading.loader import load_mission
 from uavdsl.pipeline import solve_loaded
 from uavdsl.verify import verify_solution
 

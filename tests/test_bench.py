@@ -40,7 +40,8 @@ from uavdsl.bench.report import (
 from uavdsl.bench.run import COLUMNS, read_rows, run_bench
 from uavdsl.bench.spec import load_spec
 from uavdsl.cli import EXIT_INVALID, EXIT_OK, app
-from uavdsl.mission.loader import LoadedMission, load_mission, load_mission_text
+from uavdsl.loading.loader import load_mission, load_mission_text
+from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import settings_for
 

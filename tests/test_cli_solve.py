@@ -4,7 +4,7 @@ The small mission (tests/data/cli/small.yaml) is solved once per module through
 ``typer.testing.CliRunner`` and every file it writes is checked against the others (JSON schema,
 CSV = JSON, summary = JSON, log = JSON). The console script is run once as a subprocess (flags
 over the YAML ``solver`` section, live progress on stderr). The status mapping of
-:mod:`uavdsl.solver.highs` is unit-tested with a fake solver and with real HiGHS log lines.
+:mod:`uavdsl.solver.highs` is unit-tested on a fake backend and with real HiGHS log lines.
 """
 
 from __future__ import annotations
@@ -20,7 +20,6 @@ import subprocess
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from types import SimpleNamespace
 from typing import Any
 
 import jsonschema
@@ -39,17 +38,21 @@ from uavdsl.cli import (
     STATUS_EXIT,
     app,
 )
-from uavdsl.mission.loader import load_mission
+from uavdsl.loading.loader import load_mission
 from uavdsl.pipeline import settings_for
 from uavdsl.schema import solution_schema
+from uavdsl.solver.backend import RunResult, Termination, use_backend
+from uavdsl.solver.fake import FakeBackend
 from uavdsl.solver.highs import (
     LogStream,
     Progress,
+    SolveOutcome,
     SolveSettings,
     parse_progress,
     relative_gap,
     solve_model,
 )
+from uavdsl.solver.highs_backend import run_result
 
 DATA = Path(__file__).parent / "data" / "cli"
 OUTPUT_FILES = {"solution.json", "trajectory.csv", "solver.log"}
@@ -640,62 +643,29 @@ def test_build_error_leaves_no_output_folder(
     assert not (tmp_path / "cli-thick").exists()
 
 
-# --- status mapping of uavdsl.solver.highs without running HiGHS -------------------------------
+# --- status mapping of the solve loop, on a fake backend --------------------------------------
 
 T, S = TerminationCondition, SolutionStatus
 
 
 @dataclass
-class FakeResults:
+class PyomoResults:
+    """What the HiGHS adapter reads of Pyomo's results (:func:`run_result`)."""
+
     termination_condition: TerminationCondition
     solution_status: SolutionStatus
     incumbent_objective: float | None
     objective_bound: float | None
-    loaded: list[bool] = field(default_factory=list)
-
-    @property
-    def solution_loader(self) -> Any:
-        return SimpleNamespace(load_vars=lambda: self.loaded.append(True))
-
-
-class FakeHighs:
-    """Stands in for the adapter's Pyomo HiGHS interface (``uavdsl.solver.highs._highs``)."""
-
-    def __init__(self, results: FakeResults, log: str = "") -> None:
-        self.results = results
-        self.log = log
-        self.kwargs: dict[str, Any] = {}
-        self.model: Any = None
-        self.config = SimpleNamespace(auto_updates=SimpleNamespace())
-
-    def set_instance(self, model: Any) -> None:
-        self.model = model
-
-    def available(self) -> bool:
-        return True
-
-    def version(self) -> tuple[int, int, int]:
-        return (9, 8, 7)
-
-    def solve(self, model: Any, **kwargs: Any) -> FakeResults:
-        assert model is self.model  # loaded first, so that the limit counts the load
-        self.kwargs = kwargs
-        for stream in kwargs["tee"]:
-            stream.write(self.log)
-        return self.results
 
 
 def fake_solve(
-    monkeypatch: pytest.MonkeyPatch,
-    results: FakeResults,
-    settings: SolveSettings | None = None,
-    **kwargs: Any,
-) -> tuple[Any, FakeHighs]:
-    import uavdsl.solver.highs as adapter
-
-    fake = FakeHighs(results, kwargs.pop("log", ""))
-    monkeypatch.setattr(adapter, "_highs", lambda persistent=False: fake)
-    return solve_model(object(), settings or SolveSettings(), **kwargs), fake
+    result: RunResult, settings: SolveSettings | None = None, **kwargs: Any
+) -> tuple[SolveOutcome, FakeBackend]:
+    """:func:`solve_model` of a stand-in model on a fake backend, as every solve gets one."""
+    fake = FakeBackend(result, kwargs.pop("log", ""))
+    with use_backend(lambda persistent: fake):
+        outcome = solve_model(object(), settings or SolveSettings(), **kwargs)
+    return outcome, fake
 
 
 @pytest.mark.parametrize(
@@ -715,22 +685,22 @@ def fake_solve(
     ],
 )
 def test_status_mapping(
-    monkeypatch: pytest.MonkeyPatch,
     term: TerminationCondition,
     sol: SolutionStatus,
     obj: float | None,
     bound: float | None,
     status: str,
 ) -> None:
-    results = FakeResults(term, sol, obj, bound)
-    outcome, _ = fake_solve(monkeypatch, results)
+    """Pyomo's results as the HiGHS adapter reads them, then the loop's mapping."""
+    outcome, fake = fake_solve(run_result(PyomoResults(term, sol, obj, bound)))
     assert outcome.status == status
     assert STATUS_EXIT[outcome.status] in range(7)
     assert outcome.termination == term.name
     assert outcome.bound == bound
     assert outcome.solver_version == "9.8.7"
     assert outcome.has_solution == (status in ("optimal", "feasible"))
-    assert results.loaded == ([True] if outcome.has_solution else [])
+    assert fake.solutions_loaded == (1 if outcome.has_solution else 0)
+    assert fake.loads == 1
     if outcome.has_solution:
         assert outcome.objective == obj
         assert outcome.gap == relative_gap(obj, bound)
@@ -739,29 +709,43 @@ def test_status_mapping(
         assert outcome.gap is None
 
 
-def test_settings_reach_the_solver_and_the_log_is_kept(
-    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
-) -> None:
+def test_a_point_that_breaks_the_rows_is_an_error() -> None:
+    model = object()
+    converged = RunResult(Termination.CONVERGED, "convergenceCriteriaSatisfied", True, 2.0, 2.0)
+    fake = FakeBackend(converged)
+    fake.violation = (0.5, "row core.speed[1]")
+    outcome = solve_model(model, SolveSettings(), solver=fake)
+    assert outcome.status == "error"
+    assert outcome.termination == (
+        "convergenceCriteriaSatisfied; the returned point violates row core.speed[1] by 0.5 "
+        "(relative)"
+    )
+    assert outcome.objective is None and outcome.gap is None
+    fake.violation = (5e-6, "row core.speed[1]")  # within VIOLATION_TOL
+    assert solve_model(model, SolveSettings(), solver=fake).status == "optimal"
+    assert fake.loads == 1  # a backend given keeps its model loaded
+
+
+def test_settings_reach_the_solver_and_the_log_is_kept(tmp_path: Path) -> None:
     settings = SolveSettings(
         time_limit=12.5, gap=0.02, threads=1, seed=9, options={"mip_heuristic_effort": 0.3}
     )
     log = LOG_LINES["presolve"] + "\n" + LOG_LINES["first"] + "\n" + LOG_LINES["heuristic"] + "\n"
     seen: list[tuple[str, float | None]] = []
     outcome, fake = fake_solve(
-        monkeypatch,
-        FakeResults(T.convergenceCriteriaSatisfied, S.optimal, 2.0, 2.01),
+        RunResult(Termination.CONVERGED, "convergenceCriteriaSatisfied", True, 2.0, 2.01),
         settings,
         log_path=tmp_path / "solver.log",
         on_progress=lambda p: seen.append((p.phase, p.incumbent)),
         log=log,
     )
-    kw = fake.kwargs
-    assert 12.4 < kw["time_limit"] <= 12.5  # less the time the load took
-    assert kw["rel_gap"] == 0.02
-    assert kw["threads"] == 1
-    assert kw["solver_options"] == {"random_seed": 9, "mip_heuristic_effort": 0.3}
-    assert kw["load_solutions"] is False
-    assert kw["raise_exception_on_nonoptimal_result"] is False
+    [request] = fake.requests
+    assert request.time_limit is not None
+    assert 12.4 < request.time_limit <= 12.5  # less the time the load took
+    assert request.rel_gap == 0.02
+    assert request.threads == 1
+    assert request.options == {"random_seed": 9, "mip_heuristic_effort": 0.3}
+    assert request.guard is None  # no InterruptGuard in force
     assert outcome.status == "optimal"  # gap 0.005 within the requested 0.02
     assert outcome.gap == pytest.approx(0.005)
     assert outcome.log == log

@@ -13,7 +13,8 @@ import math
 import pytest
 
 from uavdsl.assembly.builder import build_model
-from uavdsl.mission.loader import LoadedMission, load_mission_text
+from uavdsl.loading.loader import load_mission_text
+from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import Solved, solve_text
 from uavdsl.results.solution import Solution

@@ -19,8 +19,8 @@ import pytest
 from uavdsl.assembly.builder import build_model
 from uavdsl.contract.plugin import Plugin, PluginCrash, PluginError, family
 from uavdsl.contract.registry import discover
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.base import Section
-from uavdsl.mission.loader import load_mission_text
 from uavdsl.verify import verify_solution
 
 MISSION = """
@@ -115,7 +115,7 @@ def test_a_crash_inside_a_family_names_plugin_and_family() -> None:
     reg = _register(Crashes)
     mission = load_mission_text(MISSION + "crashes: {}\n", registry=reg)
     with pytest.raises(PluginCrash, match=r"'crashes' failed in family crashes.rows: KeyError"):
-        build_model(mission, reg)
+        build_model(mission)
 
 
 def test_a_crash_inside_verify_names_plugin_and_hook() -> None:
@@ -130,7 +130,7 @@ def test_a_crash_inside_verify_names_plugin_and_hook() -> None:
 
     reg = _register(BadVerify)
     mission = load_mission_text(MISSION + "badverify: {}\n", registry=reg)
-    solved = solve_loaded(mission, registry=reg)
+    solved = solve_loaded(mission)
     with pytest.raises(PluginCrash, match=r"'badverify' failed in verify: ZeroDivisionError"):
         verify_solution(solved.solution, mission, reg)
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from uavdsl.mission.loader import load_mission, load_mission_text
+from uavdsl.loading.loader import load_mission, load_mission_text
 from uavdsl.mission.shapes import box_halfspaces
 from uavdsl.pipeline import Solved, solve_loaded, solve_text
 from uavdsl.results.solution import UavTrajectory

@@ -14,7 +14,7 @@ import random
 
 import pytest
 
-from uavdsl.mission.loader import load_mission_text
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.pipeline import settings_for, solve_loaded
 from uavdsl.solver.route_mip import plan_routes_exact
 from uavdsl.solver.routes import PlanningUav, feasible, plan_routes

@@ -19,7 +19,7 @@ from typer.testing import CliRunner
 from uavdsl.cli import EXIT_OK, EXIT_SOLVER_ERROR, app
 from uavdsl.contract.plugin import Views
 from uavdsl.contract.registry import Registry, discover
-from uavdsl.mission.loader import load_mission_text
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.pipeline import Solved, solve_loaded
 from uavdsl.results.files import solution_json
 from uavdsl.verify import verify_solution
@@ -74,7 +74,7 @@ def registry(tmp_path_factory: pytest.TempPathFactory) -> Registry:
 @pytest.fixture(scope="module")
 def stadium(registry: Registry) -> Solved:
     mission = load_mission_text(CIRCLE, registry=registry)
-    solved = solve_loaded(mission, registry=registry)
+    solved = solve_loaded(mission)
     assert solved.solution.status == "optimal"
     return solved
 
@@ -97,7 +97,7 @@ def test_the_circle_is_flown_round_and_verified(stadium: Solved) -> None:
     tr = sol.uavs[0]
     assert [v.waypoint for v in tr.visits] == ["W"]
     assert min(_distances(tr)) >= 12 - 1e-6  # the true circle, points and arcs
-    report = verify_solution(sol, stadium.mission, stadium.built.ctx.registry)
+    report = verify_solution(sol, stadium.mission, stadium.built.plugins.registry)
     assert report.ok, "\n".join(report.lines())
     assert report.checks["nofly_circles"] == len(tr.t)
     rows = stadium.built.model.nofly_circles
@@ -137,7 +137,7 @@ def test_the_circle_is_drawn(stadium: Solved) -> None:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots()
-    plugin = stadium.built.ctx.registry["nofly_circles"]
+    plugin = stadium.built.plugins.registry["nofly_circles"]
     cfg = stadium.mission.config("nofly_circles")
     plugin.draw(stadium.mission, stadium.solution, cfg, Views(map=ax))
     assert len(ax.patches) == 2  # the circle and its prism
@@ -145,9 +145,9 @@ def test_the_circle_is_drawn(stadium: Solved) -> None:
 
 
 def test_the_reserve_binds_and_a_tampered_landing_is_caught(registry: Registry) -> None:
-    free = solve_loaded(load_mission_text(RESERVE, registry=registry), registry=registry)
+    free = solve_loaded(load_mission_text(RESERVE, registry=registry))
     mission = load_mission_text(RESERVE + "fuel_reserve: {share: 0.97}\n", registry=registry)
-    kept = solve_loaded(mission, registry=registry)
+    kept = solve_loaded(mission)
     assert len(free.solution.uavs[0].visits) == 2
     assert [v.waypoint for v in kept.solution.uavs[0].visits] == ["near"]  # far burns too much
     assert kept.solution.uavs[0].fuel[-1] >= 0.97 * 2000 - 1e-6

@@ -24,7 +24,7 @@ from uavdsl.assembly.builder import build_model
 from uavdsl.assembly.stats import family_stats
 from uavdsl.cli import EXIT_INVALID, EXIT_OK, app
 from uavdsl.contract.registry import discover
-from uavdsl.mission.loader import load_mission
+from uavdsl.loading.loader import load_mission
 
 DATA = Path(__file__).parent / "data" / "cli"
 

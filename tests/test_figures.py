@@ -12,10 +12,10 @@ import pytest
 from typer.testing import CliRunner
 
 from uavdsl.cli import app
-from uavdsl.mission.loader import load_mission_text
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.pipeline import settings_for, solve_loaded
+from uavdsl.plot.figure import BasemapError, add_basemap, solution_figure
 from uavdsl.results.files import solution_json, write_text_atomic
-from uavdsl.results.plot import BasemapError, add_basemap, solution_figure
 from uavdsl.results.solution import Solution
 
 MISSION = """\

@@ -19,18 +19,27 @@ import shutil
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 from typing import Any
 
 import pytest
 from typer.testing import CliRunner, Result
 
-from uavdsl.cli import EXIT_INVALID, EXIT_OK, EXIT_SOLVER_ERROR, app, available_cores
+from uavdsl.cli import EXIT_INVALID, EXIT_OK, EXIT_SOLVER_ERROR, app
+from uavdsl.cli.support import available_cores
 from uavdsl.results import files
 from uavdsl.results.files import OutputFolder, OutputLockedError, read_bounded
-from uavdsl.solver import highs
-from uavdsl.solver.highs import Interrupted, InterruptGuard, LogStream, max_violation
+from uavdsl.solver.backend import RunRequest, RunResult, Termination, use_backend
+from uavdsl.solver.fake import FakeBackend
+from uavdsl.solver.highs import (
+    Interrupted,
+    InterruptGuard,
+    LogStream,
+    SolveSettings,
+    current_guard,
+    solve_model,
+)
+from uavdsl.solver.highs_backend import HighsBackend
 
 DATA = Path(__file__).parent / "data" / "cli"
 OUTPUT_FILES = {"solution.json", "trajectory.csv", "solver.log"}
@@ -106,9 +115,10 @@ def big_mission(tmp_path: Path) -> Path:
 
 def interrupt_after_incumbent(
     tmp_path: Path, sig: signal.Signals, folder: Path, *flags: str
-) -> tuple[int, str, str, float]:
+) -> tuple[int, str, str]:
     """Solve the big mission in a subprocess, send ``sig`` once progress shows an incumbent;
-    (exit code, stdout, stderr, seconds from the signal to the exit)."""
+    (exit code, stdout, stderr). The mission's time limit is 10 min: only the signal ends the
+    run within the test's timeout (pytest's ``timeout``)."""
     proc = subprocess.Popen(
         cli_command("solve", big_mission(tmp_path), "-o", folder, *flags),
         stdout=subprocess.PIPE,
@@ -125,14 +135,13 @@ def interrupt_after_incumbent(
                 break
         else:
             pytest.fail("no incumbent in the progress:\n" + "".join(seen))
-        sent = time.monotonic()
         proc.send_signal(sig)
-        stdout, stderr = proc.communicate(timeout=120)
+        stdout, stderr = proc.communicate()
     finally:
         if proc.poll() is None:
             proc.kill()
             proc.wait()
-    return proc.returncode, stdout, "".join(seen) + stderr, time.monotonic() - sent
+    return proc.returncode, stdout, "".join(seen) + stderr
 
 
 def assert_interrupted_plan(folder: Path, stderr: str, name: str) -> dict[str, Any]:
@@ -158,13 +167,15 @@ def assert_interrupted_plan(folder: Path, stderr: str, name: str) -> dict[str, A
 @pytest.mark.slow
 def test_sigint_during_the_mip_writes_the_incumbent(tmp_path: Path) -> None:
     folder = tmp_path / "out"
-    code, stdout, stderr, seconds = interrupt_after_incumbent(tmp_path, signal.SIGINT, folder)
+    code, stdout, stderr = interrupt_after_incumbent(tmp_path, signal.SIGINT, folder)
     assert code == 130, stdout + stderr
     sol = assert_interrupted_plan(folder, stderr, "SIGINT")
     assert "cli-big: feasible" in stdout
     assert f"objective {sol['objective']:.6g}" in stdout
-    assert seconds < 60  # HiGHS stopped at its next interrupt check, not at the time limit
-    assert "Solving report" in (folder / "solver.log").read_text(encoding="utf-8")
+    log = (folder / "solver.log").read_text(encoding="utf-8")
+    assert "Solving report" in log
+    # HiGHS stopped at its next interrupt check, not at the time limit
+    assert re.search(r"Status\s+Interrupted by user", log), log[-2000:]
 
 
 @pytest.mark.slow
@@ -172,41 +183,41 @@ def test_sigterm_during_a_forced_resolve_replaces_the_old_result(
     tmp_path: Path, tiny_result: Path
 ) -> None:
     folder = old_result(tmp_path, tiny_result, "plot.png")
-    code, stdout, stderr, _ = interrupt_after_incumbent(tmp_path, signal.SIGTERM, folder, "--force")
+    code, stdout, stderr = interrupt_after_incumbent(tmp_path, signal.SIGTERM, folder, "--force")
     assert code == 143, stdout + stderr
     assert_interrupted_plan(folder, stderr, "SIGTERM")  # also: the old plot.png is gone
 
 
-def test_sigint_before_an_incumbent_writes_nothing(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, tiny_result: Path
-) -> None:
+class SigintAtMipStart(HighsBackend):
+    """HiGHS that sends this process SIGINT from its own log callback as the MIP solve starts
+    and holds HiGHS there until the handler has run (and asked HiGHS to stop)."""
+
+    def run(self, model: Any, request: RunRequest) -> RunResult:
+        guard, h = request.guard, self.highs
+        assert guard is not None and h is not None
+
+        def at_mip_start(event: Any) -> None:
+            if "Solving MIP model" in event.message:
+                os.kill(os.getpid(), signal.SIGINT)
+                guard.wait()
+
+        h.cbLogging.subscribe(at_mip_start)
+        return super().run(model, request)
+
+
+def test_sigint_before_an_incumbent_writes_nothing(tmp_path: Path, tiny_result: Path) -> None:
     """The signal arrives when HiGHS starts (``--start none``: no incumbent yet).
 
-    HiGHS runs in a thread of its own (Pyomo's keyboard-interrupt handling) and Pyomo copies
-    its log to ours through a pipe, late; so the signal is sent from HiGHS's own log callback,
-    which holds HiGHS until the handler (main thread) has asked it to stop. Sent from our log
-    copy instead, HiGHS went on meanwhile and had found a plan on a loaded CI machine.
+    It is sent from HiGHS's own log callback, which holds HiGHS until the handler has asked it
+    to stop. Sent from our copy of the log instead (Pyomo passes it on late), HiGHS went on
+    meanwhile and had found a plan on a loaded CI machine.
     """
-    attach = InterruptGuard.attach
-
-    def signal_at_mip_start(event: Any) -> None:
-        if "Solving MIP model" in event.message:
-            os.kill(os.getpid(), signal.SIGINT)
-            deadline = time.monotonic() + 10
-            while (guard := highs.active_guard()) and guard.signum is None:
-                assert time.monotonic() < deadline, "the SIGINT handler never ran"
-                time.sleep(0.005)
-
-    def attach_and_listen(self: InterruptGuard, solver: Any) -> None:
-        solver.cbLogging.subscribe(signal_at_mip_start)
-        attach(self, solver)
-
-    monkeypatch.setattr(InterruptGuard, "attach", attach_and_listen)
     handler = signal.getsignal(signal.SIGINT)
     folder = old_result(tmp_path, tiny_result)
     before = snapshot(folder)
     small = mission(tmp_path, "small.yaml")
-    result = invoke("solve", small, "-o", folder, "-q", "--start", "none", "--force")
+    with use_backend(SigintAtMipStart):
+        result = invoke("solve", small, "-o", folder, "-q", "--start", "none", "--force")
     assert result.exit_code == 130, result.output
     assert "interrupted by SIGINT: no result written" in result.stderr
     no_traceback(result.output)
@@ -259,18 +270,78 @@ def test_sigterm_during_the_start_heuristic_exits_143_and_keeps_the_old_result(
 
 
 def test_interrupt_guard_raises_outside_a_solve_and_defers_inside() -> None:
+    """``signal.raise_signal`` runs the handler before it returns (main thread)."""
+    assert current_guard() is None
     with InterruptGuard() as guard:
+        assert current_guard() is guard
         with pytest.raises(Interrupted) as info:
-            os.kill(os.getpid(), signal.SIGTERM)
-            time.sleep(1)  # not reached: the handler raises first
+            signal.raise_signal(signal.SIGTERM)
         assert info.value.signum == signal.SIGTERM
+        assert guard.wait(0)
         with guard.deferred():
-            os.kill(os.getpid(), signal.SIGINT)
-            time.sleep(0.01)
+            signal.raise_signal(signal.SIGINT)  # recorded only: nothing raised
         assert guard.signum == signal.SIGTERM  # the first signal counts
         with pytest.raises(Interrupted):
             guard.check()
-    assert highs.active_guard() is None
+    assert current_guard() is None
+
+
+def test_guards_nest_and_restore_the_outer_one() -> None:
+    with InterruptGuard() as outer:
+        with InterruptGuard() as inner:
+            assert current_guard() is inner
+            with inner.deferred():
+                signal.raise_signal(signal.SIGINT)
+        assert current_guard() is outer
+        assert (inner.signum, outer.signum) == (signal.SIGINT, None)
+    assert current_guard() is None
+
+
+ROUTED = RunResult(Termination.OTHER, "unknown", True, 3.0, 4.0)
+
+
+def test_a_signal_during_a_run_stops_it_and_keeps_its_plan() -> None:
+    """The backend is asked to stop (no exception in the run), its incumbent is the result;
+    the next solve does not start."""
+
+    def signal_mid_run(fake: FakeBackend, request: RunRequest) -> None:
+        signal.raise_signal(signal.SIGTERM)
+        assert fake.interrupts == 1  # the handler asked the running backend to stop
+
+    fake = FakeBackend(ROUTED, on_run=signal_mid_run)
+    with InterruptGuard() as guard:
+        outcome = solve_model(object(), SolveSettings(), solver=fake)
+        assert [r.guard for r in fake.requests] == [guard]
+        assert guard.signum == signal.SIGTERM
+        assert outcome.interrupted
+        assert (outcome.status, outcome.termination) == ("feasible", "interrupted")
+        assert (outcome.objective, outcome.bound) == (3.0, 4.0)
+        assert fake.solutions_loaded == 1
+        with pytest.raises(Interrupted):
+            solve_model(object(), SolveSettings(), solver=FakeBackend(ROUTED))
+
+
+def test_a_signal_before_the_run_keeps_it_from_starting() -> None:
+    """A signal while the model is handed over (deferred) stops the solve before it runs."""
+    ran: list[RunRequest] = []
+
+    class SignalWhileLoading(FakeBackend):
+        def load(self, model: Any) -> None:
+            super().load(model)
+            signal.raise_signal(signal.SIGINT)
+
+    fake = SignalWhileLoading(ROUTED, on_run=lambda _, request: ran.append(request))
+    with InterruptGuard() as guard, pytest.raises(Interrupted):
+        solve_model(object(), SolveSettings(), solver=fake)
+    assert guard.signum == signal.SIGINT
+    assert ran == [] and fake.solutions_loaded == 0
+
+
+def test_an_explicit_guard_reaches_the_backend() -> None:
+    fake = FakeBackend(ROUTED)
+    guard = InterruptGuard()  # not entered: no handlers, not the one in force
+    solve_model(object(), SolveSettings(), solver=fake, guard=guard)
+    assert [r.guard for r in fake.requests] == [guard]
 
 
 # --- 2. a re-solve replaces the old result only when complete --------------------------------
@@ -543,24 +614,22 @@ def test_unwritable_folder_exits_2_before_solving(
 # --- 5. a point that breaks the rows is never "optimal" --------------------------------------
 
 
-def test_solution_that_breaks_the_rows_is_an_error(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
-    from pyomo.contrib.solver.solvers.highs import Highs
+class ShiftedPositions(HighsBackend):
+    """HiGHS whose loaded point has every x position 30 km off, as a loader bug might do it."""
 
-    get_primals = Highs._get_primals
+    def load_solution(self, model: Any) -> None:
+        super().load_solution(model)
+        core = getattr(model, "core", None)  # the main model, not the route master's
+        if core is not None:
+            for v in core.x.values():
+                if v.value is not None and not v.fixed:
+                    v.set_value(v.value + 30.0, skip_validation=True)
 
-    def corrupting_primals(self: Any, vars_to_load: Any = None) -> Any:
-        values = get_primals(self, vars_to_load)
-        core = getattr(self._model, "core", None)  # the main model, not the route master's
-        for v in values:  # every x position 30 km off, as a loader bug might do it
-            if core is not None and v.parent_component() is core.x:
-                values[v] += 30.0
-        return values
 
-    monkeypatch.setattr(Highs, "_get_primals", corrupting_primals)
+def test_solution_that_breaks_the_rows_is_an_error(tmp_path: Path) -> None:
     folder = tmp_path / "out"
-    result = invoke("solve", mission(tmp_path), "-o", folder, "-q", "--start", "none")
+    with use_backend(ShiftedPositions):
+        result = invoke("solve", mission(tmp_path), "-o", folder, "-q", "--start", "none")
     assert result.exit_code == EXIT_SOLVER_ERROR, result.output
     sol = read_json(folder)
     assert sol["status"] == "error"
@@ -582,13 +651,15 @@ def test_max_violation_of_a_hand_made_point() -> None:
     m.y = pyo.Var(domain=pyo.Binary)
     m.c = pyo.Constraint(expr=m.x + 100 * m.y <= 50)
     m.obj = pyo.Objective(expr=m.x + m.y, sense=pyo.maximize)
-    opt = highs._highs(None)
-    res = opt.solve(m, load_solutions=False)
-    res.solution_loader.load_vars()
+    backend = HighsBackend()
+    assert backend.max_violation(m) is None  # nothing loaded
+    backend.load(m)
+    assert backend.run(m, RunRequest(rel_gap=0.0)).has_solution
+    backend.load_solution(m)
     assert (m.x.value, m.y.value) == pytest.approx((10.0, 0.0))
 
     def worst() -> tuple[float, str]:
-        found = max_violation(opt, m)
+        found = backend.max_violation(m)
         assert found is not None
         return found
 

@@ -9,8 +9,8 @@ import pytest
 from typer.testing import CliRunner
 
 from uavdsl.cli import app
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.fleet import acceleration_from_thrust
-from uavdsl.mission.loader import load_mission_text
 
 FLEET = """
 name: fleet

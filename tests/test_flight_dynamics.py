@@ -8,7 +8,7 @@ import pytest
 
 from uavdsl.assembly.builder import build_model
 from uavdsl.assembly.stats import family_stats
-from uavdsl.mission.loader import load_mission_text
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.pipeline import Solved, solve_text
 from uavdsl_plugins.flight_dynamics.plugin import FlightDynamicsConfig, min_speed_steps
 

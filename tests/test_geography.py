@@ -7,8 +7,8 @@ import textwrap
 
 import pytest
 
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.geo import LocalFrame, distance_m
-from uavdsl.mission.loader import load_mission_text
 from uavdsl.mission.problems import MissionError
 
 ORIGINS = [

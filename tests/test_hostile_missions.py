@@ -21,7 +21,7 @@ import yaml
 from typer.testing import CliRunner
 
 from uavdsl.cli import EXIT_INVALID, EXIT_OK, app
-from uavdsl.mission.loader import load_mission, load_mission_text
+from uavdsl.loading.loader import load_mission, load_mission_text
 from uavdsl.mission.problems import MissionError, Problem, condense, error, quoted, warning
 
 ROOT = Path(__file__).parent.parent

@@ -23,13 +23,13 @@ from typer.testing import CliRunner, Result
 
 from uavdsl.assembly.builder import build_model
 from uavdsl.cli import app
-from uavdsl.mission import loader
-from uavdsl.mission.loader import load_mission, load_mission_data, load_mission_text
+from uavdsl.loading import solver_options
+from uavdsl.loading.loader import load_mission, load_mission_data, load_mission_text
+from uavdsl.loading.size import estimate_size
 from uavdsl.mission.problems import MissionError
-from uavdsl.mission.size import estimate_size
 from uavdsl.pipeline import solve_file
-from uavdsl.results.extract import model_size
 from uavdsl.solver.export import ExportTargetError, UniqueLabeler, write_model
+from uavdsl.solver.extract import model_size
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = Path(__file__).parent / "data"
@@ -296,7 +296,7 @@ def test_monster_is_refused_fast(tmp_path: Path) -> None:
     text = monster()
     unguarded = load_mission_text(monster("solver: {max_model: {memory: null}}\n"))
     start = time.process_time()  # CPU time: other test workers do not count
-    est = estimate_size(unguarded)
+    est = estimate_size(unguarded, unguarded.plugins)
     assert time.process_time() - start < 0.5  # the guard itself; parsing 30 kB takes longer
     assert est.rows > 1e9 and est.memory_gb > 1e4
     start = time.process_time()
@@ -364,7 +364,7 @@ def test_every_shipped_mission_passes_the_guards(path: Path) -> None:
 )
 def test_estimate_is_within_a_factor_of_two(path: Path) -> None:
     mission = load_mission(path)
-    est = estimate_size(mission)
+    est = estimate_size(mission, mission.plugins)
     built = model_size(build_model(mission))
     for key in ("rows", "columns", "binaries"):
         assert 0.5 <= getattr(est, key) / built[key] <= 2.0, (key, getattr(est, key), built[key])
@@ -385,11 +385,11 @@ def test_verifying_a_solution_skips_the_machine_checks() -> None:
 
 def test_available_cores_is_the_affinity_mask() -> None:
     expected = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    assert loader.available_cores() == expected
+    assert solver_options.available_cores() == expected
 
 
 def test_threads_beyond_the_cores(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(loader, "available_cores", lambda: 3)
+    monkeypatch.setattr(solver_options, "available_cores", lambda: 3)
     text = BASE + "solver:\n  threads: 100000\n  options: {threads: 4}\n"
     assert refused(tmp_path, text) == [
         (

@@ -7,7 +7,7 @@ import math
 import pytest
 
 from uavdsl.assembly.builder import build_model
-from uavdsl.mission.loader import load_mission_text
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import Solved, solve_text
 from uavdsl.verify import verify_solution

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from uavdsl.mission.loader import load_mission
+from uavdsl.loading.loader import load_mission
 from uavdsl.pipeline import settings_for, solve_loaded
 from uavdsl.verify import verify_solution
 

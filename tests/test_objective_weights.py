@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from uavdsl.mission.loader import load_mission, load_mission_text
+from uavdsl.loading.loader import load_mission, load_mission_text
 
 MISSIONS = Path(__file__).resolve().parents[1] / "missions"
 BASE = """

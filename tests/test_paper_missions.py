@@ -9,9 +9,9 @@ from pathlib import Path
 import pytest
 
 from uavdsl.assembly.builder import build_model
-from uavdsl.mission.loader import load_mission, load_mission_text
+from uavdsl.loading.loader import load_mission, load_mission_text
 from uavdsl.pipeline import Solved, settings_for, solve_loaded
-from uavdsl.results.extract import model_size
+from uavdsl.solver.extract import model_size
 from uavdsl.verify import verify_solution
 from uavdsl_plugins.operating_range.plugin import range_fit
 

@@ -20,8 +20,8 @@ from uavdsl.exports.mavlink import (
     mission_items,
 )
 from uavdsl.exports.plan import GeoPlan, geo_plan
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.geo import LocalFrame, distance_m
-from uavdsl.mission.loader import load_mission_text
 from uavdsl.pipeline import settings_for, solve_loaded
 from uavdsl.results.files import solution_json, write_text_atomic
 from uavdsl.results.solution import Solution

@@ -12,8 +12,8 @@ import pytest
 from uavdsl.assembly.builder import build_model
 from uavdsl.contract.plugin import PlanningHints, Plugin
 from uavdsl.contract.registry import discover
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.base import Section
-from uavdsl.mission.loader import load_mission_text
 from uavdsl.solver.routes import PlanningUav, feasible, leg_length
 from uavdsl.solver.start import _planning_uavs, planning_hints
 
@@ -75,7 +75,7 @@ class LateStart(Plugin):
 
 def test_a_third_party_hint_changes_the_plan() -> None:
     reg = discover(extra=[LateStart])
-    built = build_model(load_mission_text(MISSION + "late_start: {}\n", registry=reg), reg)
+    built = build_model(load_mission_text(MISSION + "late_start: {}\n", registry=reg))
     (uav,) = _planning_uavs(built)
     assert uav.first_step == 1 + 3
 
@@ -93,7 +93,7 @@ def test_feasible_counts_the_detour() -> None:
 
 
 @pytest.mark.parametrize(
-    "module", ["uavdsl/solver/start.py", "uavdsl/results/plot.py", "uavdsl/verify"]
+    "module", ["uavdsl/solver/start.py", "uavdsl/plot/figure.py", "uavdsl/verify"]
 )
 def test_the_engines_import_no_plugin(module: str) -> None:
     paths = [ROOT / module] if module.endswith(".py") else sorted((ROOT / module).glob("*.py"))

@@ -9,13 +9,13 @@ import pytest
 from typer.testing import CliRunner
 
 from uavdsl.assembly.builder import build_model
-from uavdsl.assembly.context import BuildContext
 from uavdsl.assembly.stats import family_stats
 from uavdsl.cli import app
+from uavdsl.contract.build import BuildContext
 from uavdsl.contract.plugin import Plugin, family, objective_term
 from uavdsl.contract.registry import PluginError, discover
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.base import Section
-from uavdsl.mission.loader import load_mission_text
 from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import solve_loaded
 
@@ -111,7 +111,7 @@ def test_name_collision_is_an_error() -> None:
 def test_replaced_family_is_not_built_and_stats_say_who_replaced_it() -> None:
     reg = registry(NoFuel)
     mission = load_mission_text(MISSION + "nofuel: {}\n", registry=reg)
-    built = build_model(mission, reg)
+    built = build_model(mission)
     assert not hasattr(built.model.core, "fuel_balance")
     assert hasattr(built.model.nofuel, "constant")
     stats = {f"{f.plugin}.{f.family}": f for f in family_stats(built)}
@@ -119,19 +119,18 @@ def test_replaced_family_is_not_built_and_stats_say_who_replaced_it() -> None:
     assert stats["core.fuel_balance"].rows == 0
     assert stats["nofuel.constant"].rows == 2 * 8
     assert "core.objective.fuel" not in built.objective_terms
-    sol = solve_loaded(mission, registry=reg).solution
+    sol = solve_loaded(mission).solution
     assert sol.status == "optimal"
     assert sol.uavs[0].fuel == pytest.approx([2000.0] * len(sol.uavs[0].t))  # never burns
 
 
 def test_two_plugins_replacing_one_family_is_an_error_unless_one_requires_the_other() -> None:
     reg = registry(NoFuel, AlsoFuel, BuildsOnNoFuel)
-    both = load_mission_text(MISSION + "nofuel: {}\nalsofuel: {}\n", registry=reg)
-    with pytest.raises(PluginError, match=r"both replace 'core\.fuel_balance'"):
-        build_model(both, reg)
+    with pytest.raises(PluginError, match=r"both replace 'core\.fuel_balance'"):  # at load
+        load_mission_text(MISSION + "nofuel: {}\nalsofuel: {}\n", registry=reg)
     chained = load_mission_text(MISSION + "onnofuel: {}\n", registry=reg)
     assert chained.active == ("core", "nofuel", "onnofuel", "operating_range")  # required: on
-    built = build_model(chained, reg)
+    built = build_model(chained)
     record = next(r for r in built.records if r.full_name == "core.fuel_balance")
     assert record.replaced_by == "onnofuel: the dependent's version mine"
 
@@ -139,7 +138,7 @@ def test_two_plugins_replacing_one_family_is_an_error_unless_one_requires_the_ot
 def test_speed_cap_slot_and_objective_term_of_a_plugin() -> None:
     reg = registry(SlowDown)
     mission = load_mission_text(MISSION + "slowdown: {}\n", registry=reg)
-    solved = solve_loaded(mission, registry=reg)
+    solved = solve_loaded(mission)
     assert hasattr(solved.built.model.slowdown, "cap")
     assert solved.solution.objective_terms["slowdown.objective.bonus"] == 0.5
     tr = solved.solution.uavs[0]

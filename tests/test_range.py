@@ -14,7 +14,8 @@ import pytest
 
 from uavdsl.assembly.builder import build_model
 from uavdsl.derive import derived_parameters
-from uavdsl.mission.loader import LoadedMission, load_mission_text
+from uavdsl.loading.loader import load_mission_text
+from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.problems import MissionError, Problem
 from uavdsl.pipeline import Solved, solve_loaded
 from uavdsl.verify import verify_solution

@@ -16,7 +16,7 @@ from typer.testing import CliRunner
 
 from uavdsl.batch import Job, run_batch
 from uavdsl.cli import add_command_groups, app
-from uavdsl.mission.loader import load_mission, load_mission_text
+from uavdsl.loading.loader import load_mission, load_mission_text
 from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import solve_file
 from uavdsl.results.solution import Solution

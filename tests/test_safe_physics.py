@@ -16,7 +16,7 @@ from pyomo.repn import generate_standard_repn
 
 from uavdsl.assembly.builder import build_model
 from uavdsl.derive import derived_parameters
-from uavdsl.mission.loader import load_mission_text
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.problems import MissionError, format_path
 from uavdsl.pipeline import Solved, settings_for, solve_loaded, solve_text
 from uavdsl.verify import verify_solution
@@ -287,7 +287,7 @@ def test_a_waypoint_just_inside_range_plus_radius_is_visitable() -> None:
 def test_the_plot_draws_the_flown_arcs_through_the_fine_points() -> None:
     """The plotted track is the flown parabola: it passes every fine point (so the plan and the
     picture agree) and, between them, bends where the chord would not."""
-    from uavdsl.results.plot import flown_track
+    from uavdsl.plot.figure import flown_track
 
     solved = _ok(solve_text(CORNER))
     tr, dt = solved.solution.uavs[0], solved.mission.grid.dt_fine

@@ -21,7 +21,7 @@ import yaml
 from uavdsl.assembly.builder import build_model
 from uavdsl.assembly.visit_gaps import pair_gaps
 from uavdsl.bench.family import Family, mission_text
-from uavdsl.mission.loader import load_mission, load_mission_text
+from uavdsl.loading.loader import load_mission, load_mission_text
 from uavdsl.pipeline import settings_for, solve_loaded
 from uavdsl.results.solution import Solution
 from uavdsl.solver.highs import SolveOutcome

@@ -21,7 +21,7 @@ import pytest
 from uavdsl import snapshot
 from uavdsl.assembly.builder import BuiltModel, build_model
 from uavdsl.contract.registry import Registry, builtin_registry
-from uavdsl.mission.loader import load_mission
+from uavdsl.loading.loader import load_mission
 
 ROOT = Path(__file__).parent / "snapshots"
 REPO = Path(__file__).parent.parent
@@ -41,7 +41,7 @@ def _built(stem: str) -> BuiltModel | str:
     """The built mission ``stem``, or why it could not be built (collection must not crash)."""
     try:
         registry = _registry()
-        return build_model(load_mission(ROOT / "missions" / f"{stem}.yaml", registry), registry)
+        return build_model(load_mission(ROOT / "missions" / f"{stem}.yaml", registry))
     except Exception as exc:
         return f"{type(exc).__name__}: {exc}"
 

@@ -10,7 +10,7 @@ from typer.testing import CliRunner
 
 from uavdsl.assembly.builder import build_model
 from uavdsl.cli import app
-from uavdsl.mission.loader import load_mission, load_mission_text
+from uavdsl.loading.loader import load_mission, load_mission_text
 from uavdsl.pipeline import Solved, settings_for, solve_loaded
 from uavdsl.solver.lexicographic import score_split
 from uavdsl.verify import verify_solution
@@ -29,7 +29,7 @@ waypoints:
 """
 
 
-def _solve(mission_text: str | None = None, **kw: object) -> Solved:
+def solve_mission(mission_text: str | None = None, **kw: object) -> Solved:
     mission = load_mission(QUICKSTART) if mission_text is None else load_mission_text(mission_text)
     return solve_loaded(mission, settings_for(mission, time_limit=60, **kw))  # type: ignore[arg-type]
 
@@ -56,8 +56,8 @@ def test_score_split_needs_scores_in_steps_the_subordinate_terms_cannot_bridge()
 
 @pytest.mark.slow
 def test_lexicographic_and_direct_reach_the_same_optimum() -> None:
-    lex = _solve(method="lexicographic")
-    direct = _solve(method="direct")
+    lex = solve_mission(method="lexicographic")
+    direct = solve_mission(method="direct")
     for solved in (lex, direct):
         assert solved.solution.status == "optimal"
         report = verify_solution(solved.solution, solved.mission)
@@ -72,8 +72,8 @@ def test_lexicographic_and_direct_reach_the_same_optimum() -> None:
 
 @pytest.mark.slow
 def test_a_race_of_two_returns_the_optimum_with_both_logs() -> None:
-    single = _solve(race=1)
-    raced = _solve(race=2)
+    single = solve_mission(race=1)
+    raced = solve_mission(race=2)
     assert raced.solution.status == single.solution.status == "optimal"
     assert raced.solution.objective == pytest.approx(single.solution.objective, rel=2e-4)
     assert raced.solution.solver["race"] == 2
@@ -92,7 +92,7 @@ def test_race_beyond_the_cores_is_refused(tmp_path: Path) -> None:
     assert result.exit_code == 2
     assert "--race must be >= 1 and <=" in result.output
     assert not (tmp_path / "x").exists()
-    from uavdsl.mission.loader import available_cores
+    from uavdsl.loading.solver_options import available_cores
 
     more = available_cores() + 1
     if more > 64:
@@ -132,6 +132,29 @@ def test_a_reused_highs_sees_every_new_fixing() -> None:
             assert pyo.value(m.y) == pytest.approx(best)
             if off is not None:
                 m.x[off].unfix()
+
+
+def test_a_reused_backend_is_loaded_once_and_each_run_asks_for_its_own_options() -> None:
+    """The loop's side of a reused instance, on a fake backend: one load, then every run with
+    exactly its own options, limit and start."""
+    from uavdsl.solver.backend import use_backend
+    from uavdsl.solver.fake import FakeBackend
+    from uavdsl.solver.highs import SolveSettings, reusable_highs, solve_model
+
+    model = object()
+    with use_backend(lambda persistent: FakeBackend()):
+        solver = reusable_highs(model)
+    assert isinstance(solver, FakeBackend) and solver.loads == 1
+    start = [("x", 1.0)]
+    solve_model(model, SolveSettings(time_limit=5.0, options={"a": 1}), solver=solver, start=start)
+    assert solver.start == start
+    solve_model(model, SolveSettings(gap=0.0, seed=3), solver=solver)
+    assert solver.loads == 1
+    assert solver.start is None
+    assert [(r.time_limit, r.rel_gap, dict(r.options)) for r in solver.requests] == [
+        (5.0, 1e-4, {"a": 1, "random_seed": 0}),
+        (None, 0.0, {"random_seed": 3}),
+    ]
 
 
 @pytest.mark.slow
@@ -174,6 +197,7 @@ def test_a_reused_highs_runs_with_its_own_options_only() -> None:
     import pyomo.environ as pyo
 
     from uavdsl.solver.highs import SolveSettings, reusable_highs, solve_model
+    from uavdsl.solver.highs_backend import HighsBackend
 
     def option(h: object, name: str) -> float:
         value = h.getOptionValue(name)  # type: ignore[attr-defined]
@@ -185,9 +209,10 @@ def test_a_reused_highs_runs_with_its_own_options_only() -> None:
     m.cap = pyo.Constraint(expr=sum(w * m.x[i] for i, w in enumerate(weights)) <= 31)
     m.obj = pyo.Objective(expr=sum(w * m.x[i] for i, w in enumerate(weights)), sense=pyo.maximize)
     solver = reusable_highs()
+    assert isinstance(solver, HighsBackend)
     attempt = SolveSettings(time_limit=30.0, gap=1.0, options={"mip_max_improving_sols": 1})
     solve_model(m, attempt, solver=solver)
-    h = solver._solver_model
+    h = solver.highs
     assert option(h, "mip_max_improving_sols") == 1
     outcome = solve_model(m, SolveSettings(time_limit=30.0, gap=0.0), solver=solver)
     assert option(h, "mip_max_improving_sols") == option(highspy.Highs(), "mip_max_improving_sols")

@@ -15,7 +15,7 @@ from typer.testing import CliRunner
 
 from uavdsl import __version__
 from uavdsl.cli import app
-from uavdsl.mission.loader import load_mission
+from uavdsl.loading.loader import load_mission
 
 ROOT = Path(__file__).resolve().parents[1]
 

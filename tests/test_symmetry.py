@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from uavdsl.assembly.builder import build_model
-from uavdsl.mission.loader import load_mission_text
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.solver.highs import SolveSettings, solve_model
 from uavdsl.solver.routes import Route, Stop
 from uavdsl.solver.symmetry import identical_groups, order_routes, symmetry_rows

@@ -22,7 +22,8 @@ from uavdsl.assembly.builder import build_model
 from uavdsl.contract.plugin import Plugin
 from uavdsl.contract.registry import Registry, discover
 from uavdsl.derive import derived_parameters
-from uavdsl.mission.loader import LoadedMission, load_mission_text
+from uavdsl.loading.loader import load_mission_text
+from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.problems import MissionError, format_path
 from uavdsl.pipeline import Solved, solve_loaded
 from uavdsl.schema import mission_schema
@@ -82,7 +83,7 @@ def load(registry: Registry, extra: str = "") -> LoadedMission:
 
 
 def solve(registry: Registry, extra: str = "") -> Solved:
-    solved = solve_loaded(load(registry, extra), registry=registry)
+    solved = solve_loaded(load(registry, extra))
     assert solved.solution.status == "optimal"
     return solved
 
@@ -153,15 +154,15 @@ def test_derived_and_per_uav_table(registry: Registry) -> None:
     mission = load(
         registry, "airtime_cap: {max_hours: {default: 0.7, types: {heron-tp: 24 min}}}\n"
     )
-    derived = derived_parameters(mission, registry)["UAV-1"]["airtime_cap"]
+    derived = derived_parameters(mission)["UAV-1"]["airtime_cap"]
     assert derived == {"max_hours": pytest.approx(0.4), "max_airborne_steps": 4}
 
 
 def test_a_cap_that_cannot_bind_builds_no_row(registry: Registry) -> None:
     # 9 flyable coarse steps (the first and last are on the ground): 0.9 h cannot be exceeded.
-    built = build_model(load(registry, "airtime_cap: {max_hours: 0.9}\n"), registry)
+    built = build_model(load(registry, "airtime_cap: {max_hours: 0.9}\n"))
     assert len(built.model.airtime_cap.cap) == 0
-    built = build_model(load(registry, "airtime_cap: {max_hours: 0.8}\n"), registry)
+    built = build_model(load(registry, "airtime_cap: {max_hours: 0.8}\n"))
     assert len(built.model.airtime_cap.cap) == 1
 
 
@@ -207,7 +208,7 @@ def test_activated_without_a_section_caps_nobody(site: Path) -> None:
     mission = load(reg)
     assert mission.active == ("core", "airtime_cap", "needs_airtime_cap", "operating_range")
     assert mission.config("airtime_cap").max_hours.references() == []
-    built = build_model(mission, reg)
+    built = build_model(mission)
     assert len(built.model.airtime_cap.cap) == 0
 
 

@@ -16,7 +16,7 @@ import pytest
 from typer.testing import CliRunner, Result
 
 from uavdsl.cli import app
-from uavdsl.mission.loader import load_mission_text
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.problems import MissionError
 from uavdsl.mission.source import MAX_BYTES, MAX_DEPTH, MAX_NODES
 

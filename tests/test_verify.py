@@ -19,13 +19,13 @@ import pytest
 from typer.testing import CliRunner
 
 from uavdsl.cli import EXIT_INVALID, EXIT_SOLVER_ERROR, app
-from uavdsl.mission.loader import LoadedMission, load_mission_text
+from uavdsl.loading.loader import load_mission_text
+from uavdsl.mission.loaded import LoadedMission
 from uavdsl.pipeline import Solved, solve_text
 from uavdsl.results.files import solution_json, trajectory_csv
+from uavdsl.results.report import MAX_VIOLATION_LINES, VerifyReport
 from uavdsl.results.solution import Solution, UavTrajectory, Visit
 from uavdsl.verify import (
-    MAX_VIOLATION_LINES,
-    VerifyReport,
     arc_depth,
     arc_interior,
     segment_depth,
@@ -748,7 +748,7 @@ def test_a_table_far_larger_than_the_solution_is_refused(basic: Solved, tmp_path
 
 def test_the_solution_records_the_gap_it_was_asked_for(basic: Solved) -> None:
     from uavdsl.pipeline import settings_for
-    from uavdsl.results.extract import requested_gap
+    from uavdsl.solver.extract import requested_gap
 
     rg = basic.solution.requested_gap
     assert rg is not None

@@ -12,11 +12,12 @@ from __future__ import annotations
 import pytest
 
 from uavdsl.assembly.builder import build_model
-from uavdsl.mission.loader import LoadedMission, load_mission_text
+from uavdsl.loading.loader import load_mission_text
+from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.problems import MissionError, format_path
 from uavdsl.pipeline import settings_for, solve_loaded
-from uavdsl.results.extract import extract_solution
 from uavdsl.results.solution import Solution, UavTrajectory
+from uavdsl.solver.extract import extract_solution
 from uavdsl.solver.highs import solve_model
 from uavdsl.timegrid import TimeGrid
 from uavdsl.verify import verify_solution

@@ -25,14 +25,14 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from uavdsl.mission.problems import MissionError, Problem, format_path
+from uavdsl.version import __version__
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-    from uavdsl.mission.loader import LoadedMission
+    from uavdsl.mission.loaded import LoadedMission
     from uavdsl.results.solution import Solution
 
-__version__ = "0.1.0"
 __all__ = ["MissionError", "MissionWarning", "__version__", "load", "plot", "solve"]
 
 MissionSource = str | PathLike[str] | Mapping[str, Any]
@@ -56,7 +56,7 @@ def load(source: MissionSource) -> LoadedMission:
     ``warnings.catch_warnings`` and ``-W error`` apply. Data is checked as a file would be,
     including the solver settings against this machine and the model-size guard.
     """
-    from uavdsl.mission.loader import load_mission
+    from uavdsl.loading.loader import load_mission
 
     if isinstance(source, Mapping):
         mission = _load_data(dict(source))
@@ -70,13 +70,15 @@ def load(source: MissionSource) -> LoadedMission:
 def _load_data(data: dict[str, Any]) -> LoadedMission:
     """:func:`load_mission_data` skips what only matters to solve here (it is meant for a
     solution's embedded mission); a mission given to be solved gets those checks as well."""
-    from uavdsl.mission.loader import load_mission_data, solver_problems
-    from uavdsl.mission.size import size_problems
+    from uavdsl.contract.resolved import plugins_of
+    from uavdsl.loading.loader import load_mission_data
+    from uavdsl.loading.size import size_problems
+    from uavdsl.loading.solver_options import solver_problems
 
     mission = load_mission_data(data, file="<dict>")
     found = solver_problems(mission.spec.solver)
     if not any(p.is_error for p in found):
-        found += size_problems(mission)
+        found += size_problems(mission, plugins_of(mission))
     errors = [p for p in found if p.is_error]
     if errors:
         raise MissionError(mission.file, errors)
@@ -104,7 +106,8 @@ def solve(
     The arguments win over the mission's ``solver`` section; ``None`` keeps the section's value
     (``time_limit=None``: the section's limit, unlimited without one). ``start`` is ``routes``,
     ``grounded`` or ``none``. Look at ``solution.status`` (``optimal``, ``feasible``, …)."""
-    from uavdsl.mission.loader import LoadedMission, available_cores
+    from uavdsl.machine import available_cores
+    from uavdsl.mission.loaded import LoadedMission
     from uavdsl.pipeline import settings_for, solve_loaded
 
     loaded = mission if isinstance(mission, LoadedMission) else load(mission)
@@ -132,6 +135,6 @@ def plot(solution: Solution, ax: Any = None) -> Figure:
         import matplotlib  # noqa: F401
     except ImportError as exc:
         raise ImportError("uavdsl.plot() needs matplotlib: pip install 'uavdsl[plot]'") from exc
-    from uavdsl.results.plot import solution_figure
+    from uavdsl.plot.figure import solution_figure
 
     return solution_figure(solution, ax)

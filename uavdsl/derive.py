@@ -7,15 +7,12 @@ from typing import Any
 
 from uavdsl.assembly.builder import build_model
 from uavdsl.contract.plugin import call
-from uavdsl.contract.registry import Registry
-from uavdsl.mission.loader import LoadedMission
+from uavdsl.mission.loaded import LoadedMission
 
 
-def derived_parameters(
-    mission: LoadedMission, registry: Registry | None = None
-) -> dict[str, dict[str, dict[str, Any]]]:
+def derived_parameters(mission: LoadedMission) -> dict[str, dict[str, dict[str, Any]]]:
     """``{uav: {plugin: {name: value}}}`` from the resolved fleet and a build of the model."""
-    built = build_model(mission, registry)
+    built = build_model(mission)
     grid = mission.grid
     poly = built.ctx.polygon
     out: dict[str, dict[str, dict[str, Any]]] = {}

@@ -8,10 +8,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from uavdsl.assembly.builder import BuiltModel, build_model
-from uavdsl.contract.registry import Registry, discover
-from uavdsl.mission.loader import LoadedMission, load_mission, load_mission_text
-from uavdsl.results.extract import extract_solution
+from uavdsl.contract.registry import Registry
+from uavdsl.loading.loader import load_mission, load_mission_text
+from uavdsl.mission.loaded import LoadedMission
 from uavdsl.results.solution import Solution
+from uavdsl.solver.extract import extract_solution
 from uavdsl.solver.highs import Progress, SolveOutcome, SolveSettings
 from uavdsl.solver.start import solve_with_start
 
@@ -82,11 +83,10 @@ class Solved:
 def solve_loaded(
     mission: LoadedMission,
     settings: SolveSettings | None = None,
-    registry: Registry | None = None,
     log_path: Path | None = None,
     on_progress: Callable[[Progress], None] | None = None,
 ) -> Solved:
-    built = build_model(mission, registry)
+    built = build_model(mission)
     settings = settings or settings_for(mission)
     outcome = solve_with_start(built, settings, log_path, on_progress)
     return Solved(mission, built, outcome, extract_solution(built, outcome, settings))
@@ -99,13 +99,11 @@ def solve_file(
     registry: Registry | None = None,
 ) -> Solved:
     """Load, build and solve a mission file (no files written)."""
-    registry = registry or discover()
-    return solve_loaded(load_mission(path, registry, disabled), settings, registry)
+    return solve_loaded(load_mission(path, registry, disabled), settings)
 
 
 def solve_text(
     text: str, settings: SolveSettings | None = None, registry: Registry | None = None
 ) -> Solved:
     """Load, build and solve mission YAML text (tests)."""
-    registry = registry or discover()
-    return solve_loaded(load_mission_text(text, registry=registry), settings, registry)
+    return solve_loaded(load_mission_text(text, registry=registry), settings)

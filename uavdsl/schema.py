@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from uavdsl.contract.registry import Registry, discover
-from uavdsl.mission.loader import mission_model
+from uavdsl.loading.schema_model import mission_model
 from uavdsl.results.solution import Solution
 
 #: JSON Schema draft-07: what yaml-language-server (VS Code, Neovim, ...) reads today.

@@ -45,7 +45,8 @@ from pyomo.repn import generate_standard_repn
 
 from uavdsl.assembly.builder import BuiltModel, FamilyRecord, build_model
 from uavdsl.contract.registry import Registry, builtin_registry, discover
-from uavdsl.mission.loader import load_mission
+from uavdsl.loading.loader import load_mission
+from uavdsl.results.files import write_text_atomic
 
 __all__ = [
     "DIGITS",
@@ -288,8 +289,7 @@ def snapshots(built: BuiltModel) -> dict[str, str]:
 
 def mission_snapshots(path: str | Path, registry: Registry | None = None) -> dict[str, str]:
     """Load and build the mission file ``path`` (never solve it) and render its snapshots."""
-    registry = registry or discover()
-    return snapshots(build_model(load_mission(path, registry), registry))
+    return snapshots(build_model(load_mission(path, registry)))
 
 
 @dataclass
@@ -328,7 +328,7 @@ def _sync(root: Path, registry: Registry, write: bool) -> SnapshotReport:
             report.written.append(target)
             if write:
                 folder.mkdir(parents=True, exist_ok=True)
-                target.write_text(text, encoding="utf-8", newline="\n")
+                write_text_atomic(target, text)  # temp file + fsync + rename
         for name, path in sorted(existing.items()):
             if name not in wanted:
                 report.removed.append(path)

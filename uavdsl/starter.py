@@ -68,7 +68,7 @@ def init_text(name: str) -> str:
     """The commented starter mission ``name``."""
     import jinja2
 
-    from uavdsl import __version__
+    from uavdsl.version import __version__
 
     template = resources.files("uavdsl.templates") / "init.yaml.j2"
     env = jinja2.Environment(autoescape=False, keep_trailing_newline=True)

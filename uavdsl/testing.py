@@ -27,7 +27,8 @@ from typing import Any
 
 from uavdsl.contract.plugin import Plugin
 from uavdsl.contract.registry import Registry, discover
-from uavdsl.mission.loader import LoadedMission, load_mission_text
+from uavdsl.loading.loader import load_mission_text
+from uavdsl.mission.loaded import LoadedMission
 
 #: A one-UAV mission small enough to solve in a second: a Heron TP on the ground at (20, 20),
 #: one waypoint 30 km east, 8 coarse steps of 6 min, one fine step each.
@@ -59,12 +60,12 @@ def load(text: str, plugins: Sequence[type[Plugin]] = ()) -> LoadedMission:
 
 
 def build(mission: str | LoadedMission, plugins: Sequence[type[Plugin]] = ()) -> Any:
-    """Build the model (a ``BuiltModel``) of mission text or a loaded mission."""
+    """Build the model (a ``BuiltModel``) of mission text (loaded with ``plugins`` registered)
+    or of a loaded mission (which carries the plugins it was loaded with)."""
     from uavdsl.assembly.builder import build_model
 
-    reg = registry(plugins)
-    loaded = load_mission_text(mission, registry=reg) if isinstance(mission, str) else mission
-    return build_model(loaded, reg)
+    loaded = load(mission, plugins) if isinstance(mission, str) else mission
+    return build_model(loaded)
 
 
 def rows(built: Any, member: str) -> list[str]:
@@ -99,10 +100,9 @@ def solve(
     from uavdsl.pipeline import settings_for, solve_loaded
     from uavdsl.verify import verify_solution
 
-    reg = registry(plugins)
-    loaded = load_mission_text(mission, registry=reg) if isinstance(mission, str) else mission
-    solved = solve_loaded(loaded, settings_for(loaded, time_limit=time_limit), registry=reg)
-    report = verify_solution(solved.solution, loaded, reg) if verify else None
+    loaded = load(mission, plugins) if isinstance(mission, str) else mission
+    solved = solve_loaded(loaded, settings_for(loaded, time_limit=time_limit))
+    report = verify_solution(solved.solution, loaded) if verify else None
     return Solved(loaded, solved.built, solved.solution, report)
 
 

@@ -9,13 +9,10 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from uavdsl.mission.shapes import footprint
-from uavdsl.results.plot import shape_footprint, shape_label
+from uavdsl.plugin import draw_prism, footprint, shape_footprint, shape_label
 
 if TYPE_CHECKING:
-    from uavdsl.contract.plugin import Views
-    from uavdsl.mission.loader import LoadedMission
-    from uavdsl.results.solution import Solution
+    from uavdsl.plugin import LoadedMission, Solution, Views
     from uavdsl_plugins.airspaces.plugin import AirspacesConfig
 
 COLOUR = "tab:red"
@@ -44,16 +41,4 @@ def draw(mission: LoadedMission, solution: Solution, cfg: AirspacesConfig, views
             for level in (floor, ceiling):
                 views.altitude.axhline(level, color=COLOUR, lw=0.5, ls="--", alpha=0.5)
         if views.view3d is not None:
-            _prism(views.view3d, corners, floor, ceiling, COLOUR)
-
-
-def _prism(
-    ax: object, corners: list[tuple[float, float]], floor: float, ceiling: float, colour: str
-) -> None:
-    """A wireframe prism: the footprint at floor and ceiling and the vertical edges."""
-    ring = [*corners, corners[0]]
-    xs, ys = [p[0] for p in ring], [p[1] for p in ring]
-    for z in (floor, ceiling):
-        ax.plot(xs, ys, [z] * len(ring), color=colour, lw=0.6, alpha=0.6)  # type: ignore[attr-defined]
-    for x, y in corners:
-        ax.plot([x, x], [y, y], [floor, ceiling], color=colour, lw=0.4, alpha=0.5)  # type: ignore[attr-defined]
+            draw_prism(views.view3d, corners, floor, ceiling, COLOUR)

@@ -51,9 +51,7 @@ from typing import Any
 
 from pydantic import Field, PrivateAttr
 
-from uavdsl.mission.base import Section
-from uavdsl.mission.geo import LocalFrame
-from uavdsl.mission.shapes import ShapeSpec
+from uavdsl.plugin import LocalFrame, Section, ShapeSpec
 from uavdsl_plugins.airspaces.decompose import AREA_RTOL, XY, convex_pieces
 from uavdsl_plugins.airspaces.raw_zones import ImportFailure, Notes, RawZone
 from uavdsl_plugins.airspaces.readers import Kind, detect_format, read_zones
@@ -286,7 +284,7 @@ def _unique(name: str, used: dict[str, int]) -> str:
 def _read(path: Path, label: str) -> str:
     """The file's text: a regular file of at most :data:`MAX_IMPORT_BYTES` (a FIFO, a device
     or ``/dev/zero`` behind a link is refused at once, never read)."""
-    from uavdsl.safe_read import UnreadableFile, read_text_limited
+    from uavdsl.plugin import UnreadableFile, read_text_limited
 
     try:
         return read_text_limited(path, MAX_IMPORT_BYTES, "an airspace file")

@@ -38,7 +38,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import (
     AfterValidator,
@@ -49,28 +49,44 @@ from pydantic import (
     model_validator,
 )
 
-from uavdsl.assembly.context import BuildContext
-from uavdsl.assembly.outside import OutsideOneFace, arc_control, flight_points, position
-from uavdsl.contract.plugin import BuildError, MapZone, PlanningHints, Plugin, Views, family
-from uavdsl.mission.base import Km, Section
-from uavdsl.mission.fleet import given_endpoints
-from uavdsl.mission.geo import AREA_KEY, BASE_KEY, FRAME_KEY, note_warning
-from uavdsl.mission.loader import LoadedMission
-from uavdsl.mission.model import Identifier
-from uavdsl.mission.problems import Problem, error, warning
-from uavdsl.mission.shapes import (
+from uavdsl.plugin import (
+    AREA_KEY,
+    BASE_KEY,
+    FRAME_KEY,
+    BuildContext,
+    BuildError,
     HalfSpace3,
+    Identifier,
+    Km,
+    LoadedMission,
+    MapZone,
+    ModelSize,
+    OutsideOneFace,
+    PlanningHints,
+    Plugin,
+    Problem,
+    Section,
     ShapeSpec,
+    VerifyContext,
+    Views,
+    Violation,
+    arc_control,
+    error,
+    family,
+    flight_points,
     footprint,
+    given_endpoints,
     halfspaces_per_step,
     interior_volume,
+    note_warning,
+    position,
     shape_zone,
     signed_depth,
+    warning,
 )
-from uavdsl.verify.context import VerifyContext
-from uavdsl.verify.report import Violation
 from uavdsl_plugins.airspaces.imports import AirspaceImport, import_airspaces
 from uavdsl_plugins.airspaces.raw_zones import ImportFailure
+from uavdsl_plugins.airspaces.size import airspaces_size
 
 
 class Airspace(ShapeSpec):
@@ -186,6 +202,9 @@ class AirspacesPlugin(Plugin):
     name = "airspaces"
     Config = AirspacesConfig
     summary = "convex polyhedral restricted airspaces, (2.15')-(2.16'), without corner cutting"
+    example: ClassVar[dict[str, Any]] = {
+        "zones": [{"id": "Q1", "box": {"min": [50, 50, 0], "max": [70, 70, 14]}}]
+    }
 
     def check(self, mission: LoadedMission, cfg: AirspacesConfig) -> list[Problem]:
         out: list[Problem] = []
@@ -279,6 +298,10 @@ class AirspacesPlugin(Plugin):
                 ]
             )
         return out
+
+    def size(self, mission: LoadedMission, cfg: AirspacesConfig) -> ModelSize:
+        """Per UAV and zone, the rows and binaries of the steps it may come near the zone."""
+        return airspaces_size(mission, cfg)
 
     def derive(self, ctx: BuildContext, cfg: AirspacesConfig) -> None:
         dt = ctx.grid.dt_fine

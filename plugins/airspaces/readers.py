@@ -31,8 +31,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any, Literal
 
-from uavdsl.mission.geo import LocalFrame
-from uavdsl.plugin import quoted
+from uavdsl.plugin import LocalFrame, quoted
 from uavdsl_plugins.airspaces.raw_zones import ImportFailure, LatLon, Notes, RawZone
 
 #: Largest angle (degrees) one side of a circle's or arc's polyline spans.
@@ -145,7 +144,7 @@ def _limit(
 ) -> float:
     """``magnitude unit`` above the ground or the sea as ``z``, refused if not finite or beyond
     :data:`MAX_ALTITUDE_KM` (1e400 ft overflows to infinity)."""
-    from uavdsl.mission.units import convert
+    from uavdsl.plugin import convert
 
     if not math.isfinite(magnitude):
         raise ImportFailure(f"{where}: altitude {text!r} is not a finite number")

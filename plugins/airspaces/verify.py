@@ -11,10 +11,21 @@ says so.
 
 from __future__ import annotations
 
-from uavdsl.mission.shapes import HalfSpace3, halfspaces_per_step, signed_depth
-from uavdsl.verify.context import ReplayUav, VerifyContext
-from uavdsl.verify.geometry import arc_depth, arc_interior, segment_depth, segment_interior
-from uavdsl.verify.report import DISTANCE_TOL, Violation, fmt_pt, fmt_v
+from uavdsl.plugin import (
+    DISTANCE_TOL,
+    HalfSpace3,
+    ReplayUav,
+    VerifyContext,
+    Violation,
+    arc_depth,
+    arc_interior,
+    fmt_pt,
+    fmt_v,
+    halfspaces_per_step,
+    segment_depth,
+    segment_interior,
+    signed_depth,
+)
 from uavdsl_plugins.airspaces.plugin import AirspacesConfig, margin_for
 
 Steps = list[list[HalfSpace3] | None]

@@ -47,15 +47,25 @@ from typing import Annotated, Any
 
 from pydantic import Field
 
-from uavdsl.assembly.context import Box, BuildContext
-from uavdsl.assembly.outside import HeldPoint, OutsideOneFace
-from uavdsl.contract.plugin import Plugin, family
-from uavdsl.mission.base import Km, Section
-from uavdsl.mission.loader import LoadedMission
-from uavdsl.mission.model import Identifier
-from uavdsl.mission.problems import Problem, error, warning
-from uavdsl.verify.context import VerifyContext
-from uavdsl.verify.report import Violation
+from uavdsl.plugin import (
+    Box,
+    BuildContext,
+    HeldPoint,
+    Identifier,
+    Km,
+    LoadedMission,
+    ModelSize,
+    OutsideOneFace,
+    Plugin,
+    Problem,
+    Section,
+    VerifyContext,
+    Violation,
+    error,
+    family,
+    warning,
+)
+from uavdsl_plugins.collision.size import collision_size
 
 #: ICAO radar separation minimum, 5 NM = 9.26 km horizontally (the paper's Sect. 4 value), and
 #: ICAO's 1000 ft = 0.3048 km vertical separation minimum (reduced vertical separation, RVSM).
@@ -148,6 +158,14 @@ class CollisionPlugin(Plugin):
                 )
             )
         return out
+
+    def size(self, mission: LoadedMission, cfg: CollisionConfig) -> ModelSize:
+        """(2.17)–(2.18) per pair of UAVs."""
+        return collision_size(mission, cfg)
+
+    def derive(self, ctx: BuildContext, cfg: CollisionConfig) -> None:
+        """Publish the pairs kept apart (``ctx.separated``) for starting solutions."""
+        ctx.separated = pair_list(cfg, list(ctx.uavs))
 
     def declare(self, ctx: BuildContext, block: Any, cfg: CollisionConfig) -> None:
         """One disjunction per pair and coarse step both may fly: the relative position outside

@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-from uavdsl.verify.context import VerifyContext
-from uavdsl.verify.report import Violation, fmt_pt
+from uavdsl.plugin import VerifyContext, Violation, fmt_pt
 from uavdsl_plugins.collision.plugin import CollisionConfig, pair_list
 
 #: Safety box (2.17): an axis counts as separated when ``|Δ| ≥ ε_axis − COLLISION_TOL`` (km).

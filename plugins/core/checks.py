@@ -5,9 +5,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from uavdsl.linear import directions_for
-from uavdsl.mission.loader import LoadedMission
-from uavdsl.mission.problems import Problem, YamlPath, error, warning
+from uavdsl.plugin import LoadedMission, Problem, YamlPath, directions_for, error, warning
 from uavdsl_plugins.core.reach import horizontal_distance
 
 

@@ -21,7 +21,7 @@ from collections.abc import Mapping, Sequence
 
 import networkx as nx
 
-from uavdsl.assembly.visit_gaps import pair_gaps
+from uavdsl.plugin import pair_gaps
 
 __all__ = ["MAX_WINDOW", "clique_window", "conflict_cliques", "pair_gaps"]
 

@@ -27,19 +27,32 @@ from typing import Any
 
 import pyomo.environ as pyo
 
-from uavdsl.assembly.caps import norm_cap
-from uavdsl.assembly.context import BuildContext, CoreIndex, Envelope
-from uavdsl.contract.plugin import BuildError, Plugin, family, objective_term
-from uavdsl.linear import NormPolytope, boundary_radius, box_max_dot, selector, sphere_for_loss
-from uavdsl.linear.norms import VISIT_LOSS_KM
-from uavdsl.mission.fleet import UavParams
-from uavdsl.mission.loader import LoadedMission
-from uavdsl.mission.problems import Problem
-from uavdsl.verify.context import VerifyContext
-from uavdsl.verify.report import Violation
+from uavdsl.plugin import (
+    VISIT_LOSS_KM,
+    BuildContext,
+    BuildError,
+    CoreIndex,
+    Envelope,
+    LoadedMission,
+    ModelSize,
+    NormPolytope,
+    Plugin,
+    Problem,
+    UavParams,
+    VerifyContext,
+    Violation,
+    boundary_radius,
+    box_max_dot,
+    family,
+    norm_cap,
+    objective_term,
+    selector,
+    sphere_for_loss,
+)
 from uavdsl_plugins.core.checks import check_core
 from uavdsl_plugins.core.conflicts import clique_window, conflict_cliques, pair_gaps
 from uavdsl_plugins.core.reach import box_distance, reach_boxes
+from uavdsl_plugins.core.size import core_size
 
 
 def visit_polyhedron(mission: LoadedMission) -> NormPolytope:
@@ -66,7 +79,7 @@ def _polyhedron(k: int) -> NormPolytope:
 
 
 def sensor_radius(mission: LoadedMission, w_index: int, u: UavParams) -> float:
-    """``δ_{u,w}`` (:meth:`uavdsl.mission.loader.LoadedMission.sensor_radius`)."""
+    """``δ_{u,w}`` (:meth:`uavdsl.mission.loaded.LoadedMission.sensor_radius`)."""
     return mission.sensor_radius(w_index, u)
 
 
@@ -99,6 +112,10 @@ class CorePlugin(Plugin):
                 / w.M_alt,
             ),
         }
+
+    def size(self, mission: LoadedMission, cfg: Any) -> ModelSize:
+        """Model (2) per UAV on its index sets; visits only where window and reach allow."""
+        return core_size(mission)
 
     def derive(self, ctx: BuildContext, cfg: Any) -> None:
         area = ctx.mission.spec.area

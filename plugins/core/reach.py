@@ -15,9 +15,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from uavdsl.assembly.context import Box, Envelope
-from uavdsl.mission.fleet import UavParams
-from uavdsl.timegrid import TimeGrid
+from uavdsl.plugin import Box, Envelope, TimeGrid, UavParams
 
 
 def reach_boxes(u: UavParams, env: Envelope, grid: TimeGrid) -> list[Box] | str:

@@ -11,10 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
-from uavdsl.linear import boundary_radius
-from uavdsl.timegrid import TimeGrid
-from uavdsl.verify.context import ReplayUav, VerifyContext
-from uavdsl.verify.report import (
+from uavdsl.plugin import (
     ACCELERATION_ABS_TOL,
     ACCELERATION_REL_TOL,
     ALTITUDE_TOL,
@@ -26,7 +23,11 @@ from uavdsl.verify.report import (
     SERIES_TOL,
     SPEED_TOL,
     TIME_TOL,
+    ReplayUav,
+    TimeGrid,
+    VerifyContext,
     Violation,
+    boundary_radius,
     dyn_tol,
     fmt_pt,
     fmt_v,

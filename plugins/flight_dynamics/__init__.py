@@ -1,5 +1,12 @@
-"""Flight dynamics of Sect. 2.1: minimum-velocity indicator, band limits."""
+"""Flight dynamics of Sect. 2.1: minimum-velocity indicator, band limits.
 
-from uavdsl_plugins.flight_dynamics.plugin import FlightDynamicsPlugin
+What plugins that require it may build on: the band radius and the band-speed rows.
+"""
 
-__all__ = ["FlightDynamicsPlugin"]
+from uavdsl_plugins.flight_dynamics.plugin import (
+    FlightDynamicsPlugin,
+    band_radius,
+    band_speed_rows,
+)
+
+__all__ = ["FlightDynamicsPlugin", "band_radius", "band_speed_rows"]

@@ -32,18 +32,28 @@ from typing import Any
 import pyomo.environ as pyo
 from pydantic import Field
 
-from uavdsl.assembly.caps import norm_cap
-from uavdsl.assembly.context import BuildContext
-from uavdsl.contract.plugin import PlanningHints, Plugin, family
-from uavdsl.linear import boundary_radius, directions_for
-from uavdsl.mission.base import FuelFlow, Section
-from uavdsl.mission.fleet import UavParams
-from uavdsl.mission.loader import LoadedMission
-from uavdsl.mission.problems import Problem, error, warning
-from uavdsl.timegrid import TimeGrid
-from uavdsl.verify.context import VerifyContext
-from uavdsl.verify.report import Violation
-from uavdsl_plugins.core.plugin import CorePlugin, speed_equality
+from uavdsl.plugin import (
+    BuildContext,
+    FuelFlow,
+    LoadedMission,
+    ModelSize,
+    PlanningHints,
+    Plugin,
+    Problem,
+    Section,
+    TimeGrid,
+    UavParams,
+    VerifyContext,
+    Violation,
+    boundary_radius,
+    directions_for,
+    error,
+    family,
+    norm_cap,
+    warning,
+)
+from uavdsl_plugins.core import CorePlugin, speed_equality
+from uavdsl_plugins.flight_dynamics.size import dynamics_size
 
 #: BADA's reduction from take-off to cruise thrust, C_Tcr = 0.95 (Sect. 2.1, (2.9')).
 CRUISE_THRUST = 0.95
@@ -116,6 +126,10 @@ class FlightDynamicsPlugin(Plugin):
                     )
                 )
         return out
+
+    def size(self, mission: LoadedMission, cfg: FlightDynamicsConfig) -> ModelSize:
+        """What the dynamics add to the core's rows (``b̄``, its indicator, band limits)."""
+        return dynamics_size(mission)
 
     def derive(self, ctx: BuildContext, cfg: FlightDynamicsConfig) -> None:
         """t̄, the phase fuel flow; the band speeds θ_{u,i,j} of (2.22') into the core's slot."""

@@ -9,9 +9,16 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
-from uavdsl.verify.context import ReplayUav, VerifyContext
-from uavdsl.verify.report import ALTITUDE_TOL, RATE_TOL, SPEED_TOL, Violation, fmt_v
-from uavdsl_plugins.core.verify import (
+from uavdsl.plugin import (
+    ALTITUDE_TOL,
+    RATE_TOL,
+    SPEED_TOL,
+    ReplayUav,
+    VerifyContext,
+    Violation,
+    fmt_v,
+)
+from uavdsl_plugins.core import (
     acceleration_check,
     altitude_band_check,
     band_speed_check,

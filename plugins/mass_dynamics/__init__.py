@@ -1,5 +1,8 @@
-"""Fuel-dependent flight dynamics of Sect. 2.2."""
+"""Fuel-dependent flight dynamics of Sect. 2.2.
 
-from uavdsl_plugins.mass_dynamics.plugin import MassDynamicsPlugin
+What plugins that require it may build on: the mass parameters of a UAV.
+"""
 
-__all__ = ["MassDynamicsPlugin"]
+from uavdsl_plugins.mass_dynamics.plugin import MassDynamicsPlugin, MassParams
+
+__all__ = ["MassDynamicsPlugin", "MassParams"]

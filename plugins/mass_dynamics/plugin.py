@@ -27,16 +27,27 @@ from typing import Any, Literal
 
 import pyomo.environ as pyo
 
-from uavdsl.assembly.context import BuildContext
-from uavdsl.contract.plugin import PlanningHints, Plugin, family, objective_term
-from uavdsl.mission.base import PerUav, Section, per_uav
-from uavdsl.mission.fleet import UavParams, acceleration_from_thrust
-from uavdsl.mission.loader import LoadedMission
-from uavdsl.mission.problems import Problem, error
-from uavdsl.verify.context import VerifyContext
-from uavdsl.verify.report import Violation
-from uavdsl_plugins.core.plugin import CorePlugin
-from uavdsl_plugins.flight_dynamics.plugin import band_radius, band_speed_rows
+from uavdsl.plugin import (
+    BuildContext,
+    LoadedMission,
+    ModelSize,
+    PerUav,
+    PlanningHints,
+    Plugin,
+    Problem,
+    Section,
+    UavParams,
+    VerifyContext,
+    Violation,
+    acceleration_from_thrust,
+    error,
+    family,
+    objective_term,
+    per_uav,
+)
+from uavdsl_plugins.core import CorePlugin
+from uavdsl_plugins.flight_dynamics import band_radius, band_speed_rows
+from uavdsl_plugins.mass_dynamics.size import mass_size
 
 #: The paper's Sect. 4 defaults.
 DEFAULT_PHI_ALT1 = 0.5
@@ -185,6 +196,10 @@ class MassDynamicsPlugin(Plugin):
             mp = MassParams(u, cfg)
             out[uid] = PlanningHints(speed_share=min(1.0, mp.factor(u.fuel_capacity)))
         return out
+
+    def size(self, mission: LoadedMission, cfg: MassDynamicsConfig) -> ModelSize:
+        """What the mass-dependent fuel balance, ceiling and band fuel limit add."""
+        return mass_size(mission)
 
     def derive(self, ctx: BuildContext, cfg: MassDynamicsConfig) -> None:
         table = {uid: MassParams(u, cfg) for uid, u in ctx.uavs.items()}

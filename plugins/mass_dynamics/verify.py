@@ -4,18 +4,19 @@ from __future__ import annotations
 
 import math
 
-from uavdsl.verify.context import ReplayUav, VerifyContext
-from uavdsl.verify.report import (
+from uavdsl.plugin import (
     ACCELERATION_ABS_TOL,
     ACCELERATION_REL_TOL,
     ALTITUDE_TOL,
     SPEED_TOL,
+    ReplayUav,
+    VerifyContext,
     Violation,
     dyn_tol,
     fmt_v,
 )
-from uavdsl_plugins.core.verify import band_flow, band_speed_check
-from uavdsl_plugins.flight_dynamics.plugin import band_radius
+from uavdsl_plugins.core import band_flow, band_speed_check
+from uavdsl_plugins.flight_dynamics import band_radius
 from uavdsl_plugins.mass_dynamics.plugin import MassDynamicsConfig, MassParams
 
 

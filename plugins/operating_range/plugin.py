@@ -22,16 +22,30 @@ from typing import Annotated, Any, Literal
 import pyomo.environ as pyo
 from pydantic import Field
 
-from uavdsl.assembly.context import BuildContext
-from uavdsl.contract.plugin import PlanningHints, Plugin, family
-from uavdsl.linear import NormPolytope, box_max_dot, polygon_for_loss
-from uavdsl.linear.norms import RANGE_LOSS_KM
-from uavdsl.mission.base import Km, PerUav, Section, per_uav
-from uavdsl.mission.fleet import UavParams, given_endpoints
-from uavdsl.mission.loader import LoadedMission
-from uavdsl.mission.problems import Problem, error, warning
-from uavdsl.verify.context import VerifyContext
-from uavdsl.verify.report import Violation
+from uavdsl.plugin import (
+    RANGE_LOSS_KM,
+    BuildContext,
+    Km,
+    LoadedMission,
+    ModelSize,
+    NormPolytope,
+    PerUav,
+    PlanningHints,
+    Plugin,
+    Problem,
+    Section,
+    UavParams,
+    VerifyContext,
+    Violation,
+    box_max_dot,
+    error,
+    family,
+    given_endpoints,
+    per_uav,
+    polygon_for_loss,
+    warning,
+)
+from uavdsl_plugins.operating_range.size import range_size
 
 #: The paper's Sect. 4 value of the constant range ϱ_u.
 DEFAULT_RANGE_KM = 185.0
@@ -191,8 +205,6 @@ class OperatingRangePlugin(Plugin):
     summary = "horizontal distance to the ground station within the radio range, (2.3)/(2.3')"
 
     def check(self, mission: LoadedMission, cfg: OperatingRangeConfig) -> list[Problem]:
-        from uavdsl_plugins.core.plugin import sensor_radius
-
         out: list[Problem] = []
         known = {"types": {u.type_name for u in mission.uavs.values()}, "uavs": set(mission.uavs)}
         for key in ("range", "antenna_height"):
@@ -236,7 +248,7 @@ class OperatingRangePlugin(Plugin):
         for idx, w in enumerate(mission.spec.waypoints):
             outside = any(not lo[a] <= w.position[a] <= hi[a] for a in range(3))
             if not outside and all(
-                math.dist(w.position[:2], u.ground_station[:2]) - sensor_radius(mission, idx, u)
+                math.dist(w.position[:2], u.ground_station[:2]) - mission.sensor_radius(idx, u)
                 > range_line(cfg, u.id, u.type_name).at(top_altitude(mission, u))
                 for u in mission.uavs.values()
             ):
@@ -289,7 +301,7 @@ class OperatingRangePlugin(Plugin):
         with (2.3'), at its lowest flight altitude too (dotted)."""
         from matplotlib.patches import Circle
 
-        from uavdsl.exports.plan import uav_colour
+        from uavdsl.plugin import uav_colour
 
         order = {u.id: i for i, u in enumerate(solution.uavs)}
         for uid, u in mission.uavs.items():
@@ -317,6 +329,10 @@ class OperatingRangePlugin(Plugin):
             )
             for uid, u in mission.uavs.items()
         }
+
+    def size(self, mission: LoadedMission, cfg: OperatingRangeConfig) -> ModelSize:
+        """The range rows at the fine points where a UAV may be out of range."""
+        return range_size(mission, cfg)
 
     def derive(self, ctx: BuildContext, cfg: OperatingRangeConfig) -> None:
         lines: dict[str, RangeLine] = {}

@@ -5,8 +5,7 @@ from __future__ import annotations
 
 import math
 
-from uavdsl.verify.context import VerifyContext
-from uavdsl.verify.report import DISTANCE_TOL, Violation, fmt_v
+from uavdsl.plugin import DISTANCE_TOL, VerifyContext, Violation, fmt_v
 from uavdsl_plugins.operating_range.plugin import OperatingRangeConfig, range_at
 
 

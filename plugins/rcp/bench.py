@@ -13,8 +13,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from uavdsl.batch import Done, Job, run_batch
-from uavdsl.results.files import write_bytes_atomic, write_text_atomic
+from uavdsl.plugin import Done, Job, run_batch, write_bytes_atomic, write_text_atomic
 from uavdsl_plugins.rcp.generate import RcpFamily, generate
 
 COLUMNS = (

@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from uavdsl.cli import (
+from uavdsl.plugin import (
     EXIT_FEASIBLE,
     EXIT_INVALID,
     EXIT_NO_SOLUTION,
@@ -24,7 +24,7 @@ from uavdsl.cli import (
 )
 
 if TYPE_CHECKING:
-    from uavdsl.mission.loader import LoadedMission
+    from uavdsl.plugin import LoadedMission
 
 app = typer.Typer(
     name="rcp",
@@ -57,7 +57,7 @@ def generate(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Write an RCP mission: N heron-tp on a circle, each bound for the opposite point."""
-    from uavdsl.results.files import check_new_file, write_text_atomic
+    from uavdsl.plugin import check_new_file, write_text_atomic
     from uavdsl_plugins.rcp.generate import GenerateError, RcpFamily
     from uavdsl_plugins.rcp.generate import generate as make
 
@@ -105,7 +105,7 @@ def bounds(
 
 
 def _rcp_mission(path: Path) -> LoadedMission:
-    from uavdsl.mission.loader import load_mission
+    from uavdsl.plugin import load_mission
 
     loaded = load_mission(path)
     if "rcp" not in loaded.active:
@@ -131,8 +131,7 @@ def solve(
     """The sequential method: T from the lower bound upward until a plan is found (T^min) or an
     iteration exhausts --time-limit (unknown, exit 5; with --keep-going: on to the first plan,
     exit 3). Writes the plan into the folder."""
-    from uavdsl.results.files import OutputFolder
-    from uavdsl.solver.highs import InterruptGuard
+    from uavdsl.plugin import InterruptGuard, OutputFolder
     from uavdsl_plugins.rcp.sequential import Iteration, solve_sequential
 
     cores = available_cores()

@@ -23,9 +23,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from uavdsl.assembly.context import BuildContext
-from uavdsl.linear import selector
-from uavdsl.mission.loader import LoadedMission
+from uavdsl.plugin import BuildContext, LoadedMission, selector
 from uavdsl_plugins.rcp import bounds
 from uavdsl_plugins.rcp.instance import Instance, model_speed, paper_bounds
 

@@ -11,9 +11,7 @@ from typing import TYPE_CHECKING
 from uavdsl_plugins.rcp.instance import Instance, paper_bounds
 
 if TYPE_CHECKING:
-    from uavdsl.contract.plugin import Views
-    from uavdsl.mission.loader import LoadedMission
-    from uavdsl.results.solution import Solution
+    from uavdsl.plugin import LoadedMission, Solution, Views
     from uavdsl_plugins.rcp.plugin import RcpConfig
 
 

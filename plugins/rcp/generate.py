@@ -160,7 +160,7 @@ def mission_text(family: RcpFamily, steps: int) -> str:
 def generate(family: RcpFamily) -> str:
     """The mission file of one instance, its horizon ``T`` the steps the construction of
     Proposition 4/5 needs in this model (so ``uavdsl solve`` on it always has a warm start)."""
-    from uavdsl.mission.loader import load_mission_text
+    from uavdsl.plugin import load_mission_text
     from uavdsl_plugins.rcp.construct import model_steps
 
     # any horizon long enough to pass the load-time reachability checks

@@ -12,7 +12,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from uavdsl.mission.loader import LoadedMission
+from uavdsl.plugin import LoadedMission
 from uavdsl_plugins.rcp import bounds
 from uavdsl_plugins.rcp.plugin import RcpConfig
 
@@ -150,7 +150,7 @@ def model_speed(mission: LoadedMission, steps: int) -> float:
     """The true speed every UAV can hold in every direction for ``steps`` coarse steps: the
     fastest band at the flight altitude, held to ``f(g) v̄`` by (2.28) with the fuel such a
     flight burns aboard, times ``cos(π/K)`` (the speed polygon's edge midpoints)."""
-    from uavdsl_plugins.mass_dynamics.plugin import MassParams
+    from uavdsl_plugins.mass_dynamics import MassParams
 
     cfg: RcpConfig = mission.configs["rcp"]
     c = math.cos(math.pi / mission.spec.linearization.directions)

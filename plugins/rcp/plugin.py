@@ -28,15 +28,23 @@ from typing import Any, Literal
 import pyomo.environ as pyo
 from pydantic import Field
 
-from uavdsl.assembly.context import BuildContext
-from uavdsl.contract.plugin import Plugin, family, objective_term
-from uavdsl.mission.base import Km, Section, Vec2
-from uavdsl.mission.loader import LoadedMission
-from uavdsl.mission.problems import Problem, error, warning
-from uavdsl.results.solution import Solution
-from uavdsl.verify.context import VerifyContext
-from uavdsl.verify.report import Violation
-from uavdsl_plugins.core.plugin import CorePlugin
+from uavdsl.plugin import (
+    BuildContext,
+    Km,
+    LoadedMission,
+    Plugin,
+    Problem,
+    Section,
+    Solution,
+    Vec2,
+    VerifyContext,
+    Violation,
+    error,
+    family,
+    objective_term,
+    warning,
+)
+from uavdsl_plugins.core import CorePlugin
 
 #: Every term of the mission objective (3)/(3') that the RCP leaves out.
 MISSION_TERMS = (
@@ -308,13 +316,9 @@ class RcpPlugin(Plugin):
         """The construction behind Proposition 4/5 (fly in, half a turn, fly out): every UAV
         airborne until ``T`` and per pair and step the safety face it keeps; ``[]`` when ``T`` is
         shorter than the construction needs."""
-        from uavdsl_plugins.collision.plugin import pair_list
         from uavdsl_plugins.rcp.construct import fixings
 
-        pairs = []
-        if "collision" in ctx.mission.active:
-            pairs = pair_list(ctx.mission.configs["collision"], list(ctx.uavs))
-        return fixings(ctx, pairs)
+        return fixings(ctx, ctx.separated)
 
     # --- after the solve -----------------------------------------------------------------------
     def verify(self, vctx: VerifyContext, cfg: RcpConfig) -> list[Violation]:

@@ -22,12 +22,17 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from uavdsl.assembly.builder import build_model
-from uavdsl.mission.loader import load_mission
-from uavdsl.results.extract import extract_solution
-from uavdsl.results.solution import Solution
-from uavdsl.solver.highs import SolveOutcome, SolveSettings, active_guard
-from uavdsl.solver.start import RELAXATION_PROOF, solve_with_start
+from uavdsl.plugin import (
+    RELAXATION_PROOF,
+    Solution,
+    SolveOutcome,
+    SolveSettings,
+    build_model,
+    current_guard,
+    extract_solution,
+    load_mission,
+    solve_with_start,
+)
 from uavdsl_plugins.rcp import bounds
 from uavdsl_plugins.rcp.construct import model_steps
 from uavdsl_plugins.rcp.instance import Instance, paper_bounds
@@ -143,7 +148,7 @@ def solve_sequential(
             on_iteration(it)
         if it.status == "feasible" or (it.status == "unknown" and not keep_going):
             break
-        guard = active_guard()
+        guard = current_guard()
         if guard is not None and guard.signum is not None:
             break  # SIGINT/SIGTERM: the caller keeps what was found
     return result

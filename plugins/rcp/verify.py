@@ -10,17 +10,18 @@ from __future__ import annotations
 
 import math
 
-from uavdsl.verify.context import ReplayUav, VerifyContext
-from uavdsl.verify.report import (
+from uavdsl.plugin import (
     ALTITUDE_TOL,
     POSITION_TOL,
     RATE_TOL,
     SPEED_TOL,
+    ReplayUav,
+    VerifyContext,
     Violation,
     fmt_pt,
     fmt_v,
 )
-from uavdsl_plugins.core.verify import altitude_band_check
+from uavdsl_plugins.core import altitude_band_check
 from uavdsl_plugins.rcp.plugin import RcpConfig, altitude_range
 
 #: Sine of the largest angle between v(0) and C − R⁰ accepted as "heading for the centre".

@@ -12,14 +12,10 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from uavdsl.mission.shapes import footprint
-from uavdsl.results.plot import shape_footprint, shape_label
-from uavdsl_plugins.airspaces.draw import _prism
+from uavdsl.plugin import draw_prism, footprint, shape_footprint, shape_label
 
 if TYPE_CHECKING:
-    from uavdsl.contract.plugin import Views
-    from uavdsl.mission.loader import LoadedMission
-    from uavdsl.results.solution import Solution
+    from uavdsl.plugin import LoadedMission, Solution, Views
     from uavdsl_plugins.wind.plugin import WindConfig
 
 COLOUR = "tab:blue"
@@ -59,7 +55,7 @@ def draw(mission: LoadedMission, solution: Solution, cfg: WindConfig, views: Vie
         if views.altitude is not None:
             views.altitude.axhspan(floor, ceiling, color=COLOUR, alpha=0.05, lw=0)
         if views.view3d is not None:
-            _prism(views.view3d, corners, floor, ceiling, COLOUR)
+            draw_prism(views.view3d, corners, floor, ceiling, COLOUR)
     named = [f"uniform {_describe(cfg.uniform, mission)}"] if cfg.uniform is not None else []
     named += [f"{b.floor:g}-{b.ceiling:g} km: {_describe(b.wind, mission)}" for b in cfg.bands]
     if named:

@@ -42,25 +42,35 @@ from typing import Annotated, Any
 import pyomo.environ as pyo
 from pydantic import Discriminator, Field, Tag, model_validator
 
-from uavdsl.assembly.context import BuildContext
-from uavdsl.assembly.outside import HeldPoint, OutsideOneFace
-from uavdsl.contract.plugin import MapZone, Plugin, Views, family
-from uavdsl.linear import box_max_dot
-from uavdsl.mission.base import Km, Section, Speed
-from uavdsl.mission.fleet import UavParams
-from uavdsl.mission.loader import LoadedMission
-from uavdsl.mission.model import Identifier
-from uavdsl.mission.problems import Problem, error, warning
-from uavdsl.mission.shapes import (
+from uavdsl.plugin import (
+    BuildContext,
     HalfSpace3,
+    HeldPoint,
+    Identifier,
+    Km,
+    LoadedMission,
+    MapZone,
+    ModelSize,
+    OutsideOneFace,
+    Plugin,
+    Problem,
+    Section,
     ShapeSpec,
+    Speed,
+    TimeGrid,
+    UavParams,
+    VerifyContext,
+    Views,
+    Violation,
+    box_max_dot,
+    error,
+    family,
     halfspaces_per_step,
     interior_volume,
     shape_zone,
+    warning,
 )
-from uavdsl.timegrid import TimeGrid
-from uavdsl.verify.context import VerifyContext
-from uavdsl.verify.report import Violation
+from uavdsl_plugins.wind.size import wind_size
 
 # --- the section --------------------------------------------------------------------------------
 
@@ -416,6 +426,10 @@ class WindPlugin(Plugin):
         return out
 
     # --- build ------------------------------------------------------------------------------
+    def size(self, mission: LoadedMission, cfg: WindConfig) -> ModelSize:
+        """The drift, and per UAV and zone the steps it may come near the zone."""
+        return wind_size(mission, cfg)
+
     def derive(self, ctx: BuildContext, cfg: WindConfig) -> None:
         """Resolve the winds; raise every envelope's ground speed by the strongest wind."""
         grid = ctx.grid

@@ -12,9 +12,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from uavdsl.mission.shapes import HalfSpace3, signed_depth
-from uavdsl.verify.context import ReplayUav, VerifyContext
-from uavdsl.verify.report import SERIES_TOL, ZONE_TOL, Violation, fmt_v
+from uavdsl.plugin import (
+    SERIES_TOL,
+    ZONE_TOL,
+    HalfSpace3,
+    ReplayUav,
+    VerifyContext,
+    Violation,
+    fmt_v,
+    signed_depth,
+)
 from uavdsl_plugins.wind.plugin import (
     Vec,
     WindConfig,

@@ -1,2 +1,3 @@
-"""Assembling one Pyomo model from the active plugins: the shared build context (envelopes,
-reach boxes, slots), the phases, and the model statistics."""
+"""Assembling one Pyomo model from the active plugins: the phases, the norm caps and
+stay-outside rows plugins share, visit gaps, and the model statistics (the build context
+itself is part of the contract, :mod:`uavdsl.contract.build`)."""

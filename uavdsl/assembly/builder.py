@@ -8,10 +8,10 @@ from typing import Any
 
 import pyomo.environ as pyo
 
-from uavdsl.assembly.context import BuildContext
-from uavdsl.contract.plugin import Member, Plugin, PluginError, call, call_member
-from uavdsl.contract.registry import Registry, discover, replacements
-from uavdsl.mission.loader import LoadedMission
+from uavdsl.contract.build import BuildContext
+from uavdsl.contract.plugin import Member, call, call_member
+from uavdsl.contract.resolved import PluginSet, plugins_of
+from uavdsl.mission.loaded import LoadedMission
 
 #: Why a valid inequality is not built under ``formulation: paper``.
 PAPER_SKIPS_CUTS = "formulation: paper builds no valid inequality"
@@ -39,7 +39,7 @@ class BuiltModel:
 
     model: Any
     ctx: BuildContext
-    plugins: list[Plugin]
+    plugins: PluginSet
     records: list[FamilyRecord]
     seconds: float
     phase_seconds: dict[str, float]
@@ -51,22 +51,14 @@ class BuiltModel:
         return self.ctx.mission
 
 
-def build_model(mission: LoadedMission, registry: Registry | None = None) -> BuiltModel:
-    """Run derive → declare → contribute → families → objective over the active plugins."""
-    registry = registry or discover()
+def build_model(mission: LoadedMission) -> BuiltModel:
+    """Run derive → declare → contribute → families → objective over the mission's active
+    plugins (as resolved when it loaded)."""
     start = time.perf_counter()
-    plugins = registry.ordered(mission.active)
-    replaced = replacements(plugins, registry)
-    known = {m.full_name(p.name) for p in plugins for m in p.members}
-    for target in replaced:
-        plugin = target.split(".", 1)[0]
-        if plugin in mission.active and target not in known:
-            raise PluginError(
-                f"{replaced[target].split(':')[0]} replaces unknown member {target!r}"
-            )
-
+    plugins = plugins_of(mission)
+    replaced = plugins.replaced
     model = pyo.ConcreteModel(name=mission.name)
-    ctx = BuildContext(mission, registry, model)
+    ctx = BuildContext(mission, model)
     for p in plugins:
         model.add_component(p.name, pyo.Block(doc=p.summary or p.name))
 
@@ -134,7 +126,7 @@ def build_model(mission: LoadedMission, registry: Registry | None = None) -> Bui
     return BuiltModel(model, ctx, plugins, records, time.perf_counter() - start, phases, terms)
 
 
-def _all_names(ctx: BuildContext, plugins: list[Plugin]) -> list[tuple[str, str]]:
+def _all_names(ctx: BuildContext, plugins: PluginSet) -> list[tuple[str, str]]:
     return [
         (p.name, c.local_name)
         for p in plugins

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from uavdsl.assembly.context import BuildContext
+from uavdsl.contract.build import BuildContext
 
 
 def norm_cap(

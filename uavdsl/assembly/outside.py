@@ -32,7 +32,7 @@ from uavdsl.linear import box_max_dot, box_min_dot
 from uavdsl.mission.shapes import HalfSpace3, boxes_outside
 
 if TYPE_CHECKING:
-    from uavdsl.assembly.context import BuildContext
+    from uavdsl.contract.build import BuildContext
 
 Box = tuple[Sequence[float], Sequence[float]]
 Key = tuple[Any, ...]

@@ -82,10 +82,10 @@ def run_key(mission: str, setting: str) -> str:
 def run_one(args: RunArgs) -> dict[str, Any]:
     """Load, build, solve, write and verify one run; its CSV row."""
     from uavdsl.assembly.builder import build_model
-    from uavdsl.mission.loader import load_mission, load_mission_text
+    from uavdsl.loading.loader import load_mission, load_mission_text
     from uavdsl.pipeline import settings_for
-    from uavdsl.results.extract import extract_solution, model_size
     from uavdsl.results.files import write_outputs
+    from uavdsl.solver.extract import extract_solution, model_size
     from uavdsl.solver.start import solve_with_start
     from uavdsl.verify import verify_solution
 

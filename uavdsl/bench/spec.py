@@ -140,8 +140,8 @@ class MissionRef:
 def load_spec(path: str | Path) -> tuple[BenchSpec, list[MissionRef]]:
     """Read and validate a spec; its missions resolved (files relative to the spec, each
     checked to exist). Raises :class:`MissionError` with file, line and YAML path."""
-    from uavdsl.mission.loader import pydantic_problems
     from uavdsl.mission.source import read_document
+    from uavdsl.mission.validation_errors import pydantic_problems
 
     doc = read_document(path)
     if doc.problems:

@@ -23,20 +23,24 @@ registers (misspelt hooks, wrong signatures); :func:`call` checks what a hook re
 
 from __future__ import annotations
 
+import inspect
+import types
+import typing
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, ClassVar, TypeVar
+from typing import Any, ClassVar, TypeVar
 
 from pydantic import BaseModel
 
-if TYPE_CHECKING:
-    from uavdsl.assembly.context import BuildContext
-    from uavdsl.mission.fleet import UavParams
-    from uavdsl.mission.loader import LoadedMission
-    from uavdsl.mission.problems import Problem
-    from uavdsl.results.solution import Solution
-    from uavdsl.verify.context import VerifyContext
-    from uavdsl.verify.report import Violation
+from uavdsl.contract.build import BuildContext
+from uavdsl.contract.replay import VerifyContext
+from uavdsl.contract.sizes import ModelSize
+from uavdsl.mission.fleet import UavParams
+from uavdsl.mission.loaded import LoadedMission
+from uavdsl.mission.problems import Problem
+from uavdsl.mission.zones import MapZone
+from uavdsl.results.report import Violation
+from uavdsl.results.solution import Solution
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -154,27 +158,6 @@ class PlanningHints:
         )
 
 
-@dataclass(frozen=True)
-class MapZone:
-    """A region a feature puts on maps and into exports (``map_zones``): a convex footprint
-    (local ``x, y`` corners in km, counter-clockwise) between two altitudes above the origin's.
-    GeoJSON, KML, CZML and the geofence of a QGroundControl plan draw these; the core knows
-    no airspace or wind zone by name."""
-
-    id: str
-    kind: str
-    """What it is, e.g. ``airspace`` (a no-fly zone: geofence exclusion) or ``wind``."""
-    footprint: list[tuple[float, float]]
-    floor: float
-    ceiling: float
-    label: str = ""
-    """Short text for maps, e.g. ``"R-1 (0.5–1.2 h)"``."""
-    exclusion: bool = False
-    """A UAV must never enter it (restricted airspace): ground stations get it as a geofence."""
-    properties: dict[str, Any] = field(default_factory=dict)
-    """Plain JSON values for GIS attributes (a wind vector, a time window, ...)."""
-
-
 @dataclass
 class Views:
     """Where ``draw`` may draw (matplotlib ``Axes``): the top view ``map`` (x, y in km), the time
@@ -205,6 +188,9 @@ class Plugin:
     """Active even without a YAML section (``--disable NAME`` turns it off)."""
     summary: ClassVar[str] = ""
     """One line for ``uavdsl plugins``."""
+    example: ClassVar[dict[str, Any]] = {}
+    """A YAML section (as data) with which the plugin builds its families in a small sample
+    mission (the generated equation table); ``{}`` when its defaults do."""
     members: ClassVar[tuple[Member, ...]] = ()
     """Families and objective terms, collected from the decorated methods in definition order."""
 
@@ -261,6 +247,14 @@ class Plugin:
         reward it can contribute, for the weight check (29)–(30) (score terms: leave out)."""
         return {}
 
+    def size(self, mission: LoadedMission, cfg: Any) -> ModelSize:
+        """Estimated rows, columns, binaries and nonzeros of this plugin's families and
+        variables, from the same index lists its families use (the time grid, the reach of each
+        UAV, the zones), for the ``solver.max_model`` guard: counts only, no per-fine-step work
+        (``ModelSize().add(rows, per_row, columns, binaries)``). A member that replaces another
+        plugin's counts only what it adds; 0 by default."""
+        return ModelSize()
+
     # --- build ---------------------------------------------------------------------------------
     def derive(self, ctx: BuildContext, cfg: Any) -> None:
         """Compute derived parameters; widen or narrow the UAVs' envelopes (before any variable)."""
@@ -314,47 +308,10 @@ class Plugin:
 
 
 # --- hooks: their parameters and what they must return ----------------------------------------
-
-
-def _is_list_of(kind: str) -> Callable[[Any], bool]:
-    def ok(value: Any) -> bool:
-        from uavdsl.mission.problems import Problem
-        from uavdsl.verify.report import Violation
-
-        cls = {"Problem": Problem, "Violation": Violation}[kind]
-        return isinstance(value, list) and all(isinstance(v, cls) for v in value)
-
-    return ok
-
-
-def _is_uav(value: Any) -> bool:
-    from uavdsl.mission.fleet import UavParams
-
-    return isinstance(value, UavParams)
-
-
-def _is_dict_of_dicts(value: Any) -> bool:
-    return isinstance(value, dict) and all(
-        isinstance(k, str) and isinstance(v, dict) for k, v in value.items()
-    )
-
-
-def _is_bounds(value: Any) -> bool:
-    return isinstance(value, dict) and all(
-        isinstance(k, str) and isinstance(v, tuple) and len(v) == 2 for k, v in value.items()
-    )
-
-
-def _is_fixings(value: Any) -> bool:
-    return isinstance(value, list) and all(
-        isinstance(v, tuple) and len(v) == 2 and isinstance(v[1], (int, float)) for v in value
-    )
-
-
-def _is_hints(value: Any) -> bool:
-    return isinstance(value, dict) and all(
-        isinstance(k, str) and isinstance(v, PlanningHints) for k, v in value.items()
-    )
+#
+# The signatures of :class:`Plugin`'s hook methods are the contract's one source: the table below
+# is derived from them (parameter names, return annotation), and so is the check of what a hook
+# returns.
 
 
 @dataclass(frozen=True)
@@ -363,30 +320,59 @@ class HookSpec:
 
     params: tuple[str, ...]
     returns: str
-    valid: Callable[[Any], bool]
+    annotation: Any
+
+    def valid(self, value: Any) -> bool:
+        """``value`` is of the hook's return type (containers checked element by element)."""
+        return conforms(value, self.annotation)
 
 
-HOOKS: dict[str, HookSpec] = {
-    "adjust_uav": HookSpec(("uav", "cfg"), "UavParams", _is_uav),
-    "check": HookSpec(("mission", "cfg"), "list[Problem]", _is_list_of("Problem")),
-    "objective_bounds": HookSpec(("mission", "cfg"), "dict[str, (float, float)]", _is_bounds),
-    "derive": HookSpec(("ctx", "cfg"), "None", lambda v: v is None),
-    "declare": HookSpec(("ctx", "block", "cfg"), "None", lambda v: v is None),
-    "contribute": HookSpec(("ctx", "block", "cfg"), "None", lambda v: v is None),
-    "series": HookSpec(("ctx", "block", "cfg"), "dict[uav, dict[str, list]]", _is_dict_of_dicts),
-    "derived": HookSpec(("ctx", "cfg"), "dict[uav, dict[str, value]]", _is_dict_of_dicts),
-    "replay": HookSpec(("vctx", "cfg"), "None", lambda v: v is None),
-    "verify": HookSpec(("vctx", "cfg"), "list[Violation]", _is_list_of("Violation")),
-    "draw": HookSpec(("mission", "solution", "cfg", "views"), "None", lambda v: v is None),
-    "planning_hints": HookSpec(("mission", "cfg"), "dict[uav, PlanningHints]", _is_hints),
-    "warm_start": HookSpec(("ctx", "block", "cfg"), "list[(variable, value)]", _is_fixings),
-    "map_zones": HookSpec(
-        ("mission", "cfg"),
-        "list[MapZone]",
-        lambda v: isinstance(v, list) and all(isinstance(z, MapZone) for z in v),
-    ),
-}
-"""Every hook a plugin may implement."""
+def conforms(value: Any, tp: Any) -> bool:
+    """``value`` is an instance of the annotation ``tp`` (``list[X]``, ``dict[K, V]``,
+    ``tuple[A, B]``, ``None``, ``Any``, classes; an int passes for a float)."""
+    if tp is Any:
+        return True
+    if tp is None or tp is type(None):
+        return value is None
+    origin, args = typing.get_origin(tp), typing.get_args(tp)
+    if origin in (typing.Union, types.UnionType):
+        return any(conforms(value, a) for a in args)
+    if origin is list:
+        return isinstance(value, list) and all(conforms(v, args[0]) for v in value)
+    if origin is dict:
+        return isinstance(value, dict) and all(
+            conforms(k, args[0]) and conforms(v, args[1]) for k, v in value.items()
+        )
+    if origin is tuple:
+        return (
+            isinstance(value, tuple)
+            and len(value) == len(args)
+            and all(conforms(v, a) for v, a in zip(value, args, strict=True))
+        )
+    if tp is float:
+        return isinstance(value, int | float) and not isinstance(value, bool)
+    return isinstance(value, origin or tp)
+
+
+def _spec(method: Callable[..., Any]) -> HookSpec:
+    params = tuple(inspect.signature(method).parameters)[1:]
+    returns = typing.get_type_hints(method)["return"]
+    text = inspect.signature(method).return_annotation
+    return HookSpec(params, str(text), returns)
+
+
+#: Public methods of :class:`Plugin` that are not hooks.
+_NOT_HOOKS = {"default_config"}
+
+HOOK_NAMES = tuple(
+    name
+    for name, value in vars(Plugin).items()
+    if inspect.isfunction(value) and not name.startswith("_") and name not in _NOT_HOOKS
+)
+"""The hooks a plugin may implement, in the order the class defines them."""
+
+HOOKS: dict[str, HookSpec] = {name: _spec(getattr(Plugin, name)) for name in HOOK_NAMES}
+"""Every hook a plugin may implement, derived from :class:`Plugin`'s signatures."""
 
 #: Constraint families and objective terms take these parameters.
 MEMBER_PARAMS = ("ctx", "block", "cfg")

@@ -21,7 +21,7 @@ GROUP = "uavdsl.plugins"
 __all__ = ["GROUP", "PluginError", "Registry", "discover", "replacements", "validate"]
 
 #: Class attributes of the contract (not hooks) that a plugin may set.
-_ATTRIBUTES = {"name", "Config", "requires", "default_active", "summary", "members"}
+_ATTRIBUTES = {"name", "Config", "requires", "default_active", "summary", "example", "members"}
 #: Attributes of earlier versions of the contract, with what replaced them.
 _RETIRED = {
     "replaces": "declare it on the member: @family(..., replaces='plugin.member')",

@@ -20,7 +20,6 @@ from uavdsl.contract.registry import Registry, discover
 from uavdsl.docsgen.equations import (
     NON_PLUGIN_IMPLEMENTATIONS,
     SAMPLE_MISSION,
-    SAMPLE_SECTIONS,
     ComponentInfo,
     EquationRow,
     MemberRow,
@@ -44,7 +43,6 @@ from uavdsl.docsgen.reference import (
 __all__ = [
     "NON_PLUGIN_IMPLEMENTATIONS",
     "SAMPLE_MISSION",
-    "SAMPLE_SECTIONS",
     "SECT2_EQUATIONS",
     "SECTION_TITLES",
     "ComponentInfo",

@@ -22,7 +22,7 @@ from uavdsl.contract.registry import PluginError, Registry
 from uavdsl.docsgen.labels import equation_labels
 from uavdsl.docsgen.markdown import code, md
 from uavdsl.docsgen.paper import SECT2_EQUATIONS, SECTION_TITLES
-from uavdsl.mission.loader import load_mission_text
+from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.problems import MissionError
 
 #: Sect. 2 equations implemented outside the plugins (label → dotted name of the code).
@@ -40,10 +40,6 @@ SAMPLE_MISSION: dict[str, Any] = {
     "area": {"min": [0, 0, 0], "max": [200, 200, 14]},
     "uavs": [{"id": "U1", "type": "heron-tp", "start": [20, 20, 0]}],
     "waypoints": [{"id": "W1", "position": [30, 40, 1]}],
-}
-#: Plugin sections of the sample mission that need content; every other plugin gets ``{}``.
-SAMPLE_SECTIONS: dict[str, dict[str, Any]] = {
-    "airspaces": {"zones": [{"id": "Q1", "box": {"min": [50, 50, 0], "max": [70, 70, 14]}}]},
 }
 
 
@@ -97,7 +93,7 @@ class _Samples:
         data = dict(SAMPLE_MISSION)
         for p in self.registry:
             if p.name in active and p.Config is not None:
-                data[p.name] = SAMPLE_SECTIONS.get(p.name, {})
+                data[p.name] = dict(p.example)
         return yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
 
     def build(self, active: frozenset[str]) -> BuiltModel | None:
@@ -107,7 +103,7 @@ class _Samples:
                 mission = load_mission_text(
                     self.text(active), "<docs sample>", self.registry, disabled=disabled
                 )
-                self.cache[active] = build_model(mission, self.registry)
+                self.cache[active] = build_model(mission)
             except (MissionError, BuildError, PluginError):
                 self.cache[active] = None
         return self.cache[active]
@@ -124,7 +120,7 @@ def _activatable(registry: Registry) -> list[str]:
                 out.append(p.name)
             continue
         try:
-            p.Config.model_validate(SAMPLE_SECTIONS.get(p.name, {}))
+            p.Config.model_validate(dict(p.example))
         except Exception:  # a section that needs settings: listed without components
             continue
         out.append(p.name)

@@ -14,13 +14,14 @@ from dataclasses import dataclass, field
 from datetime import datetime, timedelta
 from typing import TYPE_CHECKING, Any
 
-from uavdsl.contract.plugin import MapZone, call
+from uavdsl.contract.plugin import call
 from uavdsl.mission.geo import LocalFrame
 from uavdsl.mission.model import CoreMission
+from uavdsl.mission.zones import MapZone
 
 if TYPE_CHECKING:
     from uavdsl.contract.registry import Registry
-    from uavdsl.mission.loader import LoadedMission
+    from uavdsl.mission.loaded import LoadedMission
     from uavdsl.results.solution import Solution, UavTrajectory
 
 
@@ -140,10 +141,9 @@ def _utc() -> Any:
 def geo_plan(solution: Solution, registry: Registry | None = None) -> GeoPlan:
     """The plan of ``solution`` against the mission embedded in it, with the ``registry``'s
     plugins (default: the installed ones) contributing their zones."""
-    from uavdsl.contract.registry import discover
-    from uavdsl.mission.loader import EMBEDDED, load_mission_data
+    from uavdsl.contract.resolved import plugins_of
+    from uavdsl.loading.loader import EMBEDDED, load_mission_data
 
-    registry = registry or discover()
     mission = load_mission_data(solution.mission, EMBEDDED, registry)
     if not solution.uavs:
         raise ExportError(
@@ -177,7 +177,7 @@ def geo_plan(solution: Solution, registry: Registry | None = None) -> GeoPlan:
             )
         )
     zones: list[MapZone] = []
-    for plugin in registry.ordered(mission.active):
+    for plugin in plugins_of(mission):
         zones += call(plugin, "map_zones", mission, mission.configs[plugin.name])
     notes = [] if spec.start_time else ["no start_time: times count from 1970-01-01T00:00Z"]
     return GeoPlan(mission, solution, frame, spec.start_time, tracks, waypoints, zones, notes)

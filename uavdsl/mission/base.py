@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Annotated, Any, Generic, TypeAlias, TypeVar
+from typing import TYPE_CHECKING, Generic, TypeAlias, TypeVar
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationInfo
+from pydantic import BaseModel, ConfigDict, Field
 
 from uavdsl.mission.units import Quantity
 
@@ -56,33 +56,6 @@ class GeoPoint2(Section):
     """Latitude (degrees)."""
     lon: float = Field(ge=-180.0, le=180.0)
     """Longitude (degrees)."""
-
-
-def _point3(value: Any, info: ValidationInfo) -> Any:
-    from uavdsl.mission import geo  # geo builds on Section: imported when first needed
-
-    return geo.point3(value, info)
-
-
-def _point2(value: Any, info: ValidationInfo) -> Any:
-    from uavdsl.mission import geo
-
-    return geo.point2(value, info)
-
-
-if TYPE_CHECKING:
-    Vec3: TypeAlias = tuple[float, float, float]
-    Vec2: TypeAlias = tuple[float, float]
-else:
-    #: A point ``[x, y, z]`` in km, or ``{lat, lon, alt}`` in a mission with an ``origin``.
-    Vec3 = Annotated[
-        tuple[Km, Km, Km],
-        BeforeValidator(_point3, json_schema_input_type=tuple[Km, Km, Km] | GeoPoint),
-    ]
-    #: A horizontal point ``[x, y]`` in km, or ``{lat, lon}`` in a mission with an ``origin``.
-    Vec2 = Annotated[
-        tuple[Km, Km], BeforeValidator(_point2, json_schema_input_type=tuple[Km, Km] | GeoPoint2)
-    ]
 
 
 T = TypeVar("T")

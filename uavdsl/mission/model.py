@@ -2,7 +2,7 @@
 
 Plain numbers are model units (km, h, kg, km/h, km/h², kg/h); strings such as ``"8 m/s"`` are
 converted once when the file is loaded (:mod:`uavdsl.mission.units`). Plugin sections are added
-to :class:`CoreMission` by :func:`uavdsl.mission.loader.mission_model` from the registry.
+to :class:`CoreMission` by :func:`uavdsl.loading.schema_model.mission_model` from the registry.
 """
 
 from __future__ import annotations
@@ -22,9 +22,9 @@ from uavdsl.mission.base import (
     Seconds,
     Section,
     Speed,
-    Vec3,
 )
 from uavdsl.mission.geo import GeoBox, Origin, box
+from uavdsl.mission.points import Vec3
 from uavdsl.mission.units import LIMITS, MemorySize
 
 Identifier = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.\-]+$")]
@@ -221,7 +221,7 @@ class ObjectiveWeights(Section):
 
 class ModelLimits(Section):
     """The largest model ``validate``, ``build`` and ``solve`` accept, compared with an estimate
-    made before building (:mod:`uavdsl.mission.size`); ``null`` switches a limit off."""
+    made before building (:mod:`uavdsl.loading.size`); ``null`` switches a limit off."""
 
     rows: int | None = Field(default=None, ge=1)
     """Most constraint rows (default: no limit)."""

@@ -18,16 +18,15 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 from pydantic import Field, model_validator
 
-from uavdsl.mission.base import Hours, Km, Section, Speed, Vec2, Vec3
+from uavdsl.mission.base import Hours, Km, Section, Speed
+from uavdsl.mission.points import Vec2, Vec3
+from uavdsl.mission.zones import MapZone
 from uavdsl.timegrid import TimeGrid
-
-if TYPE_CHECKING:
-    from uavdsl.contract.plugin import MapZone
 
 HalfSpace3 = tuple[tuple[float, float, float], float]
 
@@ -425,11 +424,9 @@ def shape_zone(
     exclusion: bool = False,
     properties: dict[str, Any] | None = None,
 ) -> MapZone | None:
-    """The shape as a :class:`~uavdsl.contract.plugin.MapZone` for maps and exports: its
+    """The shape as a :class:`~uavdsl.mission.zones.MapZone` for maps and exports: its
     footprint as given at ``t = 0`` inside the mission ``area`` (``None`` when nothing of it
     is inside), its altitude range, and its time window and velocity as properties."""
-    from uavdsl.contract.plugin import MapZone
-
     hull, floor, ceiling = footprint(shape.halfspaces_list(), area[0], area[1])
     if len(hull) < 3:
         return None

@@ -9,10 +9,8 @@ written by temporary file + rename, and nothing is written through a symbolic li
 from __future__ import annotations
 
 import contextlib
-import csv
 import errno
 import fcntl
-import io
 import json
 import os
 import shutil
@@ -20,11 +18,16 @@ import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 from types import TracebackType
-from typing import Any, NamedTuple
 
 from pydantic import ValidationError
 
-from uavdsl.results.solution import TRAJECTORY_COLUMNS, TRAJECTORY_SERIES, Solution
+from uavdsl.results.solution import Solution
+
+# the table is defined in uavdsl.results.table; its writer's names stay importable from here
+from uavdsl.results.table import TrajectoryRow as TrajectoryRow
+from uavdsl.results.table import trajectory_csv as trajectory_csv
+from uavdsl.results.table import trajectory_header as trajectory_header
+from uavdsl.results.table import trajectory_rows as trajectory_rows
 from uavdsl.safe_read import UnreadableFile, read_limited, read_text_limited
 
 OUTPUT_FILES = ("solution.json", "trajectory.csv", "solver.log")
@@ -265,24 +268,43 @@ def _replace_files(staging: Path, target: Path) -> None:
     os.rmdir(staging)
 
 
-def write_bytes_atomic(path: Path, data: bytes) -> None:
-    """Write via a temporary file in the same folder and rename, so a crash never leaves half
-    a file and a link at ``path`` is never followed (it is refused)."""
+@contextlib.contextmanager
+def atomic_file(path: Path) -> Iterator[Path]:
+    """The one write-and-rename of uavdsl, for a writer that needs a file name (Pyomo's
+    ``model.write``, say): a new, empty temporary file in ``path``'s folder to write into. When
+    the block ends without an error the file is flushed to disk (``fsync``), given the usual
+    permissions and renamed over ``path``, so a crash never leaves half a file; on an error it
+    is removed and ``path`` stays as it was. A symbolic link at ``path`` is refused
+    (:class:`OutputExistsError`), never followed."""
     refuse_symlink(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    fd, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    tmp = Path(name)
     try:
+        yield tmp
+        fd = os.open(tmp, os.O_RDONLY | os.O_NOFOLLOW | os.O_CLOEXEC)
         try:
-            view = memoryview(data)
-            while view:  # os.write may write less than asked
-                view = view[os.write(fd, view) :]
             os.fsync(fd)
         finally:
             os.close(fd)
         os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; results are ordinary files
         os.replace(tmp, path)
     except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        tmp.unlink(missing_ok=True)
         raise
+
+
+def write_bytes_atomic(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` through :func:`atomic_file`: a crash never leaves half a
+    file, and a link at ``path`` is never followed (it is refused)."""
+    with atomic_file(path) as tmp:
+        fd = os.open(tmp, os.O_WRONLY | os.O_NOFOLLOW | os.O_CLOEXEC)
+        try:
+            view = memoryview(data)
+            while view:  # os.write may write less than asked
+                view = view[os.write(fd, view) :]
+        finally:
+            os.close(fd)
 
 
 def write_text_atomic(path: Path, text: str) -> None:
@@ -298,54 +320,6 @@ def _umask() -> int:
 
 def solution_json(solution: Solution) -> str:
     return json.dumps(solution.model_dump(mode="json"), indent=1, allow_nan=False) + "\n"
-
-
-class TrajectoryRow(NamedTuple):
-    """One data row of ``trajectory.csv``: whose, which fine step, and its cells as values (the
-    ``csv`` module prints them: ``str`` of each, ``""`` for ``None``)."""
-
-    uav: str
-    step: int
-    cells: list[Any]
-
-
-def trajectory_header(solution: Solution) -> list[str]:
-    """The header of ``trajectory.csv``: the core's columns, then every plugin series by name."""
-    return [*TRAJECTORY_COLUMNS, *sorted({name for u in solution.uavs for name in u.series})]
-
-
-def trajectory_rows(solution: Solution) -> Iterator[TrajectoryRow]:
-    """The rows of ``trajectory.csv``: one per UAV and fine step, with the coarse step's airborne
-    flag and bands (``""`` on the ground) and every fine-step plugin series (``""`` for a series
-    of another length). The writer and ``uavdsl verify`` both use it, so the check of a handed-out
-    file compares with exactly what was written."""
-    extra = trajectory_header(solution)[len(TRAJECTORY_COLUMNS) :]
-    per = solution.time_grid.fine_steps + 1
-    for u in solution.uavs:
-        series = [getattr(u, attr) for attr in TRAJECTORY_SERIES.values()]
-        for t in range(len(u.t)):
-            k = t // per
-            band = u.band[k]
-            cells: list[Any] = [
-                u.id,
-                *(values[t] for values in series),
-                u.airborne[k],
-                band.altitude if band else "",
-                band.throttle if band else "",
-            ]
-            for name in extra:
-                values = u.series.get(name, [])
-                cells.append(values[t] if t < len(values) and len(values) == len(u.t) else "")
-            yield TrajectoryRow(u.id, t, cells)
-
-
-def trajectory_csv(solution: Solution) -> str:
-    """``trajectory.csv``: :func:`trajectory_header` and :func:`trajectory_rows`."""
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(trajectory_header(solution))
-    w.writerows(row.cells for row in trajectory_rows(solution))
-    return buf.getvalue()
 
 
 def _output_texts(solution: Solution, log: str | None) -> list[tuple[str, str]]:

@@ -2,16 +2,23 @@
 
 Series on fine steps have one entry per ``t ∈ T_f``. Controls (``ax, ay, climb, descent``) act on
 the interval ``[t, t+1)``; their last entry (at ``t = (n_f+1)T``) is 0. Series on coarse steps
-(``airborne``, ``band``) have one entry per coarse step ``0..T``.
+(``airborne``, ``band``) have one entry per coarse step ``0..T``. How the tables
+(``trajectory.csv``, :meth:`Solution.to_dataframe`, :meth:`Solution.to_xarray`) lay them out:
+:mod:`uavdsl.results.table`.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
+
+from uavdsl.results import table
+
+# the table's core columns, defined in uavdsl.results.table (kept importable from here)
+from uavdsl.results.table import TRAJECTORY_COLUMNS as TRAJECTORY_COLUMNS
+from uavdsl.results.table import TRAJECTORY_SERIES as TRAJECTORY_SERIES
 
 if TYPE_CHECKING:
     import pandas as pd  # type: ignore[import-untyped]
@@ -22,26 +29,6 @@ Status = Literal["optimal", "feasible", "infeasible", "no_solution", "error"]
 #: HiGHS's default ``mip_abs_gap`` (``uavdsl.solver.highs.HIGHS_ABS_GAP``): the absolute gap a
 #: solve asks for unless the mission's ``solver.options`` set another.
 DEFAULT_ABS_GAP = 1e-6
-
-#: The fine-step columns of ``trajectory.csv`` and :meth:`Solution.to_dataframe` (after ``uav``,
-#: before ``airborne`` and the bands) → the :class:`UavTrajectory` series each holds: one list,
-#: so the writer, the table and the verifier's check of the file cannot drift apart.
-TRAJECTORY_SERIES: dict[str, str] = {
-    "t_h": "t",
-    "x_km": "x",
-    "y_km": "y",
-    "z_km": "z",
-    "vx_kmh": "vx",
-    "vy_kmh": "vy",
-    "speed_kmh": "speed",
-    "climb_kmh": "climb",
-    "descent_kmh": "descent",
-    "ax_kmh2": "ax",
-    "ay_kmh2": "ay",
-    "fuel_kg": "fuel",
-}
-#: The core's columns of ``trajectory.csv`` in file order; plugin series follow, sorted by name.
-TRAJECTORY_COLUMNS = ("uav", *TRAJECTORY_SERIES, "airborne", "altitude_band", "throttle_band")
 
 
 class _Data(BaseModel):
@@ -88,8 +75,9 @@ class Band(_Data):
 
 
 class RequestedGap(_Data):
-    """The gap the solve was asked to prove; ``optimal`` claims the bound lies within it, so
-    ``uavdsl verify`` needs it, and needs to know whether the mission asked for it."""
+    """The gap the solve was asked to prove; ``optimal`` claims the bound lies within it
+    (:func:`uavdsl.results.objective.within_gap`), so ``uavdsl verify`` needs it, and needs to
+    know whether the mission asked for it."""
 
     relative: float
     """Relative MIP gap (``solver.gap``; HiGHS's ``mip_rel_gap``)."""
@@ -204,37 +192,14 @@ class Solution(_Data):
                 f"{what} needs {module}: pip install 'uavdsl[notebook]' (pandas and xarray)"
             ) from exc
 
-    def _coarse_index(self, uav: UavTrajectory) -> list[int]:
-        """The coarse step ``k`` of every fine step, ``t // (n_f + 1)``."""
-        per = self.time_grid.fine_steps + 1
-        return [t // per for t in range(len(uav.t))]
-
     def to_dataframe(self) -> pd.DataFrame:
         """The trajectories as one tidy table, one row per UAV and fine step, with the columns of
-        ``trajectory.csv`` (units in the names; bands missing, NaN, on the ground) and then every
-        plugin series by name: fine-step series by step, coarse-step ones (like ``airborne``)
-        repeated on the fine steps of their coarse step, other lengths missing."""
+        ``trajectory.csv`` (units in the names) and its values: coarse-step series (``airborne``,
+        the bands, plugins' coarse series) repeated on the fine steps of their coarse step,
+        missing (NaN/``None``) where ``trajectory.csv`` has an empty cell
+        (:mod:`uavdsl.results.table`)."""
         pd = self._optional("pandas", "Solution.to_dataframe()")
-        fine = TRAJECTORY_SERIES
-        extra = sorted({name for u in self.uavs for name in u.series})
-        columns: dict[str, list[Any]] = {c: [] for c in (*TRAJECTORY_COLUMNS, *extra)}
-        for u in self.uavs:
-            ks = self._coarse_index(u)
-            columns["uav"] += [u.id] * len(u.t)
-            for column, attr in fine.items():
-                columns[column] += getattr(u, attr)
-            columns["airborne"] += [u.airborne[k] for k in ks]
-            columns["altitude_band"] += [b.altitude if (b := u.band[k]) else None for k in ks]
-            columns["throttle_band"] += [b.throttle if (b := u.band[k]) else None for k in ks]
-            for name in extra:
-                values = u.series.get(name, [])
-                if len(values) == len(u.t):
-                    columns[name] += values
-                elif len(values) == len(u.airborne):
-                    columns[name] += [values[k] for k in ks]
-                else:
-                    columns[name] += [None] * len(u.t)
-        return pd.DataFrame(columns)
+        return pd.DataFrame(table.table_columns(self))
 
     @property
     def visits(self) -> pd.DataFrame:
@@ -246,10 +211,10 @@ class Solution(_Data):
             for u in self.uavs
             for v in u.visits
         ]
-        table = pd.DataFrame(
+        out = pd.DataFrame(
             rows, columns=["uav", "waypoint", "step", "time_h", "distance_km", "score"]
         )
-        return table.astype(
+        return out.astype(
             {"step": "int64", "time_h": "float64", "distance_km": "float64", "score": "float64"}
         )
 
@@ -258,63 +223,11 @@ class Solution(_Data):
         hours), coarse-step ones (``airborne``, the bands, plugins' coarse series) on
         ``(uav, k)`` with the coarse times as coordinate ``t_coarse``; units in ``attrs``.
 
-        A plugin series missing for a UAV is NaN there; one of another length is left out."""
+        The values are the table's (:mod:`uavdsl.results.table`): a plugin series missing for a
+        UAV is NaN there; one that fits no UAV's grid is left out."""
         xr = self._optional("xarray", "Solution.to_xarray()")
-        import numpy as np
-
-        grid = self.time_grid
-        n_fine, n_coarse = len(grid.t), len(grid.coarse_t)
-        fine = {
-            "x": ("km", "position x"),
-            "y": ("km", "position y"),
-            "z": ("km", "altitude"),
-            "vx": ("km/h", "horizontal airspeed x"),
-            "vy": ("km/h", "horizontal airspeed y"),
-            "speed": ("km/h", "speed θ of the band (2.22)"),
-            "climb": ("km/h", "climb rate on [t, t+1)"),
-            "descent": ("km/h", "descent rate on [t, t+1)"),
-            "ax": ("km/h²", "horizontal acceleration x on [t, t+1)"),
-            "ay": ("km/h²", "horizontal acceleration y on [t, t+1)"),
-            "fuel": ("kg", "remaining fuel"),
-        }
-        data: dict[str, Any] = {
-            name: (
-                ("uav", "t"),
-                [getattr(u, name) for u in self.uavs],
-                {"units": unit, "long_name": doc},
-            )
-            for name, (unit, doc) in fine.items()
-        }
-        data["airborne"] = (
-            ("uav", "k"),
-            [u.airborne for u in self.uavs],
-            {"long_name": "airborne"},
-        )
-        for kind in ("altitude", "throttle"):
-            bands = [[getattr(b, kind) if b else None for b in u.band] for u in self.uavs]
-            data[f"{kind}_band"] = (
-                ("uav", "k"),
-                np.array(bands, dtype=object),
-                {"long_name": f"{kind} band (missing on the ground)"},
-            )
-        for name in sorted({name for u in self.uavs for name in u.series}):
-            lengths = {len(u.series[name]) for u in self.uavs if name in u.series}
-            dim, size = ("t", n_fine) if lengths == {n_fine} else ("k", n_coarse)
-            if lengths != {size}:
-                continue
-            values = [u.series.get(name, [math.nan] * size) for u in self.uavs]
-            data[name] = (("uav", dim), values, {"long_name": f"plugin series {name}"})
-        coords = {
-            "uav": [u.id for u in self.uavs],
-            "type": ("uav", [u.type for u in self.uavs]),
-            "t": ("t", grid.t, {"units": "h", "long_name": "time of the fine step"}),
-            "k": ("k", list(range(n_coarse)), {"long_name": "coarse step"}),
-            "t_coarse": (
-                "k",
-                grid.coarse_t,
-                {"units": "h", "long_name": "time of the coarse step"},
-            ),
-        }
+        data = table.dataset_variables(self)
+        coords = table.dataset_coords(self)
         attrs = {
             key: value
             for key, value in (

@@ -28,8 +28,6 @@ from typing import Any
 import pyomo.environ as pyo
 
 from uavdsl.assembly.builder import BuiltModel
-from uavdsl.contract.plugin import call
-from uavdsl.contract.registry import replacements
 from uavdsl.solver.highs import (
     Interrupted,
     Progress,
@@ -77,13 +75,7 @@ def score_split(built: BuiltModel) -> ScoreSplit | None:
 def subordinate_spread(built: BuiltModel) -> tuple[float, float] | None:
     """``(P, R)``: the most the terms of (3) other than the score can take away and add, from
     the plugins' ``objective_bounds``; ``None`` when a term has none."""
-    mission = built.mission
-    replaced = replacements(built.plugins, built.ctx.registry)
-    spread: dict[str, tuple[float, float]] = {}
-    for p in built.plugins:
-        for term, pair in call(p, "objective_bounds", mission, mission.configs[p.name]).items():
-            if term not in replaced:
-                spread[term] = pair
+    spread = built.plugins.objective_bounds
     others = set(built.objective_terms) - {SCORE_TERM}
     if not others <= set(spread):
         return None

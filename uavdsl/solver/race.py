@@ -25,7 +25,8 @@ import signal
 import time
 from typing import Any
 
-from uavdsl.solver.highs import SolveOutcome, SolveSettings, active_guard, relative_gap
+from uavdsl.solver.highs import SolveOutcome, SolveSettings, relative_gap
+from uavdsl.solver.interrupts import current_guard
 
 #: Seconds a racer may take to report after it was asked to stop.
 STOP_GRACE = 30.0
@@ -42,8 +43,8 @@ def _racer(
     import pyomo.environ as pyo
 
     from uavdsl.assembly.builder import build_model
-    from uavdsl.mission.loader import load_mission_data
-    from uavdsl.solver.highs import InterruptGuard
+    from uavdsl.loading.loader import load_mission_data
+    from uavdsl.solver.interrupts import InterruptGuard
     from uavdsl.solver.lexicographic import solve_prepared
 
     with InterruptGuard():
@@ -91,7 +92,7 @@ def race(
         p = ctx.Process(target=_racer, args=(mission, s, by_name, results, i), daemon=True)
         p.start()
         procs.append(p)
-    guard = active_guard()
+    guard = current_guard()
     limit = settings.time_limit
     deadline = None if limit is None else time.monotonic() + limit + STOP_GRACE + 60.0
     reports: dict[int, tuple[SolveOutcome, dict[str, float] | None]] = {}

@@ -37,7 +37,6 @@ import pyomo.environ as pyo
 
 from uavdsl.assembly.builder import BuiltModel
 from uavdsl.assembly.visit_gaps import pair_gaps
-from uavdsl.contract.registry import replacements
 from uavdsl.solver.highs import Progress, SolveOutcome, relative_gap
 from uavdsl.solver.lexicographic import score_split, subordinate_spread
 from uavdsl.solver.route_mip import RoutePlan, best_routes
@@ -86,8 +85,7 @@ def applies(built: BuiltModel) -> bool:
     plugin replaced how a visit is made or counted."""
     if SCORE_TERM not in built.objective_terms or not built.ctx.index.visits:
         return False
-    replaced = replacements(built.plugins, built.ctx.registry)
-    return not any(name in replaced for name in VISIT_FAMILIES)
+    return not any(name in built.plugins.replaced for name in VISIT_FAMILIES)
 
 
 def score_quantum(built: BuiltModel) -> float | None:

@@ -31,6 +31,7 @@ import pyomo.environ as pyo
 
 from uavdsl.assembly.builder import BuiltModel
 from uavdsl.contract.plugin import PlanningHints, call
+from uavdsl.solver.backend import SolverBackend
 from uavdsl.solver.highs import (
     Progress,
     SolveOutcome,
@@ -81,7 +82,7 @@ RELAXATION_PROOF = " (speed relaxation)"
 
 
 def grounded_start(
-    model: Any, time_limit: float = 30.0, solver: Any | None = None
+    model: Any, time_limit: float = 30.0, solver: SolverBackend | None = None
 ) -> list[tuple[Any, float]] | None:
     """A feasible solution with every UAV on the ground all the time, or ``None``.
 
@@ -186,7 +187,7 @@ def _in_range(h: PlanningHints, p: tuple[float, float]) -> bool:
 
 
 def route_start(
-    built: BuiltModel, time_limit: float, solver: Any | None = None
+    built: BuiltModel, time_limit: float, solver: SolverBackend | None = None
 ) -> list[tuple[Any, float]] | None:
     """Plan routes, let HiGHS (``solver``, from :func:`reusable_highs`, a new one if not given)
     fly them one UAV after the other, return the solution; ``None`` when no UAV's plan can be
@@ -272,7 +273,7 @@ def _fly_routes(
     scores: dict[str, float],
     deadline: float,
     drop: bool,
-    solver: Any,
+    solver: SolverBackend,
 ) -> tuple[float, list[tuple[Any, float]]] | None:
     """Let HiGHS (``solver``, from :func:`reusable_highs`) fly ``routes`` one UAV after the
     other; ``(flown score, solution)`` or ``None``. With ``drop``, a route that cannot be flown

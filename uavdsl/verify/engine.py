@@ -23,10 +23,12 @@ import math
 from typing import TYPE_CHECKING, Any
 
 from uavdsl.contract.plugin import call
-from uavdsl.mission.loader import EMBEDDED, LoadedMission, load_mission_data
+from uavdsl.contract.replay import ReplayUav, VerifyContext
+from uavdsl.contract.resolved import PluginSet, plugins_of
+from uavdsl.loading.loader import EMBEDDED, load_mission_data
+from uavdsl.mission.loaded import LoadedMission
+from uavdsl.results.report import OBJECTIVE_TOL, TIME_TOL, VerifyReport, Violation
 from uavdsl.results.solution import DEFAULT_ABS_GAP, RequestedGap, Solution, UavTrajectory
-from uavdsl.verify.context import ReplayUav, VerifyContext
-from uavdsl.verify.report import OBJECTIVE_TOL, TIME_TOL, VerifyReport, Violation
 
 if TYPE_CHECKING:
     from uavdsl.contract.registry import Registry
@@ -42,17 +44,15 @@ GAP_SLACK = 1e-6
 def verify_solution(
     sol: Solution, mission: LoadedMission | None = None, registry: Registry | None = None
 ) -> VerifyReport:
-    """Replay ``sol`` against ``mission`` (default: the mission embedded in the solution).
+    """Replay ``sol`` against ``mission`` (default: the mission embedded in the solution, loaded
+    with ``registry``, by default the installed plugins) with the plugins the mission resolved to.
 
     Raises :class:`~uavdsl.mission.problems.MissionError` when the embedded mission does not
     load any more (e.g. a plugin it used is not installed).
     """
-    from uavdsl.contract.registry import discover, replacements
-
-    registry = registry or discover()
     loaded = mission if mission is not None else load_mission_data(sol.mission, EMBEDDED, registry)
-    plugins = registry.ordered(loaded.active)
-    replaced = replacements(plugins, registry)
+    plugins = plugins_of(loaded)
+    replaced = plugins.replaced
     report = VerifyReport()
     uavs = _check_format(sol, loaded, report)
     ctx = VerifyContext(loaded, sol, {u.id: u for u in uavs}, replaced, report)
@@ -241,7 +241,7 @@ def _finite_or_text(v: Any) -> bool:
 # --- the summary -----------------------------------------------------------------------------
 
 
-def _check_summary(ctx: VerifyContext, plugins: list[Any]) -> list[Violation]:
+def _check_summary(ctx: VerifyContext, plugins: PluginSet) -> list[Violation]:
     """Objective = Σ terms (each recomputed by its plugin), the gap from objective and bound,
     a status that the numbers support."""
     sol, out = ctx.solution, list[Violation]()

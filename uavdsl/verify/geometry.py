@@ -14,7 +14,7 @@ import math
 from collections.abc import Sequence
 
 from uavdsl.mission.shapes import HalfSpace3
-from uavdsl.verify.report import SEGMENT_MIN_LENGTH
+from uavdsl.results.report import SEGMENT_MIN_LENGTH
 
 Point = Sequence[float]
 Interval = tuple[float, float]

@@ -2,11 +2,11 @@
 solution says.
 
 A plotting tool or a ground station reads the table, not the JSON; a row dropped, repeated or
-edited there would fly a plan nobody verified. The expected rows come from the writer's own row
-builder (:func:`uavdsl.results.files.trajectory_rows`), never from a copy of it, so the check
-cannot drift from what ``uavdsl solve`` writes. The file is read only through
-:func:`uavdsl.safe_read.read_text_limited` (regular files, bounded relative to the solution):
-a FIFO or a device named ``trajectory.csv`` is an error, never a hang.
+edited there would fly a plan nobody verified. The expected header, rows and text come from the
+table's one definition (:mod:`uavdsl.results.table`), which the writer uses too, never from a
+copy of it, so the check cannot drift from what ``uavdsl solve`` writes. The file is read only
+through :func:`uavdsl.safe_read.read_text_limited` (regular files, bounded relative to the
+solution): a FIFO or a device named ``trajectory.csv`` is an error, never a hang.
 """
 
 from __future__ import annotations
@@ -21,20 +21,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from uavdsl.results.files import (
-    read_bounded_text,
-    read_solution,
-    trajectory_csv,
-    trajectory_header,
-    trajectory_rows,
-)
-from uavdsl.results.solution import TRAJECTORY_SERIES
+from uavdsl.results.files import read_bounded_text, read_solution
+from uavdsl.results.report import CSV_ABS_TOL, CSV_REL_TOL, VerifyReport, Violation
+from uavdsl.results.table import misfit, trajectory_csv, trajectory_header, trajectory_rows
 from uavdsl.verify.engine import verify_solution
-from uavdsl.verify.report import CSV_ABS_TOL, CSV_REL_TOL, VerifyReport, Violation
 
 if TYPE_CHECKING:
     from uavdsl.contract.registry import Registry
-    from uavdsl.mission.loader import LoadedMission
+    from uavdsl.mission.loaded import LoadedMission
     from uavdsl.results.solution import Solution
 
 #: The check's name in the report.
@@ -67,23 +61,6 @@ def verify_result(
     elif path.is_dir():
         report.skipped[CHECK] = "the folder holds none"
     return report
-
-
-def misfit(solution: Solution) -> str | None:
-    """Why the writer could not make a table of ``solution`` (``None``: it can): a hostile file
-    may have series of other lengths than its times, or a grid without fine steps. The format
-    checks report that; the table is then neither read nor compared."""
-    per = solution.time_grid.fine_steps + 1
-    if per < 1:
-        return f"solution.json has {solution.time_grid.fine_steps} fine steps"
-    for u in solution.uavs:
-        n = len(u.t)
-        coarse = (n - 1) // per + 1 if n else 0
-        short = [a for a in TRAJECTORY_SERIES.values() if len(getattr(u, a)) != n]
-        short += [a for a in ("airborne", "band") if len(getattr(u, a)) < coarse]
-        if short:
-            return f"the series {', '.join(short)} of {u.id} do not fit its {n} times"
-    return None
 
 
 def trajectory_beside(path: Path) -> Path | None:

@@ -19,9 +19,8 @@ from typing import TYPE_CHECKING, Any
 from uavdsl.linear import NormPolytope
 
 if TYPE_CHECKING:
-    from uavdsl.contract.registry import Registry
     from uavdsl.mission.fleet import UavParams
-    from uavdsl.mission.loader import LoadedMission
+    from uavdsl.mission.loaded import LoadedMission
     from uavdsl.timegrid import TimeGrid
 
 Box = tuple[tuple[float, float, float], tuple[float, float, float]]
@@ -127,7 +126,6 @@ class BuildContext:
     """Shared state of one model build."""
 
     mission: LoadedMission
-    registry: Registry
     model: Any
     envelopes: dict[str, Envelope] = field(default_factory=dict)
     slots: Slots = field(default_factory=Slots)
@@ -138,6 +136,9 @@ class BuildContext:
     plugins share is a typed attribute of this context)."""
     core_index: CoreIndex | None = None
     """The core's sparse index lists; read them through :attr:`index`."""
+    separated: list[tuple[str, str]] = field(default_factory=list)
+    """Pairs of UAVs a feature keeps apart (``collision``, set in its ``derive``), in mission
+    order: a starting solution must give each pair a safety face."""
     derived: dict[str, dict[str, dict[str, Any]]] = field(default_factory=dict)
     """``{plugin: {uav: {name: value}}}``: parameters derived in the build (``uavdsl derive``)."""
 

@@ -24,7 +24,7 @@ if TYPE_CHECKING:
 
     from uavdsl.contract.plugin import Views
     from uavdsl.contract.registry import Registry
-    from uavdsl.mission.loader import LoadedMission
+    from uavdsl.mission.loaded import LoadedMission
     from uavdsl.mission.shapes import ShapeSpec
 
 
@@ -36,11 +36,11 @@ def plot_solution(
     sol: Solution, path: Path, registry: Registry | None = None, basemap: bool = False
 ) -> Path:
     """Write the figure to ``path``: PNG, PDF or SVG by its suffix (``.html``: interactive, see
-    :func:`uavdsl.results.plot_html.write_html`); ``basemap``: map tiles under the top view
+    :func:`uavdsl.plot.html.write_html`); ``basemap``: map tiles under the top view
     (:func:`add_basemap`)."""
     suffix = path.suffix.lower()
     if suffix == ".html":
-        from uavdsl.results.plot_html import write_html
+        from uavdsl.plot.html import write_html
 
         return write_html(sol, path, registry)
     if suffix not in FORMATS:
@@ -68,8 +68,8 @@ def solution_figure(sol: Solution, ax: Any = None, registry: Registry | None = N
     from matplotlib.figure import Figure
 
     from uavdsl.contract.plugin import Views, call
-    from uavdsl.contract.registry import discover
-    from uavdsl.mission.loader import EMBEDDED, load_mission_data
+    from uavdsl.contract.resolved import plugins_of
+    from uavdsl.loading.loader import EMBEDDED, load_mission_data
 
     if ax is None:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -90,10 +90,9 @@ def solution_figure(sol: Solution, ax: Any = None, registry: Registry | None = N
     else:
         views = Views(map=ax)
         fig = ax.figure
-    registry = registry or discover()
     mission = load_mission_data(sol.mission, EMBEDDED, registry)
     texts = _core_layers(sol, mission, views)
-    for plugin in registry.ordered(mission.active):
+    for plugin in plugins_of(mission):
         call(plugin, "draw", mission, sol, mission.configs[plugin.name], views)
     _labels(sol, views, legend_below=ax is None)
     _spread(texts, views.map)  # last: it needs the final axis limits
@@ -378,3 +377,16 @@ def shape_footprint(
     cx = sum(p[0] for p in hull) / len(hull)
     cy = sum(p[1] for p in hull) / len(hull)
     return hull, (cx, cy)
+
+
+def draw_prism(
+    ax: object, corners: list[tuple[float, float]], floor: float, ceiling: float, colour: str
+) -> None:
+    """A wireframe prism on a 3-D ``ax``: the footprint at floor and ceiling and the vertical
+    edges (zones of ``draw`` hooks)."""
+    ring = [*corners, corners[0]]
+    xs, ys = [p[0] for p in ring], [p[1] for p in ring]
+    for z in (floor, ceiling):
+        ax.plot(xs, ys, [z] * len(ring), color=colour, lw=0.6, alpha=0.6)  # type: ignore[attr-defined]
+    for x, y in corners:
+        ax.plot([x, x], [y, y], [floor, ceiling], color=colour, lw=0.4, alpha=0.5)  # type: ignore[attr-defined]

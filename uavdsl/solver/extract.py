@@ -8,10 +8,9 @@ from typing import Any, Literal
 
 import pyomo.environ as pyo
 
-from uavdsl import __version__
 from uavdsl.assembly.builder import BuiltModel
 from uavdsl.contract.plugin import call
-from uavdsl.mission.loader import LoadedMission
+from uavdsl.mission.loaded import LoadedMission
 from uavdsl.results.solution import (
     Band,
     RequestedGap,
@@ -21,6 +20,7 @@ from uavdsl.results.solution import (
     Visit,
 )
 from uavdsl.solver.highs import SolveOutcome, SolveSettings
+from uavdsl.version import __version__
 
 
 def _val(v: Any) -> float:

@@ -1,6 +1,6 @@
 """What the verification's phases share: the mission, the solution, replay slots, the report.
 
-Like the build's :class:`~uavdsl.assembly.context.BuildContext`, plugins first ``replay`` — fill the
+Like the build's :class:`~uavdsl.contract.build.BuildContext`, plugins first ``replay`` — fill the
 slots other plugins' checks read, recomputed from the mission (the wind drift ``w̃_u(t)``, extra
 fuel flows, the band speeds) — and then ``verify`` their own rules. Checks never read a number
 that the solution reports about itself (its drift series, its speed series) as an input: they
@@ -12,11 +12,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from uavdsl.verify.report import VerifyReport, Violation
+from uavdsl.results.report import VerifyReport, Violation
 
 if TYPE_CHECKING:
     from uavdsl.mission.fleet import UavParams
-    from uavdsl.mission.loader import LoadedMission
+    from uavdsl.mission.loaded import LoadedMission
     from uavdsl.results.solution import Solution, UavTrajectory
     from uavdsl.timegrid import TimeGrid
 

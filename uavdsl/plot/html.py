@@ -23,11 +23,10 @@ def html_figure(sol: Solution, registry: Registry | None = None) -> Any:
     from plotly.subplots import make_subplots
 
     from uavdsl.contract.plugin import call
-    from uavdsl.contract.registry import discover
+    from uavdsl.contract.resolved import plugins_of
     from uavdsl.exports.plan import uav_colour
-    from uavdsl.mission.loader import EMBEDDED, load_mission_data
+    from uavdsl.loading.loader import EMBEDDED, load_mission_data
 
-    registry = registry or discover()
     mission = load_mission_data(sol.mission, EMBEDDED, registry)
     fig = make_subplots(
         rows=3,
@@ -37,7 +36,7 @@ def html_figure(sol: Solution, registry: Registry | None = None) -> Any:
         subplot_titles=("map (km)", "altitude (km)", "speed (km/h)", "fuel (% of capacity)"),
         shared_xaxes=False,
     )
-    for plugin in registry.ordered(mission.active):
+    for plugin in plugins_of(mission):
         for z in call(plugin, "map_zones", mission, mission.configs[plugin.name]):
             ring = [*z.footprint, z.footprint[0]]
             fig.add_scatter(

@@ -1,0 +1,47 @@
+"""The core's share of the model size (the ``size`` hook): model (2) per UAV on its index sets,
+the visits pruned to the coarse steps the UAV can reach each waypoint at in its window."""
+
+from __future__ import annotations
+
+from uavdsl.plugin import (
+    LoadedMission,
+    ModelSize,
+    reachable_steps,
+    selector,
+    size_grid,
+    sphere_direction_count,
+)
+
+
+def core_size(mission: LoadedMission) -> ModelSize:
+    """Rows, columns, binaries and nonzeros of the core's families and variables."""
+    t = ModelSize()
+    sphere = sphere_direction_count(mission)
+    lin = mission.spec.linearization
+    P = lin.directions
+    log = lin.heading_encoding == "log"
+    heading = selector.bits(P) if log else P
+    for u in mission.uavs.values():
+        n, B = size_grid(mission, u), len(u.bands)
+        t.add(6, 1)  # start, end
+        t.add(n.F + n.N, 2)  # altitude limits
+        t.add(2 * n.M, 5)  # horizontal motion
+        t.add(2 * n.M, 3)  # velocity update
+        t.add(n.M, 4)  # vertical motion
+        t.add(P * n.F, 3)  # speed limits
+        t.add(P * n.F, 3.5)  # acceleration limits
+        t.add(3 * n.K, 2.5)  # airborne definition, landing and take-off once
+        t.add(n.M + 1, 3 + B)  # fuel balance and start
+        t.add(n.K, B + 1)  # band choice
+        t.add(2 * P * n.F, B + 3)  # speed definition
+        t.add(n.F * (len(selector.unused_codes(P)) if log else 1), heading + 1)  # one edge
+        t.add(2 * n.F, B + 1)  # altitude bands
+        t.add(columns=6 * n.N + 4 * n.M + 2 * n.K, binaries=n.Kf * (1 + B) + heading * n.F)
+        visits = sum(
+            len(reachable_steps(mission, u, w.position, mission.sensor_radius(i, u), w.window))
+            for i, w in enumerate(mission.spec.waypoints)
+        )
+        t.add(visits * sphere, 4)  # visit distance
+        t.add(3 * visits, 3)  # visit once, in flight, airborne long enough
+        t.add(binaries=visits)
+    return t
