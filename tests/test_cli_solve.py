@@ -41,7 +41,7 @@ from uavdsl.cli import (
 from uavdsl.loading.loader import load_mission
 from uavdsl.pipeline import settings_for
 from uavdsl.schema import solution_schema
-from uavdsl.solver.backend import RunResult, Termination, use_backend
+from uavdsl.solver.backend import RunResult, Termination
 from uavdsl.solver.fake import FakeBackend
 from uavdsl.solver.highs import (
     LogStream,
@@ -53,6 +53,7 @@ from uavdsl.solver.highs import (
     solve_model,
 )
 from uavdsl.solver.highs_backend import run_result
+from uavdsl.solver.selection import use_backend
 
 DATA = Path(__file__).parent / "data" / "cli"
 OUTPUT_FILES = {"solution.json", "trajectory.csv", "solver.log"}

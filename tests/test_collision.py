@@ -19,6 +19,7 @@ from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import Solved, solve_text
 from uavdsl.results.solution import Solution
 from uavdsl.verify import verify_solution
+from uavdsl_plugins.collision.plugin import CollisionState
 
 EPS = (9.26, 9.26, 1.0)
 
@@ -135,7 +136,7 @@ def test_binaries_only_where_both_can_fly_and_boxes_overlap() -> None:
     assert set(m.separated) == {("UAV-1", "UAV-2", k) for k in (1, 2, 3)}
     # every big-M is the reach-box formula, and positive (no row that can never bind)
     reach = built.ctx.reach  # type: ignore[attr-defined]
-    rows = built.ctx.state["collision"].big_m()  # type: ignore[attr-defined]
+    rows = built.ctx.state_of("collision", CollisionState).plan.big_m()
     assert len(rows) == len(m.safety)
     for (u, v, k, face, t), big_m in rows.items():
         a, sign = "xyz".index(face[0]), face[1]

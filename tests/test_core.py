@@ -221,3 +221,52 @@ def test_log_heading_encoding_reaches_the_same_optimum(flown: Solved) -> None:
     assert len(solved.built.model.core.heading) * 8 == len(flown.built.model.core.heading) * 3
     report = verify_solution(sol, solved.mission)
     assert report.ok, "\n".join(report.lines())
+
+
+def test_core_vars_are_the_core_blocks_components() -> None:
+    """``ctx.core`` (``CoreVars``) names exactly the core's components it stands for, and the
+    core's score term and visit members by their full names; before the core's ``declare`` it
+    is an error to read it."""
+    import dataclasses
+
+    from uavdsl.assembly.builder import build_model
+    from uavdsl.plugin import BuildContext, CoreVars
+
+    mission = load_mission_text(survey())
+    with pytest.raises(RuntimeError, match="core's declare"):
+        _ = BuildContext(mission, None).core
+    built = build_model(mission)
+    core, block = built.core, built.model.core
+    assert core is built.ctx.core and isinstance(core, CoreVars)
+    for f in dataclasses.fields(CoreVars):
+        if f.name not in ("score_term", "visit_members"):
+            assert getattr(core, f.name) is block.component(f.name), f.name
+    assert core.score_term == "core.objective.score"
+    assert core.score_term in built.objective_terms
+    assert core.visit_members == ("core.visit_distance", "core.visit_once", "core.objective.score")
+    assert {r.full_name for r in built.records} >= set(core.visit_members)
+
+
+def test_state_of_keeps_one_typed_object_per_plugin() -> None:
+    """``ctx.state_of(owner, Kind)``: created on first use (``Kind()`` or ``make``), the same
+    object afterwards, a ``TypeError`` when asked for another kind."""
+    from dataclasses import dataclass, field
+
+    from uavdsl.plugin import BuildContext
+
+    @dataclass
+    class Counts:
+        seen: list[int] = field(default_factory=list)
+
+    @dataclass
+    class Other:
+        value: int
+
+    ctx = BuildContext(load_mission_text(survey()), None)
+    first = ctx.state_of("mine", Counts)
+    first.seen.append(1)
+    assert ctx.state_of("mine", Counts) is first
+    assert ctx.state_of("mine", Counts, lambda: Counts([9])).seen == [1]  # make: first use only
+    assert ctx.state_of("theirs", Other, lambda: Other(3)).value == 3
+    with pytest.raises(TypeError, match="'mine' is a Counts, not a Other"):
+        ctx.state_of("mine", Other)

@@ -29,7 +29,7 @@ from uavdsl.cli import EXIT_INVALID, EXIT_OK, EXIT_SOLVER_ERROR, app
 from uavdsl.cli.support import available_cores
 from uavdsl.results import files
 from uavdsl.results.files import OutputFolder, OutputLockedError, read_bounded
-from uavdsl.solver.backend import RunRequest, RunResult, Termination, use_backend
+from uavdsl.solver.backend import RunRequest, RunResult, Termination
 from uavdsl.solver.fake import FakeBackend
 from uavdsl.solver.highs import (
     Interrupted,
@@ -40,6 +40,7 @@ from uavdsl.solver.highs import (
     solve_model,
 )
 from uavdsl.solver.highs_backend import HighsBackend
+from uavdsl.solver.selection import use_backend
 
 DATA = Path(__file__).parent / "data" / "cli"
 OUTPUT_FILES = {"solution.json", "trajectory.csv", "solver.log"}

@@ -180,3 +180,16 @@ def test_no_import_cycle_between_packages() -> None:
         nodes[_module(p)] = ".".join(parts[:2])
     found = _cycle(_graph(files, nodes))
     assert found is None, " -> ".join(found or [])
+
+
+@pytest.mark.parametrize(
+    "path",
+    [p for p in [*_files(PACKAGE), *_files(PLUGINS)] if not p.is_relative_to(PLUGINS / "core")],
+    ids=lambda p: str(p.relative_to(ROOT)),
+)
+def test_only_the_core_reads_its_block_by_name(path: Path) -> None:
+    """Outside ``plugins/core`` the core's variables are read as ``ctx.core`` / ``built.core``
+    (``CoreVars``), never by name from its block: renaming one is then a type error."""
+    text = path.read_text(encoding="utf-8")
+    for pattern in ('block("core")', "model.core.", "model.core\n"):
+        assert pattern not in text, f"{path.relative_to(ROOT)} reads the core's block by name"

@@ -19,7 +19,7 @@ from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.problems import MissionError, Problem
 from uavdsl.pipeline import Solved, solve_loaded
 from uavdsl.verify import verify_solution
-from uavdsl_plugins.operating_range.plugin import altitude_range, range_fit
+from uavdsl_plugins.operating_range.plugin import RangeState, altitude_range, range_fit
 
 PAPER_C, PAPER_E, PAPER_A = 15.0, 6371.0, 0.005
 
@@ -163,7 +163,7 @@ def test_rows_are_pruned_only_where_they_cannot_bind() -> None:
     model = build_model(load_mission_text(far("operating_range: {mode: altitude}\n")))
     ctx = model.ctx
     poly, kept = (
-        ctx.state["operating_range"].polygon,
+        ctx.state_of("operating_range", RangeState).polygon,
         set(ctx.block("operating_range").range_altitude),
     )
     rho_alt, rho_init = range_fit(PAPER_C, PAPER_E)

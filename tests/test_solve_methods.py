@@ -137,9 +137,9 @@ def test_a_reused_highs_sees_every_new_fixing() -> None:
 def test_a_reused_backend_is_loaded_once_and_each_run_asks_for_its_own_options() -> None:
     """The loop's side of a reused instance, on a fake backend: one load, then every run with
     exactly its own options, limit and start."""
-    from uavdsl.solver.backend import use_backend
     from uavdsl.solver.fake import FakeBackend
     from uavdsl.solver.highs import SolveSettings, reusable_highs, solve_model
+    from uavdsl.solver.selection import use_backend
 
     model = object()
     with use_backend(lambda persistent: FakeBackend()):

@@ -37,7 +37,7 @@ from uavdsl.assembly.outside import (
 )
 from uavdsl.assembly.visit_gaps import pair_gaps
 from uavdsl.batch import Done, Job, run_batch
-from uavdsl.contract.build import Box, BuildContext, CoreIndex, Envelope, Slots
+from uavdsl.contract.build import Box, BuildContext, CoreIndex, CoreVars, Envelope, Slots
 from uavdsl.contract.plugin import (
     HOOKS,
     BuildError,
@@ -146,7 +146,8 @@ if TYPE_CHECKING:
         out,
     )
     from uavdsl.solver.extract import extract_solution
-    from uavdsl.solver.highs import InterruptGuard, SolveOutcome, SolveSettings, active_guard
+    from uavdsl.solver.highs import SolveOutcome, SolveSettings
+    from uavdsl.solver.interrupts import InterruptGuard, current_guard
     from uavdsl.solver.start import RELAXATION_PROOF, solve_with_start
 
 #: Names that load their module when first used (it imports Pyomo, HiGHS or typer).
@@ -154,10 +155,10 @@ _LAZY = {
     "BuiltModel": "uavdsl.assembly.builder",
     "build_model": "uavdsl.assembly.builder",
     "extract_solution": "uavdsl.solver.extract",
-    "InterruptGuard": "uavdsl.solver.highs",
+    "InterruptGuard": "uavdsl.solver.interrupts",
     "SolveOutcome": "uavdsl.solver.highs",
     "SolveSettings": "uavdsl.solver.highs",
-    "active_guard": "uavdsl.solver.highs",
+    "current_guard": "uavdsl.solver.interrupts",
     "RELAXATION_PROOF": "uavdsl.solver.start",
     "solve_with_start": "uavdsl.solver.start",
     "EXIT_FEASIBLE": "uavdsl.cli.support",
@@ -210,6 +211,7 @@ __all__ = [
     "BuildError",
     "BuiltModel",
     "CoreIndex",
+    "CoreVars",
     "Done",
     "Envelope",
     "Force",
@@ -260,7 +262,6 @@ __all__ = [
     "Violation",
     "YamlPath",
     "acceleration_from_thrust",
-    "active_guard",
     "arc_control",
     "arc_depth",
     "arc_interior",
@@ -273,6 +274,7 @@ __all__ = [
     "check_new_file",
     "control_box",
     "convert",
+    "current_guard",
     "directions_for",
     "draw_prism",
     "dyn_tol",

@@ -187,8 +187,8 @@ def effective_zones(cfg: AirspacesConfig, mission: LoadedMission) -> dict[str, S
 
 
 @dataclass
-class _Index:
-    """What ``declare`` prepared for the families."""
+class AirspacesState:
+    """What ``derive`` and ``declare`` prepared for the families (``ctx.state_of``)."""
 
     shapes: dict[str, Steps]
     plan: OutsideOneFace = field(default_factory=OutsideOneFace)
@@ -305,7 +305,9 @@ class AirspacesPlugin(Plugin):
 
     def derive(self, ctx: BuildContext, cfg: AirspacesConfig) -> None:
         dt = ctx.grid.dt_fine
-        ctx.state[self.name] = _Index(effective_zones(cfg, ctx.mission))
+        ctx.state_of(
+            self.name, AirspacesState, lambda: AirspacesState(effective_zones(cfg, ctx.mission))
+        )
         for uid, u in ctx.uavs.items():
             ctx.record(
                 self.name,
@@ -318,7 +320,7 @@ class AirspacesPlugin(Plugin):
         """Plan one disjunction per (UAV, airspace, step) that can be inside: the fine points of
         the step (with ``inter_sample`` also the next step's first and every arc's control
         point) on the outer side of one face; the side binaries ``side[u, q, k, i]``."""
-        index: _Index = ctx.state[self.name]
+        index = ctx.state_of(self.name, AirspacesState)
         for uid, u in ctx.uavs.items():
             pad = margin_for(cfg, u.max_acceleration, ctx.grid.dt_fine)
             for qid, steps in index.shapes.items():
@@ -343,7 +345,7 @@ class AirspacesPlugin(Plugin):
     @family("(2.15')")
     def sides(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
         """c_{q,i} · r_u(t) ≥ c^{rhs}_{q,i} − M(1 − side) on the fine points of step k (+ next)."""
-        ctx.state[self.name].plan.build_rows(
+        ctx.state_of(self.name, AirspacesState).plan.build_rows(
             m, "sides", m.side, position(ctx), "(2.15') outside the chosen half-space"
         )
 
@@ -355,7 +357,7 @@ class AirspacesPlugin(Plugin):
         both ends of the arc held by (2.15'), its control triangle — and the arc in it — lies on
         the outer side of the chosen half-space.
         """
-        ctx.state[self.name].plan.build_rows(
+        ctx.state_of(self.name, AirspacesState).plan.build_rows(
             m,
             "arc_sides",
             m.side,
@@ -367,7 +369,7 @@ class AirspacesPlugin(Plugin):
     @family("(2.16')")
     def outside(self, ctx: BuildContext, m: Any, cfg: AirspacesConfig) -> None:
         """Σ_i side_{u,q,i}(k) ≥ 1: outside at least one half-space of every airspace."""
-        ctx.state[self.name].plan.build_cover(
+        ctx.state_of(self.name, AirspacesState).plan.build_cover(
             m, "outside", m.side, lambda key: 1, "(2.16') outside every airspace"
         )
 

@@ -120,6 +120,15 @@ def relative_box(bu: Box, bv: Box) -> Box:
     return (lo, hi)
 
 
+@dataclass
+class CollisionState:
+    """What ``declare`` prepared for the families (``ctx.state_of``)."""
+
+    plan: OutsideOneFace = field(default_factory=lambda: OutsideOneFace(drop_outside_points=True))
+    """(2.17)–(2.18) as the shared disjunction: per pair and coarse step both may fly, the
+    relative position outside one face of the safety box at the fine points."""
+
+
 class CollisionPlugin(Plugin):
     """Pairwise collision avoidance (2.17)–(2.18)."""
 
@@ -171,8 +180,7 @@ class CollisionPlugin(Plugin):
         """One disjunction per pair and coarse step both may fly: the relative position outside
         the safety box by one face, at every fine point of the step whose boxes overlap."""
         eps = (float(cfg.safety[0]), float(cfg.safety[1]), float(cfg.safety[2]))
-        plan = OutsideOneFace(drop_outside_points=True)
-        ctx.state[self.name] = plan
+        plan = ctx.state_of(self.name, CollisionState).plan
         flyable = ctx.index.flyable
         grid, dt = ctx.grid, ctx.grid.dt_fine
         box = safety_box(eps)
@@ -202,7 +210,7 @@ class CollisionPlugin(Plugin):
     @family("(2.17)")
     def safety(self, ctx: BuildContext, m: Any, cfg: CollisionConfig) -> None:
         """±(r_u − r_u')_a ≥ ε_a − M(1 − apart) at the fine points: the chosen face holds."""
-        core = ctx.block("core")
+        core = ctx.core
 
         def relative(key: tuple[Any, ...], t: Any) -> tuple[Any, Any, Any]:
             u, v = key[0], key[1]
@@ -212,7 +220,7 @@ class CollisionPlugin(Plugin):
                 core.z[u, t] - core.z[v, t],
             )
 
-        plan: OutsideOneFace = ctx.state[self.name]
+        plan = ctx.state_of(self.name, CollisionState).plan
         plan.build_rows(
             m, "safety", m.apart, relative, "(2.17) u at least ε from u' beyond the chosen face"
         )
@@ -220,8 +228,8 @@ class CollisionPlugin(Plugin):
     @family("(2.18)")
     def separated(self, ctx: BuildContext, m: Any, cfg: CollisionConfig) -> None:
         """Σ apart ≥ b_u(k) + b_u'(k) − 1: one face holds while both are airborne."""
-        core = ctx.block("core")
-        plan: OutsideOneFace = ctx.state[self.name]
+        core = ctx.core
+        plan = ctx.state_of(self.name, CollisionState).plan
         plan.build_cover(
             m,
             "separated",

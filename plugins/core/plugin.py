@@ -11,6 +11,9 @@ Components in block ``core`` (index ``u`` = UAV id, ``t`` = fine step, ``k`` = c
   integral at every vertex that matters, so they need no branching;
 * expression ``speed[u,t] = Σ θ_{u,j} s_{u,i,j}(⟦t⟧)``: the speed defined by (2.22).
 
+Other plugins and the solver read these as ``ctx.core`` (:class:`~uavdsl.plugin.CoreVars`, set in
+``declare``), never by name from the block.
+
 Deviation from the literal model (documented in docs/model.md): the acceleration of the last
 fine step before a coarse step ``k+1`` is gated by ``b⁺(k+1) + b⁻(k) − 1`` instead of ``b(k)``,
 which is 1 while airborne *and* on the take-off roll. Read literally, (2.8)–(2.9) pin ``v = a = 0``
@@ -32,6 +35,7 @@ from uavdsl.plugin import (
     BuildContext,
     BuildError,
     CoreIndex,
+    CoreVars,
     Envelope,
     LoadedMission,
     ModelSize,
@@ -234,18 +238,42 @@ class CorePlugin(Plugin):
             doc="(2.22) speed sum theta s_{u,i,j}(⟦t⟧) (km/h), theta from the band-speed slot",
         )
         m.d = pyo.Var(visits, domain=pyo.Binary, doc="visit d_{u,w}(t)")
+        full = {member.method: member.full_name(self.name) for member in self.members}
+        ctx.core_vars = CoreVars(
+            x=m.x,
+            y=m.y,
+            z=m.z,
+            vx=m.vx,
+            vy=m.vy,
+            ax=m.ax,
+            ay=m.ay,
+            climb=m.climb,
+            descent=m.descent,
+            fuel=m.fuel,
+            b=m.b,
+            b_plus=m.b_plus,
+            b_minus=m.b_minus,
+            s=m.s,
+            heading=m.heading,
+            speed=m.speed,
+            d=m.d,
+            score_term=full["score"],
+            visit_members=(full["visit_distance"], full["visit_once"], full["score"]),
+        )
 
     # --- helpers shared with other plugins ---------------------------------------------------
     @staticmethod
     def band_sum(ctx: BuildContext, m: Any, u: str, k: int, coef: Any) -> Any:
-        """``Σ_{i,j} coef(i, j) · s_{u,i,j}(k)``."""
+        """``Σ_{i,j} coef(i, j) · s_{u,i,j}(k)``; ``m`` has the band binaries ``s`` (the core's
+        block, or ``ctx.core`` from another plugin)."""
         p = ctx.uavs[u]
         return sum(coef(i, j) * m.s[u, p.band_names[i], p.throttle_names[j], k] for i, j in p.bands)
 
     @staticmethod
     def accel_gate(ctx: BuildContext, m: Any, u: str, t: int) -> Any:
         """Who may accelerate at fine step ``t``: ``b(⟦t⟧)``, and on the last fine step before a
-        coarse step ``k+1`` also the take-off roll: ``b⁺(k+1) + b⁻(k) − 1`` (see module doc)."""
+        coarse step ``k+1`` also the take-off roll: ``b⁺(k+1) + b⁻(k) − 1`` (see module doc);
+        ``m`` as for :meth:`band_sum`."""
         grid = ctx.grid
         k = grid.coarse(t)
         if grid.is_last_fine_of_coarse(t):
@@ -701,7 +729,7 @@ def speed_equality(
     on: Callable[[str, int], Any],
 ) -> None:
     """Put v on the boundary of the inscribed polygon: ``c·lower ≤ d_e·v`` on the chosen edge
-    ``e`` and ``d_e·v ≤ c·upper`` on all, for every airborne fine step (``core.fly_t``).
+    ``e`` and ``d_e·v ≤ c·upper`` on all, for every airborne fine step (``ctx.index.fly_t``).
 
     Shared by (2.22) and its variants (e.g. (2.22') of ``flight_dynamics``): ``upper`` and
     ``lower`` are polygon radii (expressions in the band binaries, each radius at most the
@@ -709,7 +737,7 @@ def speed_equality(
     ``Σ_e heading = on``). Builds ``{name}_le``, ``{name}_ge``, ``{name}_edge`` into ``block``
     over the core's ``heading`` binaries.
     """
-    core, poly = ctx.block("core"), ctx.polygon
+    core, poly = ctx.core, ctx.polygon
     fly_t = ctx.index.fly_t
     rows = [(u, t, e) for u, t in fly_t for e in range(poly.size)]
     vx, vy = core.vx, core.vy

@@ -152,7 +152,7 @@ class FlightDynamicsPlugin(Plugin):
 
     def contribute(self, ctx: BuildContext, block: Any, cfg: FlightDynamicsConfig) -> None:
         """The phase fuel flow ``η^0_u (b − b̄)`` into the core's burn slot (every fuel balance)."""
-        core = ctx.block("core")
+        core = ctx.core
         for uid, u in ctx.uavs.items():
             flow = phase_fuel_flow(u, cfg)
             if flow <= 0:
@@ -177,7 +177,7 @@ class FlightDynamicsPlugin(Plugin):
         the horizon, and the time outside counts as the UAV's state at the start (end): on the
         ground it never forces ``b̄`` (the UAV is still accelerating), airborne it does.
         """
-        core, grid = ctx.block("core"), ctx.grid
+        core, grid = ctx.core, ctx.grid
         windows: dict[tuple[str, int], list[int]] = {}
         for uid, u in ctx.uavs.items():
             steps = min_speed_steps(u, grid, cfg)
@@ -206,7 +206,7 @@ class FlightDynamicsPlugin(Plugin):
     @family("(2.4')", replaces="core.altitude_limits")
     def altitude_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """h̲_u b̄(⟦t⟧) ≤ r^z ≤ h̄_u b(⟦t⟧): the minimum altitude only at minimum speed."""
-        core, g = ctx.block("core"), ctx.grid
+        core, g = ctx.core, ctx.grid
         hmax = {u: ctx.envelopes[u].hi[2] for u in ctx.uavs}
         m.altitude_limits_lo = pyo.Constraint(
             ctx.index.fly_t,
@@ -224,7 +224,7 @@ class FlightDynamicsPlugin(Plugin):
     @family("(2.8'')", replaces="core.speed_limits")
     def speed_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """‖v‖ ≤ v̲ b + Σ_i (v̄_{u,i} − v̲) σ_i: band maximum speeds, v̲ in the phases."""
-        core, g = ctx.block("core"), ctx.grid
+        core, g = ctx.core, ctx.grid
 
         def cap(u: str, t: int) -> Any:
             p, k = ctx.uavs[u], g.coarse(t)
@@ -246,7 +246,7 @@ class FlightDynamicsPlugin(Plugin):
     @family("(2.9')", replaces="core.acceleration_limits")
     def acceleration_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """‖a‖ ≤ ā_u (gate(t) − (1 − C_Tcr) b̄(⟦t⟧)): cruise thrust once at minimum speed."""
-        core, g = ctx.block("core"), ctx.grid
+        core, g = ctx.core, ctx.grid
         loss = 1 - cfg.cruise_thrust
 
         def cap(u: str, t: int) -> Any:
@@ -266,7 +266,7 @@ class FlightDynamicsPlugin(Plugin):
     @family("(2.21')", replaces="core.band_choice")
     def band_choice(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """Σ s_{u,i,j} = b̄_u: a band (and its fuel flow) only at minimum speed."""
-        core = ctx.block("core")
+        core = ctx.core
         m.band_choice = pyo.Constraint(
             [(u, k) for u in ctx.uavs for k in ctx.grid.K],
             rule=lambda _m, u, k: (
@@ -284,7 +284,7 @@ class FlightDynamicsPlugin(Plugin):
     @family("(2.23) relaxed by (b − b̄)", replaces="core.altitude_bands")
     def altitude_bands(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """H_{i−1} ≤ z ≤ H_i of the band; within the lowest band while b − b̄ = 1."""
-        core, g = ctx.block("core"), ctx.grid
+        core, g = ctx.core, ctx.grid
 
         def lo(_m: Any, u: str, t: int) -> Any:
             p = ctx.uavs[u]
@@ -307,7 +307,7 @@ class FlightDynamicsPlugin(Plugin):
     @family("(2.25)")
     def descent_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """v^{z,−}(t) ≤ Σ s_{u,i,j}(⟦t⟧) v̄^{z,−}_{u,i,j} (lowest band's rate while b − b̄ = 1)."""
-        core, g = ctx.block("core"), ctx.grid
+        core, g = ctx.core, ctx.grid
         rows = []
         for u in ctx.uavs:
             for t in g.T_f_minus:
@@ -327,7 +327,7 @@ class FlightDynamicsPlugin(Plugin):
     @family("(2.26)")
     def climb_limits(self, ctx: BuildContext, m: Any, cfg: FlightDynamicsConfig) -> None:
         """v^{z,+}(t) ≤ v̄^{z,+,0} − Σ s_{u,i,j}(⟦t⟧)(v̄^{z,+,0} − v̄^{z,+}_{u,i,j}) (take-off)."""
-        core, g = ctx.block("core"), ctx.grid
+        core, g = ctx.core, ctx.grid
         rows = []
         for u, p in ctx.uavs.items():
             if all(c == p.initial_climb_rate for r in p.climb_rates for c in r) and (
@@ -378,7 +378,7 @@ def band_speed_rows(
     """The rows of (2.22') into ``block``: the polygon radius of the band flown, lowered by
     ``slack(u, t)`` on the lower side (``mass_dynamics``: a heavier UAV flies slower), and up
     to ``v̲_u`` in the take-off and landing phases (``b − b̄``)."""
-    core, g, c = ctx.block("core"), ctx.grid, ctx.polygon.factor
+    core, g, c = ctx.core, ctx.grid, ctx.polygon.factor
 
     def radius(u: str, t: int) -> Any:
         p = ctx.uavs[u]

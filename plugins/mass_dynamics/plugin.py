@@ -123,9 +123,16 @@ class MassParams:
         )
 
 
+@dataclasses.dataclass
+class MassState:
+    """What ``derive`` resolved for the families (``ctx.state_of``)."""
+
+    params: dict[str, MassParams] = dataclasses.field(default_factory=dict)
+    """Per UAV its mass-dependent parameters."""
+
+
 def mass_params(ctx: BuildContext, uid: str) -> MassParams:
-    table: dict[str, MassParams] = ctx.state["mass_dynamics"]
-    return table[uid]
+    return ctx.state_of(MassDynamicsPlugin.name, MassState).params[uid]
 
 
 class MassDynamicsPlugin(Plugin):
@@ -202,8 +209,8 @@ class MassDynamicsPlugin(Plugin):
         return mass_size(mission)
 
     def derive(self, ctx: BuildContext, cfg: MassDynamicsConfig) -> None:
-        table = {uid: MassParams(u, cfg) for uid, u in ctx.uavs.items()}
-        ctx.state[self.name] = table
+        table = ctx.state_of(self.name, MassState).params
+        table.update({uid: MassParams(u, cfg) for uid, u in ctx.uavs.items()})
         for uid, p in table.items():
             ctx.record(
                 self.name,
@@ -228,7 +235,7 @@ class MassDynamicsPlugin(Plugin):
         would let a heavy UAV roll off at full speed). One unconditional row replaces those
         bands; slower bands keep theirs with ``M = V̄_u − f(F) v̄_{u,i}``, the least that is valid.
         """
-        core, g = ctx.block("core"), ctx.grid
+        core, g = ctx.core, ctx.grid
         idx = ctx.index
         # no mass dependence: the caps equal (2.8'') / (2.9') and are left out
         dependent = {uid for uid in ctx.uavs if mass_params(ctx, uid).phi_acc != 0}
@@ -277,7 +284,7 @@ class MassDynamicsPlugin(Plugin):
         solution; the LP relaxation cannot see it, because it mixes bands, and without it it
         proves optimality many times slower.
         """
-        core, g = ctx.block("core"), ctx.grid
+        core, g = ctx.core, ctx.grid
         c = ctx.polygon.inner_factor
         limits: dict[str, dict[tuple[int, int], float]] = {}
         for uid, u in ctx.uavs.items():
@@ -323,7 +330,7 @@ class MassDynamicsPlugin(Plugin):
         if cfg.band_speeds == "nominal":
             band_speed_rows(ctx, m, "(2.22')", fd.b_bar)
             return
-        core, g, c = ctx.block("core"), ctx.grid, ctx.polygon.factor
+        core, g, c = ctx.core, ctx.grid, ctx.polygon.factor
         room: dict[str, dict[tuple[int, int], float]] = {}
         for uid, u in ctx.uavs.items():
             mp = mass_params(ctx, uid)
@@ -373,7 +380,7 @@ class MassDynamicsPlugin(Plugin):
     @family("(2.27)")
     def ceiling(self, ctx: BuildContext, m: Any, cfg: MassDynamicsConfig) -> None:
         """r^z(t) ≤ h̄ (1 + (1 − φ^{alt,2})(φ^{alt,1} F − g(t)) / (F (1 − φ^{alt,1})))."""
-        core = ctx.block("core")
+        core = ctx.core
         rows = [(u, t) for u, t in ctx.index.fly_t if mass_params(ctx, u).phi_alt2 < 1]
         m.ceiling = pyo.Constraint(
             rows,
@@ -392,7 +399,7 @@ class MassDynamicsPlugin(Plugin):
         and (2.20iii) need none (burn ≥ 0, since ``φ^fuel ≥ 0``), (2.20iv)
         ``M = Δt_f (ξ v̄^{z,+} + max η + max burn slot + φ^fuel F)``.
         """
-        core, g = ctx.block("core"), ctx.grid
+        core, g = ctx.core, ctx.grid
         dt = g.dt_fine
         rows = [(u, t) for u in ctx.uavs for t in g.T_f_minus]
 
@@ -442,7 +449,7 @@ class MassDynamicsPlugin(Plugin):
     @objective_term("(3')", replaces="core.objective.fuel")
     def takeoff_fuel(self, ctx: BuildContext, m: Any, cfg: MassDynamicsConfig) -> Any:
         """−1/|U| Σ g_u(0)/(M_fuel F_u): take off with as little fuel as the mission needs."""
-        core, w = ctx.block("core"), ctx.mission.spec.objective
+        core, w = ctx.core, ctx.mission.spec.objective
         n = len(ctx.uavs)
         return -sum(core.fuel[u, 0] / (n * w.M_fuel * p.fuel_capacity) for u, p in ctx.uavs.items())
 

@@ -140,7 +140,7 @@ class RangeLine:
 
 
 @dataclass(frozen=True)
-class _State:
+class RangeState:
     """What ``derive`` resolved for the families."""
 
     lines: dict[str, RangeLine]
@@ -357,12 +357,12 @@ class OperatingRangePlugin(Plugin):
                     range_at_top=rho,
                     range_guaranteed_at_top=rho * poly.factor,
                 )
-        ctx.state[self.name] = _State(lines, poly)
+        ctx.state_of(self.name, RangeState, lambda: RangeState(lines, poly))
 
     def _rows(self, ctx: BuildContext) -> list[tuple[str, int, int]]:
         """``(u, t, l)`` where the reach box can leave the polygon of the smallest range it
         admits, ``c · line(z_min(t))`` (the range never shrinks with altitude: ``ϱ^alt ≥ 0``)."""
-        st: _State = ctx.state[self.name]
+        st = ctx.state_of(self.name, RangeState)
         poly, lines = st.polygon, st.lines
         rows: list[tuple[str, int, int]] = []
         for uid, u in ctx.uavs.items():
@@ -383,7 +383,7 @@ class OperatingRangePlugin(Plugin):
         mode ``constant`` only (mode ``altitude`` builds (2.3') instead)."""
         if cfg.mode != "constant":
             return
-        core, poly = ctx.block("core"), ctx.state[self.name].polygon
+        core, poly = ctx.core, ctx.state_of(self.name, RangeState).polygon
 
         def rule(_m: Any, u: str, t: int, e: int) -> Any:
             p = ctx.uavs[u]
@@ -400,8 +400,8 @@ class OperatingRangePlugin(Plugin):
         mode ``altitude`` only."""
         if cfg.mode != "altitude":
             return
-        st: _State = ctx.state[self.name]
-        core, poly, lines = ctx.block("core"), st.polygon, st.lines
+        st = ctx.state_of(self.name, RangeState)
+        core, poly, lines = ctx.core, st.polygon, st.lines
 
         def rule(_m: Any, u: str, t: int, e: int) -> Any:
             g, line = ctx.uavs[u].ground_station, lines[u]

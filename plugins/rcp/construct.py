@@ -241,7 +241,7 @@ def fixings(ctx: BuildContext, pairs: Sequence[tuple[str, str]]) -> list[tuple[A
             return []
         plans[uid] = (band, plan)
     built = construct(inst, steps, paths, [plans[uid][1].flown for uid in ids])
-    core = model.core
+    core = ctx.core
     out: list[tuple[Any, float]] = []
 
     def put(var: Any, value: float) -> None:
@@ -290,7 +290,7 @@ def fixings(ctx: BuildContext, pairs: Sequence[tuple[str, str]]) -> list[tuple[A
 
 def _band_at(ctx: BuildContext, uid: str, z: float) -> int | None:
     """The altitude band the model may fly at altitude ``z`` (its band binaries not pruned)."""
-    u, core = ctx.uavs[uid], ctx.model.core
+    u, core = ctx.uavs[uid], ctx.core
     for i in range(len(u.band_names)):
         if not u.band_floors[i] <= z <= u.band_ceilings[i]:
             continue

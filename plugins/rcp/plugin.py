@@ -173,7 +173,7 @@ class RcpPlugin(Plugin):
     def declare(self, ctx: BuildContext, block: Any, cfg: RcpConfig) -> None:
         """``γ_u`` of (14); airborne from the start; in 2-D no climb or descent; band binaries
         only for the altitude bands that meet ``[h̲, h̄]``."""
-        core, grid = ctx.block("core"), ctx.grid
+        core, grid = ctx.core, ctx.grid
         dist = {u: math.dist(p.start[:2], cfg.center) for u, p in ctx.uavs.items()}
         block.gamma = pyo.Var(
             list(ctx.uavs),
@@ -202,7 +202,7 @@ class RcpPlugin(Plugin):
     @family("(14)")
     def initial_heading(self, ctx: BuildContext, m: Any, cfg: RcpConfig) -> None:
         """v_u(0) = γ_u (C − R⁰_u): every UAV starts heading for the centre."""
-        core = ctx.block("core")
+        core = ctx.core
         vel = (core.vx, core.vy)
         m.initial_heading = pyo.Constraint(
             [(u, a) for u in ctx.uavs for a in (0, 1)],
@@ -222,7 +222,7 @@ class RcpPlugin(Plugin):
     )
     def stop_indicator(self, ctx: BuildContext, m: Any, cfg: RcpConfig) -> None:
         """b_u = b⁻_u and b̄_u = b_u: in the air until the UAV stops, at minimum speed all along."""
-        core, fd = ctx.block("core"), ctx.block("flight_dynamics")
+        core, fd = ctx.core, ctx.block("flight_dynamics")
         uk = [(u, k) for u in ctx.uavs for k in ctx.grid.K]
         m.stop_indicator = pyo.Constraint(
             uk,
@@ -238,7 +238,7 @@ class RcpPlugin(Plugin):
     @family("(27)", replaces=("core.altitude_limits", "flight_dynamics.altitude_limits"))
     def altitude_limits(self, ctx: BuildContext, m: Any, cfg: RcpConfig) -> None:
         """h̲ ≤ r^z_u(t) ≤ h̄ at every fine step, also once stopped (the start altitude in 2-D)."""
-        core = ctx.block("core")
+        core = ctx.core
         ut = [(u, t) for u in ctx.uavs for t in ctx.grid.T_f]
         rng = {u: altitude_range(ctx.mission, cfg, u) for u in ctx.uavs}
         m.altitude_limits_lo = pyo.Constraint(
@@ -251,7 +251,7 @@ class RcpPlugin(Plugin):
     @family("(2.23) with b⁻", replaces="flight_dynamics.altitude_bands")
     def altitude_bands(self, ctx: BuildContext, m: Any, cfg: RcpConfig) -> None:
         """H_{i−1} ≤ z ≤ H_i of the band flown; a stopped UAV flies none (relaxed by h̄(1 − b⁻))."""
-        core, g = ctx.block("core"), ctx.grid
+        core, g = ctx.core, ctx.grid
 
         def lo(_m: Any, u: str, t: int) -> Any:
             p = ctx.uavs[u]
@@ -275,7 +275,7 @@ class RcpPlugin(Plugin):
         speed and acceleration are 0 by (2.8'') and (2.9') already)."""
         if cfg.dim == 2:
             return  # climb and descent are fixed to 0
-        core, g = ctx.block("core"), ctx.grid
+        core, g = ctx.core, ctx.grid
         rows = [(u, t) for u in ctx.uavs for t in g.T_f_minus]
         m.stopped_climb = pyo.Constraint(
             rows,
@@ -298,7 +298,7 @@ class RcpPlugin(Plugin):
         at which the last UAV stops (T if it reaches its end point flying, at the horizon)."""
         if cfg.objective != "arrival":
             return
-        core, grid = ctx.block("core"), ctx.grid
+        core, grid = ctx.core, ctx.grid
         m.latest_arrival = pyo.Constraint(
             list(ctx.uavs),
             rule=lambda _m, u: m.arrival >= sum(core.b[u, k] for k in grid.K[:-1]),

@@ -267,8 +267,8 @@ def band_winds(cfg: WindConfig, u: UavParams, grid: TimeGrid) -> list[list[Vec] 
 
 
 @dataclass
-class _State:
-    """What ``derive`` and ``declare`` prepared for the families."""
+class WindState:
+    """What ``derive`` and ``declare`` prepared for the families (``ctx.state_of``)."""
 
     uniform: list[Vec] | None
     bands: dict[str, list[list[Vec] | None]]
@@ -433,15 +433,19 @@ class WindPlugin(Plugin):
     def derive(self, ctx: BuildContext, cfg: WindConfig) -> None:
         """Resolve the winds; raise every envelope's ground speed by the strongest wind."""
         grid = ctx.grid
-        ctx.state[self.name] = _State(
-            uniform=wind_series(cfg.uniform, grid) if cfg.uniform is not None else None,
-            bands={uid: band_winds(cfg, u, grid) for uid, u in ctx.uavs.items()},
-            zone_wind={z.id: wind_series(z.wind, grid) for z in cfg.zones},
-            zone_shapes=_zone_shapes(cfg, grid),
-            max_wind={uid: max_wind(cfg, u, grid) for uid, u in ctx.uavs.items()},
+        st = ctx.state_of(
+            self.name,
+            WindState,
+            lambda: WindState(
+                uniform=wind_series(cfg.uniform, grid) if cfg.uniform is not None else None,
+                bands={uid: band_winds(cfg, u, grid) for uid, u in ctx.uavs.items()},
+                zone_wind={z.id: wind_series(z.wind, grid) for z in cfg.zones},
+                zone_shapes=_zone_shapes(cfg, grid),
+                max_wind={uid: max_wind(cfg, u, grid) for uid, u in ctx.uavs.items()},
+            ),
         )
         for uid, u in ctx.uavs.items():
-            extra = ctx.state[self.name].max_wind[uid]
+            extra = st.max_wind[uid]
             ctx.envelopes[uid].max_ground_speed += extra
             ctx.record(
                 self.name,
@@ -450,14 +454,14 @@ class WindPlugin(Plugin):
                 max_ground_speed=ctx.envelopes[uid].max_ground_speed,
                 band_wind_max={
                     name: 0.0 if w is None else _strongest(w)
-                    for name, w in zip(u.band_names, ctx.state[self.name].bands[uid], strict=True)
+                    for name, w in zip(u.band_names, st.bands[uid], strict=True)
                 },
             )
 
     def declare(self, ctx: BuildContext, block: Any, cfg: WindConfig) -> None:
         """Zone binaries for the (u, p, k) that need them, then w̃ variables where wind can act."""
-        st: _State = ctx.state[self.name]
-        core, grid = ctx.block("core"), ctx.grid
+        st = ctx.state_of(self.name, WindState)
+        core, grid = ctx.core, ctx.grid
         flyable = ctx.index.flyable
         for uid in ctx.uavs:
             for pid, steps in st.zone_shapes.items():
@@ -546,7 +550,7 @@ class WindPlugin(Plugin):
 
     def contribute(self, ctx: BuildContext, block: Any, cfg: WindConfig) -> None:
         """w̃_u(t) into the core's motion equation (2.5')."""
-        for u, t in ctx.state[self.name].drift:
+        for u, t in ctx.state_of(self.name, WindState).drift:
             ctx.slots.add_drift(u, t, block.drift_x[u, t], block.drift_y[u, t])
 
     # --- families ---------------------------------------------------------------------------
@@ -558,7 +562,7 @@ class WindPlugin(Plugin):
         ``w̄(t) = blend_μ(w)`` is gated by ``b_u(⟦t⟧)`` as in (2.5). One variable pair per (u, t)
         where any wind can act, so the drift is one number in the solution and in LP exports.
         """
-        terms = ctx.state[self.name].drift
+        terms = ctx.state_of(self.name, WindState).drift
         var = (m.drift_x, m.drift_y)
         m.drift = pyo.Constraint(
             [(u, t, a) for u, t in terms for a in (0, 1)],
@@ -571,8 +575,8 @@ class WindPlugin(Plugin):
         """carry = x(k+1) · b_u(k) (exact for binaries): the μ-blend of (12) and (2.34) brings in
         the next step's wind only while the UAV is airborne on this one, so a UAV on the ground
         never drifts (the paper's blend slides it by ``μ w(k+1)`` before take-off)."""
-        st: _State = ctx.state[self.name]
-        core = ctx.block("core")
+        st = ctx.state_of(self.name, WindState)
+        core = ctx.core
 
         sides = ("le_next", "le_airborne", "ge_both")
 
@@ -604,8 +608,8 @@ class WindPlugin(Plugin):
 
         ``outside = 1 − w_{u,p,i}`` of the paper (whose ``w = 1`` means "inside regarding i").
         """
-        core = ctx.block("core")
-        ctx.state[self.name].outside.build_rows(
+        core = ctx.core
+        ctx.state_of(self.name, WindState).outside.build_rows(
             m,
             "zone_sides",
             m.outside,
@@ -616,7 +620,7 @@ class WindPlugin(Plugin):
     @family("extension (not in the paper)")
     def zone_inside(self, ctx: BuildContext, m: Any, cfg: WindConfig) -> None:
         """n_{p,i}(⌊t⌋)·r_u(t) ≤ n^{rhs}_{p,i}(⌊t⌋) + M(1 − ω_{u,p}(⌊t⌋)): ω = 1 only inside."""
-        st: _State = ctx.state[self.name]
+        st = ctx.state_of(self.name, WindState)
         rows = st.inside_rows
 
         def rule(_m: Any, u: str, p: str, i: int, k: int, t: int) -> Any:
@@ -638,8 +642,8 @@ class WindPlugin(Plugin):
         have no binary: they cannot be the way out). ``b_u`` instead of 1 is not in the paper: on
         the ground ω = 0 by (2.33), and a parked UAV may be inside a zone.
         """
-        core = ctx.block("core")
-        ctx.state[self.name].outside.build_cover(
+        core = ctx.core
+        ctx.state_of(self.name, WindState).outside.build_cover(
             m,
             "zone_outside",
             m.outside,
@@ -654,7 +658,7 @@ class WindPlugin(Plugin):
         The paper's ``Σ_i w ≥ N_p ω``. Only ties the binaries (``zone_inside`` puts the UAV
         inside when ω = 1); ``N_p`` as in (2.31).
         """
-        plan: OutsideOneFace = ctx.state[self.name].outside
+        plan = ctx.state_of(self.name, WindState).outside
 
         def rule(_m: Any, u: str, p: str, k: int) -> Any:
             d = plan.decisions[(u, p, k)]
@@ -668,9 +672,9 @@ class WindPlugin(Plugin):
     @family("(2.33)")
     def zone_airborne(self, ctx: BuildContext, m: Any, cfg: WindConfig) -> None:
         """Σ_p ω_{u,p}(k) ≤ b_u(k): zone wind only while airborne, one zone at a time."""
-        core = ctx.block("core")
+        core = ctx.core
         by_uk: dict[tuple[str, int], list[str]] = {}
-        for u, p, k in ctx.state[self.name].groups:
+        for u, p, k in ctx.state_of(self.name, WindState).groups:
             by_uk.setdefault((u, k), []).append(p)
         m.zone_airborne = pyo.Constraint(
             sorted(by_uk),
@@ -684,7 +688,7 @@ class WindPlugin(Plugin):
     ) -> dict[str, dict[str, list[Any]]]:
         """Per UAV: ``drift_x``, ``drift_y`` per fine step t ∈ T_f (w̃_u(t) in km/h, 0 at the last
         step and wherever no wind can act) and ``zone_<id>`` per coarse step k (ω_{u,p}(k))."""
-        st: _State = ctx.state[self.name]
+        st = ctx.state_of(self.name, WindState)
         grid = ctx.grid
         out: dict[str, dict[str, list[Any]]] = {}
         for uid in ctx.uavs:
@@ -740,14 +744,14 @@ def _blend(series: Sequence[Vec], k: int, mu: float) -> Vec:
     return ((1 - mu) * a[0] + mu * b[0], (1 - mu) * a[1] + mu * b[1])
 
 
-def _plane(st: _State, p: str, i: int, k: int) -> HalfSpace3:
+def _plane(st: WindState, p: str, i: int, k: int) -> HalfSpace3:
     hs = st.zone_shapes[p][k]
     assert hs is not None
     return hs[i]
 
 
 def _dot(ctx: BuildContext, n: Sequence[float], u: str, t: int) -> Any:
-    core = ctx.block("core")
+    core = ctx.core
     pos = (core.x[u, t], core.y[u, t], core.z[u, t])
     return sum(c * v for c, v in zip(n, pos, strict=True) if abs(c) > 1e-12)
 

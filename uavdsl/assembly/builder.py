@@ -8,7 +8,7 @@ from typing import Any
 
 import pyomo.environ as pyo
 
-from uavdsl.contract.build import BuildContext
+from uavdsl.contract.build import BuildContext, CoreVars
 from uavdsl.contract.plugin import Member, call, call_member
 from uavdsl.contract.resolved import PluginSet, plugins_of
 from uavdsl.mission.loaded import LoadedMission
@@ -49,6 +49,11 @@ class BuiltModel:
     @property
     def mission(self) -> LoadedMission:
         return self.ctx.mission
+
+    @property
+    def core(self) -> CoreVars:
+        """The core's variables (:attr:`BuildContext.core`)."""
+        return self.ctx.core
 
 
 def build_model(mission: LoadedMission) -> BuiltModel:

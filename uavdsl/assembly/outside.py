@@ -214,7 +214,7 @@ def control_box(ctx: BuildContext, uid: str, t: int) -> Box:
 def position(ctx: BuildContext) -> Callable[[Key, Hashable], tuple[Any, Any, Any]]:
     """For :meth:`OutsideOneFace.build_rows`: the UAV's position at fine step t (the group key
     starts with the UAV id)."""
-    core = ctx.block("core")
+    core = ctx.core
     return lambda key, t: (core.x[key[0], t], core.y[key[0], t], core.z[key[0], t])
 
 
@@ -222,7 +222,7 @@ def arc_control(ctx: BuildContext) -> Callable[[Key, Hashable], tuple[Any, Any, 
     """For :meth:`OutsideOneFace.build_rows` (kind ``"arc"``): the control point
     ``P_t = r_t + (v_t + w̃_t) Δt_f/2`` (altitude: the midpoint) of the arc t → t+1, with the
     drift from the core's slot."""
-    core, half, drift = ctx.block("core"), ctx.grid.dt_fine / 2, ctx.slots.drift
+    core, half, drift = ctx.core, ctx.grid.dt_fine / 2, ctx.slots.drift
 
     def point(key: Key, t: Any) -> tuple[Any, Any, Any]:
         u = key[0]

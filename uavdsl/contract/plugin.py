@@ -4,7 +4,7 @@ A plugin is a class with a ``name`` (its YAML section and Pyomo block), a pydant
 that section, the plugins it ``requires``, and hooks. Every hook is optional; each phase runs over
 all active plugins in dependency order before the next one starts:
 
-* load: ``adjust_uav`` → ``check``;
+* load: ``adjust_uav`` → ``check`` → ``objective_bounds`` → ``size``;
 * build: ``derive`` → ``declare`` → ``contribute`` → constraint families → objective terms;
 * after a solve: ``series`` (output columns), ``derived`` (``uavdsl derive``);
 * ``uavdsl verify``: ``replay`` → ``verify``;

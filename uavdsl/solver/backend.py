@@ -14,16 +14,13 @@ model's variables, :meth:`~SolverBackend.max_violation` of that point,
 :meth:`~SolverBackend.stats`. :meth:`~SolverBackend.interrupt` may come from a signal handler
 at any time during :meth:`~SolverBackend.run`.
 
-Which backend a solve gets when the caller names none: :func:`new_backend`, HiGHS unless a
-:func:`use_backend` block says otherwise (tests: a fake, or an instrumented HiGHS).
+Which backend a solve gets when the caller names none: :mod:`uavdsl.solver.selection`.
 """
 
 from __future__ import annotations
 
-import contextlib
 import enum
-from collections.abc import Callable, Iterator, Mapping, Sequence
-from contextvars import ContextVar
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -136,29 +133,3 @@ class SolverBackend(Protocol):
     def interrupt(self) -> None:
         """Ask a running :meth:`run` to stop soon, keeping its incumbent (signal-safe)."""
         ...
-
-
-BackendFactory = Callable[[bool], SolverBackend]
-"""``factory(persistent)``: a new backend (see :meth:`SolverBackend.load` for ``persistent``)."""
-
-_factory: ContextVar[BackendFactory | None] = ContextVar("uavdsl_solver_backend", default=None)
-
-
-def new_backend(persistent: bool = False) -> SolverBackend:
-    """A new backend from the :func:`use_backend` in force, else HiGHS."""
-    factory = _factory.get()
-    if factory is not None:
-        return factory(persistent)
-    from uavdsl.solver.highs_backend import HighsBackend
-
-    return HighsBackend(persistent)
-
-
-@contextlib.contextmanager
-def use_backend(factory: BackendFactory) -> Iterator[None]:
-    """Every solve inside the block that is given no backend gets one from ``factory``."""
-    token = _factory.set(factory)
-    try:
-        yield
-    finally:
-        _factory.reset(token)

@@ -59,7 +59,7 @@ def requested_gap(mission: LoadedMission, settings: SolveSettings) -> RequestedG
 
 def extract_solution(built: BuiltModel, outcome: SolveOutcome, settings: SolveSettings) -> Solution:
     mission, grid = built.mission, built.mission.grid
-    core = built.model.core
+    core = built.core
     uavs: list[UavTrajectory] = []
     plugin_series: dict[str, dict[str, list[Any]]] = {}
     if outcome.has_solution:

@@ -3,7 +3,7 @@ loop: every run returns a given :class:`~uavdsl.solver.backend.RunResult` and wr
 and the backend records what it was asked.
 
 Give it to :func:`uavdsl.solver.highs.solve_model` as ``solver``, or to every solve of a block
-with ``use_backend(lambda persistent: fake)`` (:func:`uavdsl.solver.backend.use_backend`).
+with ``use_backend(lambda persistent: fake)`` (:func:`uavdsl.solver.selection.use_backend`).
 """
 
 from __future__ import annotations

@@ -33,8 +33,9 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from uavdsl.results.solution import Status
-from uavdsl.solver.backend import RunRequest, RunResult, SolverBackend, Termination, new_backend
+from uavdsl.solver.backend import RunRequest, RunResult, SolverBackend, Termination
 from uavdsl.solver.interrupts import Interrupted, InterruptGuard, current_guard
+from uavdsl.solver.selection import new_backend
 
 __all__ = [
     "HIGHS_ABS_GAP",

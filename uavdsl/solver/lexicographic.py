@@ -36,8 +36,6 @@ from uavdsl.solver.highs import (
     solve_model,
 )
 
-SCORE_TERM = "core.objective.score"
-
 
 @dataclass(frozen=True)
 class ScoreSplit:
@@ -59,8 +57,8 @@ def score_split(built: BuiltModel) -> ScoreSplit | None:
     """The split of (3) into score and subordinate terms, or ``None`` when (3) is not
     lexicographic (no waypoints, fractional scores, a term without bounds, or subordinate terms
     that can outweigh a score step)."""
-    mission, terms = built.mission, built.objective_terms
-    if SCORE_TERM not in terms or not mission.spec.waypoints:
+    mission, terms, score_term = built.mission, built.objective_terms, built.core.score_term
+    if score_term not in terms or not mission.spec.waypoints:
         return None
     scores = [w.score for w in mission.spec.waypoints]
     if any(abs(s - round(s)) > 1e-9 for s in scores):
@@ -69,14 +67,14 @@ def score_split(built: BuiltModel) -> ScoreSplit | None:
     spread = subordinate_spread(built)
     if spread is None or sum(spread) >= quantum * (1 - 1e-6):
         return None
-    return ScoreSplit(terms[SCORE_TERM], quantum, spread[0], spread[1])
+    return ScoreSplit(terms[score_term], quantum, spread[0], spread[1])
 
 
 def subordinate_spread(built: BuiltModel) -> tuple[float, float] | None:
     """``(P, R)``: the most the terms of (3) other than the score can take away and add, from
     the plugins' ``objective_bounds``; ``None`` when a term has none."""
     spread = built.plugins.objective_bounds
-    others = set(built.objective_terms) - {SCORE_TERM}
+    others = set(built.objective_terms) - {built.core.score_term}
     if not others <= set(spread):
         return None
     return sum(spread[t][0] for t in others), sum(spread[t][1] for t in others)

@@ -9,7 +9,7 @@ uses a heading binary is switched off here, leaving ``‖v‖ ≤ R`` (convex) a
 * **infeasible there ⇒ infeasible** — often proven in seconds where the full model takes
   hours (the RCP's horizons just below ``T^min``);
 * **a plan there ⇒ usually a start**: fix every heading to the edge nearest the relaxed
-  velocity and every other binary except the band choices (``core.s``) to its relaxed value;
+  velocity and every other binary except the band choices (the core's ``s``) to its relaxed value;
   what is left (speeds along the chosen edges, bands) HiGHS completes in seconds when the
   relaxed plan flew at band speeds, which a tight horizon forces.
 """
@@ -37,9 +37,10 @@ class Relaxed:
     """The binaries to fix for the completion (empty unless ``feasible``)."""
 
 
-def heading_rows(model: Any) -> list[Any]:
+def heading_rows(built: BuiltModel) -> list[Any]:
     """Every active row that contains a free heading binary."""
-    heading = {id(v) for v in model.core.heading.values() if not v.fixed}
+    model = built.model
+    heading = {id(v) for v in built.core.heading.values() if not v.fixed}
     return [
         c
         for c in model.component_data_objects(pyo.Constraint, active=True)
@@ -50,8 +51,8 @@ def heading_rows(model: Any) -> list[Any]:
 def solve_relaxed(built: BuiltModel, time_limit: float, threads: int | None = None) -> Relaxed:
     """Solve the speed relaxation (first feasible point); the model is restored afterwards."""
     model = built.model
-    rows = heading_rows(model)
-    free = [v for v in model.core.heading.values() if not v.fixed]
+    rows = heading_rows(built)
+    free = [v for v in built.core.heading.values() if not v.fixed]
     for c in rows:
         c.deactivate()
     for v in free:
@@ -76,8 +77,7 @@ def solve_relaxed(built: BuiltModel, time_limit: float, threads: int | None = No
 
 
 def _fixings(built: BuiltModel) -> list[tuple[Any, float]]:
-    model, ctx = built.model, built.ctx
-    core = model.core
+    model, ctx, core = built.model, built.ctx, built.core
     bands = {id(v) for v in core.s.values()}
     heading = {id(v) for v in core.heading.values()}
     out: list[tuple[Any, float]] = []

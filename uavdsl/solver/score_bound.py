@@ -41,10 +41,6 @@ from uavdsl.solver.highs import Progress, SolveOutcome, relative_gap
 from uavdsl.solver.lexicographic import score_split, subordinate_spread
 from uavdsl.solver.route_mip import RoutePlan, best_routes
 
-SCORE_TERM = "core.objective.score"
-#: The visit families the master stands in for: a plugin that replaces one of them may let a
-#: UAV score where the master's leg bound does not hold, so the bound is then not computed.
-VISIT_FAMILIES = ("core.visit_distance", "core.visit_once", "core.objective.score")
 #: Share of a score quantum a dual bound may fall short of the next multiple and still count
 #: as reaching it (HiGHS's tolerances are ~1e-6; erring high only weakens the bound).
 QUANTUM_SLACK = 1e-3
@@ -82,10 +78,12 @@ def leg_steps(built: BuiltModel) -> dict[str, dict[tuple[str, str], int]]:
 
 def applies(built: BuiltModel) -> bool:
     """The master bounds this model's score: it has the core's score term and visits, and no
-    plugin replaced how a visit is made or counted."""
-    if SCORE_TERM not in built.objective_terms or not built.ctx.index.visits:
+    plugin replaced how a visit is made or counted (the core's ``visit_members``: such a
+    plugin may let a UAV score where the master's leg bound does not hold)."""
+    core = built.core
+    if core.score_term not in built.objective_terms or not built.ctx.index.visits:
         return False
-    return not any(name in built.plugins.replaced for name in VISIT_FAMILIES)
+    return not any(name in built.plugins.replaced for name in core.visit_members)
 
 
 def score_quantum(built: BuiltModel) -> float | None:
@@ -152,7 +150,7 @@ def start_score(built: BuiltModel, start: list[tuple[Any, float]] | None) -> flo
     if start is None:
         return None
     scores = {w.id: w.score for w in built.mission.spec.waypoints}
-    visits = {id(v): key for key, v in built.model.core.d.items()}
+    visits = {id(v): key for key, v in built.core.d.items()}
     return sum(scores[visits[id(v)][1]] for v, x in start if id(v) in visits and x > 0.5)
 
 
@@ -176,7 +174,7 @@ def score_rows(built: BuiltModel, bound: ScoreBound | None, flown: float | None)
         return
     model = built.model
     model.score_bound = pyo.Constraint(
-        expr=built.objective_terms[SCORE_TERM] == bound.score,
+        expr=built.objective_terms[built.core.score_term] == bound.score,
         doc="score fixed at the route master's bound, which a plan flies (score_bound.py)",
     )
     try:

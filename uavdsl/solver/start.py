@@ -30,6 +30,7 @@ from typing import Any
 import pyomo.environ as pyo
 
 from uavdsl.assembly.builder import BuiltModel
+from uavdsl.contract.build import CoreVars
 from uavdsl.contract.plugin import PlanningHints, call
 from uavdsl.solver.backend import SolverBackend
 from uavdsl.solver.highs import (
@@ -82,16 +83,17 @@ RELAXATION_PROOF = " (speed relaxation)"
 
 
 def grounded_start(
-    model: Any, time_limit: float = 30.0, solver: SolverBackend | None = None
+    built: BuiltModel, time_limit: float = 30.0, solver: SolverBackend | None = None
 ) -> list[tuple[Any, float]] | None:
     """A feasible solution with every UAV on the ground all the time, or ``None``.
 
-    Fixes every free airborne binary ``core.b`` to 0 and solves what is left (presolve does
+    Fixes every free airborne binary ``b`` of the core to 0 and solves what is left (presolve does
     most of it), then unfixes them. ``None`` when grounding is infeasible (e.g. a UAV must
     reach a distant end point) or takes longer than ``time_limit``. ``solver``: the route
     start's instance (:func:`reusable_highs`), which has the model loaded already.
     """
-    free = [v for v in model.core.b.values() if not v.fixed]
+    model = built.model
+    free = [v for v in built.core.b.values() if not v.fixed]
     for v in free:
         v.fix(0)
     try:
@@ -278,7 +280,7 @@ def _fly_routes(
     """Let HiGHS (``solver``, from :func:`reusable_highs`) fly ``routes`` one UAV after the
     other; ``(flown score, solution)`` or ``None``. With ``drop``, a route that cannot be flown
     loses its last stop until it can; without, the whole plan fails."""
-    ctx, m = built.ctx, built.model
+    ctx, m, core = built.ctx, built.model, built.core
     time_limit = max(1.0, deadline - time.perf_counter())
     per_attempt = max(3.0, time_limit / (2 * len(routes)))
     if not drop:  # an optimistic plan: HiGHS proves most unflyable ones within seconds
@@ -298,7 +300,7 @@ def _fly_routes(
         fixed_here.append(var)
 
     def ground(uav: str) -> list[Any]:
-        out = [v for v in (*m.core.b.values(), *m.core.d.values()) if not v.fixed]
+        out = [v for v in (*core.b.values(), *core.d.values()) if not v.fixed]
         out = [v for v in out if v.index()[0] == uav]
         for v in out:
             v.fix(0)
@@ -318,7 +320,7 @@ def _fly_routes(
                 for fix_block in (True, False) if route.stops else (True,):
                     if deadline - time.perf_counter() < 1.0:
                         break  # out of time for this plan
-                    attempt = _fix_plan(m, route.uav, planned, block if fix_block else None)
+                    attempt = _fix_plan(core, route.uav, planned, block if fix_block else None)
                     try:
                         outcome = solve_model(
                             m,
@@ -348,7 +350,7 @@ def _fly_routes(
                     fix(v, v.value)
         if not flown:
             return None
-        score = sum(scores[w] for (_, w, _), v in m.core.d.items() if (v.value or 0.0) > 0.5)
+        score = sum(scores[w] for (_, w, _), v in core.d.items() if (v.value or 0.0) > 0.5)
         return score, _values(m)
     finally:
         for v in fixed_here:
@@ -388,15 +390,15 @@ def _airborne_block(
 
 
 def _fix_plan(
-    m: Any, uav: str, planned: dict[tuple[str, str], int], block: tuple[int, int] | None
+    core: CoreVars, uav: str, planned: dict[tuple[str, str], int], block: tuple[int, int] | None
 ) -> list[Any]:
     """Fix ``uav``'s visits to the plan (and, if given, its airborne block); returns them."""
     fixed = []
-    for (u, w, k), var in m.core.d.items():
+    for (u, w, k), var in core.d.items():
         if u == uav and not var.fixed:
             var.fix(1 if planned.get((u, w)) == k else 0)
             fixed.append(var)
-    for (u, k), var in m.core.b.items():
+    for (u, k), var in core.b.items():
         if u == uav and not var.fixed and (block is not None or not planned):
             on = block is not None and block[0] <= k <= block[1]
             var.fix(1 if on else 0)
@@ -466,7 +468,7 @@ def solve_with_start(
             if settings.time_limit is not None:
                 rest = settings.time_limit - (time.perf_counter() - t0)
                 left = max(left, GROUNDED_SHARE * rest)
-            start, used = grounded_start(model, max(1.0, left), solver), "grounded"
+            start, used = grounded_start(built, max(1.0, left), solver), "grounded"
     spent = time.perf_counter() - t0
     if settings.time_limit is not None:
         settings = dataclasses.replace(settings, time_limit=max(1.0, settings.time_limit - spent))

@@ -93,7 +93,7 @@ def order_routes(built: BuiltModel, routes: Sequence[Route]) -> list[Route]:
 def _keys(built: BuiltModel, values: dict[int, float]) -> dict[str, float]:
     weights = _weights(built)
     keys = dict.fromkeys(built.ctx.uavs, 0.0)
-    for (u, w, _k), v in built.model.core.d.items():
+    for (u, w, _k), v in built.core.d.items():
         keys[u] += weights[w] * values.get(id(v), 0.0)
     return keys
 
@@ -116,7 +116,7 @@ def symmetry_rows(built: BuiltModel, start: list[tuple[Any, float]] | None) -> I
     ]
     weights = _weights(built)
     parts: dict[str, list[Any]] = {u: [] for pair in pairs for u in pair}
-    for (u, w, _k), v in model.core.d.items():
+    for (u, w, _k), v in built.core.d.items():
         if u in parts:
             parts[u].append(weights[w] * v)
     pairs = [(a, b) for a, b in pairs if parts[a] and parts[b]]

@@ -162,7 +162,7 @@ class AirtimeCapPlugin(Plugin):
     @family(EQUATION)
     def cap(self, ctx: BuildContext, m: Any, cfg: AirtimeCapConfig) -> None:
         """Δt · Σ_k b_u(k) ≤ max_hours_u: each UAV's total airborne time stays within its cap."""
-        core, grid = ctx.block("core"), ctx.grid
+        core, grid = ctx.core, ctx.grid
         caps: dict[str, float] = {}
         for uid, u in ctx.uavs.items():
             cap = cap_of(cfg, uid, u.type_name)
@@ -186,7 +186,7 @@ class AirtimeCapPlugin(Plugin):
         self, ctx: BuildContext, block: Any, cfg: AirtimeCapConfig
     ) -> dict[str, dict[str, list[Any]]]:
         """``airborne_hours``: airborne time flown up to each coarse step (compare with the cap)."""
-        core, grid = ctx.block("core"), ctx.grid
+        core, grid = ctx.core, ctx.grid
         out: dict[str, dict[str, list[Any]]] = {}
         for uid in ctx.uavs:
             total, hours = 0, []

@@ -58,7 +58,7 @@ class FuelReservePlugin(Plugin):
     @family(EQUATION)
     def reserve(self, ctx: BuildContext, m: Any, cfg: ReserveConfig) -> None:
         """g_u(N) ≥ share · F_u: the fuel at the end (after landing it stays constant)."""
-        core, n = ctx.block("core"), ctx.grid.n_fine
+        core, n = ctx.core, ctx.grid.n_fine
         m.reserve = pyo.Constraint(
             list(ctx.uavs),
             rule=lambda _m, u: core.fuel[u, n] >= cfg.share * ctx.uavs[u].fuel_capacity,

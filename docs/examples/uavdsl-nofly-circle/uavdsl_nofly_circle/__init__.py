@@ -26,6 +26,7 @@ the fine points and the flown arcs), ``draw`` (the circles on the top view) and
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 from typing import Annotated, Any
 
 from pydantic import Field, model_validator
@@ -112,6 +113,14 @@ def _inside(c: Circle, p: tuple[float, float, float]) -> float:
     return min(radial, p[2] - c.floor, c.ceiling - p[2])
 
 
+@dataclass
+class NoFlyState:
+    """What ``declare`` plans for the family, kept with ``ctx.state_of``."""
+
+    plan: OutsideOneFace = field(default_factory=OutsideOneFace)
+    """The disjunctions per (UAV, circle, coarse step)."""
+
+
 class NoFlyCirclesPlugin(Plugin):
     """Circular no-fly zones as circumscribed prisms; verified against the true circle."""
 
@@ -143,8 +152,7 @@ class NoFlyCirclesPlugin(Plugin):
 
     def declare(self, ctx: BuildContext, block: Any, cfg: NoFlyConfig) -> None:
         """One disjunction per (UAV, circle, coarse step) the UAV can be inside."""
-        plan = OutsideOneFace()
-        ctx.state[self.name] = plan
+        plan = ctx.state_of(self.name, NoFlyState).plan
         for c in cfg.zones:
             prism = prism_halfspaces(polygon(c, cfg.sides), c.floor, c.ceiling)
             for uid in ctx.uavs:
@@ -156,7 +164,7 @@ class NoFlyCirclesPlugin(Plugin):
     @family(EQUATION)
     def keep_out(self, ctx: BuildContext, m: Any, cfg: NoFlyConfig) -> None:
         """Points, chords and flown arcs beyond one face of each circle's prism."""
-        plan: OutsideOneFace = ctx.state[self.name]
+        plan = ctx.state_of(self.name, NoFlyState).plan
         plan.build_rows(m, "points", m.side, position(ctx), f"{EQUATION} fine point outside")
         plan.build_rows(
             m, "arcs", m.side, arc_control(ctx), f"{EQUATION} arc control point outside", "arc"
