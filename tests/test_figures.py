@@ -12,9 +12,9 @@ import pytest
 from typer.testing import CliRunner
 
 from uavdsl.cli import app
+from uavdsl.drawing.figure import BasemapError, add_basemap, solution_figure
 from uavdsl.loading.loader import load_mission_text
 from uavdsl.pipeline import settings_for, solve_loaded
-from uavdsl.plot.figure import BasemapError, add_basemap, solution_figure
 from uavdsl.results.files import solution_json, write_text_atomic
 from uavdsl.results.solution import Solution
 

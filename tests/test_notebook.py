@@ -20,9 +20,9 @@ import yaml
 import uavdsl
 from uavdsl.contract.plugin import Plugin, Views
 from uavdsl.contract.registry import Registry, discover
+from uavdsl.drawing.figure import shape_footprint, solution_figure
 from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.shapes import ShapeSpec
-from uavdsl.plot.figure import shape_footprint, solution_figure
 from uavdsl.results.solution import Solution
 from uavdsl_plugins.airspaces.draw import draw as draw_airspaces
 from uavdsl_plugins.airspaces.plugin import AirspacesPlugin

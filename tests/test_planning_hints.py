@@ -93,7 +93,7 @@ def test_feasible_counts_the_detour() -> None:
 
 
 @pytest.mark.parametrize(
-    "module", ["uavdsl/solver/start.py", "uavdsl/plot/figure.py", "uavdsl/verify"]
+    "module", ["uavdsl/solver/start.py", "uavdsl/drawing/figure.py", "uavdsl/verify"]
 )
 def test_the_engines_import_no_plugin(module: str) -> None:
     paths = [ROOT / module] if module.endswith(".py") else sorted((ROOT / module).glob("*.py"))

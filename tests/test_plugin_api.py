@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -55,6 +56,25 @@ def test_the_api_does_not_import_pyomo() -> None:
 def test_every_name_of_the_api_is_importable() -> None:
     for name in api.__all__:
         assert getattr(api, name) is not None, name
+
+
+def test_the_guide_lists_the_api() -> None:
+    """The plugin guide's table of ``uavdsl.plugin`` names what the module exports, all of it."""
+    guide = (ROOT / "docs" / "plugin-guide.md").read_text(encoding="utf-8")
+    section = guide.split("## 1 The stable API", 1)[1].split("### ", 1)[0]
+    rows = [line for line in section.splitlines() if line.startswith("| ") and "`" in line]
+    listed = {n for row in rows for n in re.findall(r"`(\w+)`", row.split("|")[2])}
+    assert listed - set(api.__all__) == set(), "listed but not exported"
+    assert set(api.__all__) - listed == set(), "exported but not in the guide"
+
+
+def test_the_api_does_not_import_typer_or_highs() -> None:
+    code = (
+        "import sys, uavdsl.plugin; "
+        "print(sorted(m for m in ('typer', 'highspy', 'pyomo') if m in sys.modules))"
+    )
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert run.stdout.strip() == "[]", run.stderr
 
 
 def test_testing_helpers_build_row_text_and_solve() -> None:

@@ -287,7 +287,7 @@ def test_a_waypoint_just_inside_range_plus_radius_is_visitable() -> None:
 def test_the_plot_draws_the_flown_arcs_through_the_fine_points() -> None:
     """The plotted track is the flown parabola: it passes every fine point (so the plan and the
     picture agree) and, between them, bends where the chord would not."""
-    from uavdsl.plot.figure import flown_track
+    from uavdsl.drawing.figure import flown_track
 
     solved = _ok(solve_text(CORNER))
     tr, dt = solved.solution.uavs[0], solved.mission.grid.dt_fine

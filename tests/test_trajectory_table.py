@@ -232,6 +232,32 @@ def test_verify_checks_the_coarse_columns(solved: Solution, tmp_path: Path) -> N
     assert found[0].uav == table[3][0]
 
 
+def test_verify_accepts_the_earlier_layout_of_coarse_columns(
+    solved: Solution, tmp_path: Path
+) -> None:
+    """A table written before the one table left a coarse plugin series empty on every row:
+    such a folder still verifies; a column blanked on some rows only is still a difference."""
+    folder = tmp_path / "out"
+    folder.mkdir()
+    write_outputs(folder, solved, None)
+    table = list(csv.reader(io.StringIO(trajectory_csv(solved), newline="")))
+    column = table[0].index("wind.zone_jet")
+
+    def write(rows: list[list[str]]) -> None:
+        buf = io.StringIO()
+        csv.writer(buf, lineterminator="\n").writerows(rows)
+        (folder / "trajectory.csv").write_text(buf.getvalue(), encoding="utf-8")
+
+    old = [table[0], *[[*r[:column], "", *r[column + 1 :]] for r in table[1:]]]
+    write(old)
+    report = verify_result(folder)
+    assert report.ok, "\n".join(report.lines())
+    partly = [table[0], *old[1:3], *table[3:]]
+    write(partly)
+    found = verify_result(folder).of("trajectory.csv")
+    assert [v.message.split(" is ")[0] for v in found] == ["wind.zone_jet"]
+
+
 # --- atomic writes ------------------------------------------------------------------------------
 
 

@@ -135,6 +135,6 @@ def plot(solution: Solution, ax: Any = None) -> Figure:
         import matplotlib  # noqa: F401
     except ImportError as exc:
         raise ImportError("uavdsl.plot() needs matplotlib: pip install 'uavdsl[plot]'") from exc
-    from uavdsl.plot.figure import solution_figure
+    from uavdsl.drawing.figure import solution_figure
 
     return solution_figure(solution, ax)

@@ -53,6 +53,7 @@ from uavdsl.contract.plugin import (
 from uavdsl.contract.replay import ReplayUav, VerifyContext
 from uavdsl.contract.resolved import PluginSet, ResolvedMission
 from uavdsl.contract.sizes import ModelSize
+from uavdsl.drawing.figure import draw_prism, shape_footprint, shape_label
 from uavdsl.exports.plan import uav_colour
 from uavdsl.linear import (
     NormPolytope,
@@ -109,7 +110,6 @@ from uavdsl.mission.shapes import (
 )
 from uavdsl.mission.units import convert
 from uavdsl.mission.zones import MapZone
-from uavdsl.plot.figure import draw_prism, shape_footprint, shape_label
 from uavdsl.results.files import OutputFolder, check_new_file, write_bytes_atomic, write_text_atomic
 from uavdsl.results.report import (
     ACCELERATION_ABS_TOL,

@@ -61,7 +61,7 @@ def check_plot_target(target: Path) -> None:
 
 
 def write_plot(sol: Any, target: Path, basemap: bool = False) -> None:
-    from uavdsl.plot.figure import BasemapError, plot_solution
+    from uavdsl.drawing.figure import BasemapError, plot_solution
     from uavdsl.results.files import cannot_write
 
     try:

@@ -11,6 +11,8 @@ from uavdsl.mission.problems import Problem, error, warning
 def active_plugins(
     spec: CoreMission, registry: Registry, disabled: set[str]
 ) -> tuple[list[str], list[Problem]]:
+    """The active plugins' names in build order, and the problems: the core disabled, a section
+    of a disabled plugin (ignored), a requirement that is disabled."""
     problems: list[Problem] = []
     if "core" in disabled:
         problems.append(error((), "the core plugin cannot be disabled"))

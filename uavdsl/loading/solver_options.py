@@ -19,8 +19,6 @@ from uavdsl.machine import available_cores
 from uavdsl.mission.model import SolverOptions
 from uavdsl.mission.problems import Problem, error
 
-# --- the solver section against this machine and this HiGHS ------------------------------------
-
 #: HiGHS options that uavdsl sets from its own ``solver`` keys: giving them as raw options would
 #: fight with those (and solution.json would record a seed or gap that was not used).
 RESERVED_OPTIONS = {

@@ -5,6 +5,7 @@ from __future__ import annotations
 from uavdsl.contract.resolved import PluginSet
 from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.problems import Problem, warning
+from uavdsl.results.objective import bounds_sum
 
 
 def objective_weight_problems(mission: LoadedMission, plugins: PluginSet) -> list[Problem]:
@@ -15,12 +16,13 @@ def objective_weight_problems(mission: LoadedMission, plugins: PluginSet) -> lis
     """
     if not mission.spec.waypoints:
         return []
-    penalty = {term: neg for term, (neg, _) in plugins.objective_bounds.items()}
-    reward = {term: pos for term, (_, pos) in plugins.objective_bounds.items()}
+    bounds = plugins.objective_bounds
+    totals = bounds_sum(bounds) or (0.0, 0.0)
     smallest = min(w.score for w in mission.spec.waypoints)
     out = []
-    for kind, parts, eq in (("penalties", penalty, "(29)"), ("rewards", reward, "(30)")):
-        total = sum(parts.values())
+    for side, (kind, eq) in enumerate((("penalties", "(29)"), ("rewards", "(30)"))):
+        parts = {term: pair[side] for term, pair in bounds.items()}
+        total = totals[side]
         if total >= smallest:
             detail = ", ".join(f"{t.split('.')[-1]} {v:.3g}" for t, v in parts.items() if v)
             out.append(

@@ -26,7 +26,7 @@ if TYPE_CHECKING:
 
 Status = Literal["optimal", "feasible", "infeasible", "no_solution", "error"]
 
-#: HiGHS's default ``mip_abs_gap`` (``uavdsl.solver.highs.HIGHS_ABS_GAP``): the absolute gap a
+#: HiGHS's default ``mip_abs_gap``: the absolute gap a
 #: solve asks for unless the mission's ``solver.options`` set another.
 DEFAULT_ABS_GAP = 1e-6
 

@@ -16,14 +16,12 @@ by a complete one. A target that is a symbolic link is refused.
 
 from __future__ import annotations
 
-import contextlib
-import os
-import secrets
 from collections import Counter
 from pathlib import Path
 from typing import Any
 
 from uavdsl.assembly.builder import BuiltModel
+from uavdsl.results.files import atomic_file
 
 
 class ExportTargetError(OSError):
@@ -41,28 +39,10 @@ def write_model(built: BuiltModel, path: Path, fmt: str) -> None:
     if path.is_symlink():
         raise ExportTargetError(f"{path} is a symbolic link; refusing to write through it")
     path.parent.mkdir(parents=True, exist_ok=True)
-    temp = _reserve(path)
-    try:
+    with atomic_file(path) as temp:
         built.model.write(
             str(temp), format=formats[fmt], io_options={"labeler": UniqueLabeler(built.model)}
         )
-        os.replace(temp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            temp.unlink()
-        raise
-
-
-def _reserve(path: Path) -> Path:
-    """A new, empty, hidden file next to ``path`` (created exclusively, so never someone
-    else's), with the usual permissions."""
-    while True:
-        temp = path.with_name(f".{path.name}.{secrets.token_hex(4)}.tmp")
-        try:
-            os.close(os.open(temp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
-        except FileExistsError:
-            continue
-        return temp
 
 
 _PLAIN = str.maketrans({"[": "(", "]": ")", "{": "(", "}": ")"})

@@ -32,13 +32,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
 
-from uavdsl.results.solution import Status
+from uavdsl.results.objective import relative_gap, within_gap
+from uavdsl.results.solution import RequestedGap, Status
 from uavdsl.solver.backend import RunRequest, RunResult, SolverBackend, Termination
 from uavdsl.solver.interrupts import Interrupted, InterruptGuard, current_guard
 from uavdsl.solver.selection import new_backend
 
 __all__ = [
-    "HIGHS_ABS_GAP",
     "VIOLATION_TOL",
     "InterruptGuard",
     "Interrupted",
@@ -48,13 +48,10 @@ __all__ = [
     "SolveSettings",
     "current_guard",
     "parse_progress",
-    "relative_gap",
     "reusable_highs",
     "solve_model",
 ]
 
-#: HiGHS's default ``mip_abs_gap``: it also stops when the absolute gap falls below this.
-HIGHS_ABS_GAP = 1e-6
 #: Largest violation of a row, bound or integrality accepted in a returned point, relative to
 #: ``max(1, |bound|, largest |coefficient × value| of the row)``; HiGHS itself keeps 1e-6 absolute.
 VIOLATION_TOL = 1e-5
@@ -310,14 +307,6 @@ def solve_model(
     return outcome
 
 
-def _float_option(options: dict[str, Any], name: str, default: float) -> float:
-    """A numeric HiGHS option as asked for (validated at load time), else HiGHS's default."""
-    value = options.get(name, default)
-    return (
-        float(value) if isinstance(value, int | float) and not isinstance(value, bool) else default
-    )
-
-
 def _outcome(
     backend: SolverBackend,
     model: Any,
@@ -338,11 +327,8 @@ def _outcome(
     termination = "interrupted" if interrupted and not converged else result.reason
     if has:
         backend.load_solution(model)
-        abs_gap = _float_option(settings.options, "mip_abs_gap", HIGHS_ABS_GAP)
-        within = gap is not None and (
-            gap <= settings.gap * (1 + 1e-6) + 1e-12
-            or abs((bound or 0.0) - (obj or 0.0)) <= abs_gap  # HiGHS's own second criterion
-        )
+        relative, absolute = RequestedGap.asked(settings.gap, settings.options)
+        within = within_gap(obj, bound, relative, absolute)  # HiGHS's two stopping criteria
         status = "optimal" if converged and (within or bound is None) else "feasible"
         worst = backend.max_violation(model)
         if worst is not None and worst[0] > VIOLATION_TOL:
@@ -364,16 +350,3 @@ def _finite(x: float | None) -> float | None:
     import math
 
     return x if x is not None and math.isfinite(x) else None
-
-
-def relative_gap(objective: float | None, bound: float | None) -> float | None:
-    """``|bound − objective| / |objective|`` (the paper's (31)); ``None`` when undefined."""
-    if objective is None or bound is None:
-        return None
-    import math
-
-    if not (math.isfinite(objective) and math.isfinite(bound)):
-        return None
-    if abs(objective) < 1e-10:
-        return 0.0 if abs(bound - objective) < 1e-10 else None
-    return abs(bound - objective) / abs(objective)

@@ -28,6 +28,7 @@ from typing import Any
 import pyomo.environ as pyo
 
 from uavdsl.assembly.builder import BuiltModel
+from uavdsl.results.objective import bounds_sum, within_gap
 from uavdsl.solver.highs import (
     Interrupted,
     Progress,
@@ -73,11 +74,8 @@ def score_split(built: BuiltModel) -> ScoreSplit | None:
 def subordinate_spread(built: BuiltModel) -> tuple[float, float] | None:
     """``(P, R)``: the most the terms of (3) other than the score can take away and add, from
     the plugins' ``objective_bounds``; ``None`` when a term has none."""
-    spread = built.plugins.objective_bounds
     others = set(built.objective_terms) - {built.core.score_term}
-    if not others <= set(spread):
-        return None
-    return sum(spread[t][0] for t in others), sum(spread[t][1] for t in others)
+    return bounds_sum(built.plugins.objective_bounds, others)
 
 
 def solve_prepared(
@@ -157,8 +155,7 @@ def solve_lexicographic(
 def _phase_one_only(first: SolveOutcome, proven: bool, gap: float) -> SolveOutcome:
     """Phase 1's result as the result: a plan of (3) with its bound; optimal only within the
     user's gap (phase 1 stops at the score's)."""
-    within = first.gap is not None and first.gap <= gap * (1 + 1e-6) + 1e-12
-    if first.status == "optimal" and not within:
+    if first.status == "optimal" and not within_gap(first.objective, first.bound, gap, 0.0):
         first.status = "feasible"
     if first.interrupted:
         first.termination = "interrupted"

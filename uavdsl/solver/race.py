@@ -25,7 +25,8 @@ import signal
 import time
 from typing import Any
 
-from uavdsl.solver.highs import SolveOutcome, SolveSettings, relative_gap
+from uavdsl.results.objective import relative_gap
+from uavdsl.solver.highs import SolveOutcome, SolveSettings
 from uavdsl.solver.interrupts import current_guard
 
 #: Seconds a racer may take to report after it was asked to stop.

@@ -37,7 +37,8 @@ import pyomo.environ as pyo
 
 from uavdsl.assembly.builder import BuiltModel
 from uavdsl.assembly.visit_gaps import pair_gaps
-from uavdsl.solver.highs import Progress, SolveOutcome, relative_gap
+from uavdsl.results.objective import relative_gap
+from uavdsl.solver.highs import Progress, SolveOutcome
 from uavdsl.solver.lexicographic import score_split, subordinate_spread
 from uavdsl.solver.route_mip import RoutePlan, best_routes
 

@@ -27,6 +27,7 @@ from uavdsl.contract.replay import ReplayUav, VerifyContext
 from uavdsl.contract.resolved import PluginSet, plugins_of
 from uavdsl.loading.loader import EMBEDDED, load_mission_data
 from uavdsl.mission.loaded import LoadedMission
+from uavdsl.results.objective import relative_gap, within_gap
 from uavdsl.results.report import OBJECTIVE_TOL, TIME_TOL, VerifyReport, Violation
 from uavdsl.results.solution import DEFAULT_ABS_GAP, RequestedGap, Solution, UavTrajectory
 
@@ -37,8 +38,6 @@ if TYPE_CHECKING:
 FINE_SERIES = ("t", "x", "y", "z", "vx", "vy", "climb", "descent", "ax", "ay", "fuel", "speed")
 #: HiGHS also stops when the absolute gap falls below this (its default ``mip_abs_gap``).
 ABS_GAP = DEFAULT_ABS_GAP
-#: Relative slack of "the gap lies within the requested one" (the adapter's own test).
-GAP_SLACK = 1e-6
 
 
 def verify_solution(
@@ -287,7 +286,7 @@ def _check_summary(ctx: VerifyContext, plugins: PluginSet) -> list[Violation]:
                     sol.objective - sol.bound,
                 )
             )
-        gap = _gap(sol.objective, sol.bound)
+        gap = relative_gap(sol.objective, sol.bound)
         if (gap is None) != (sol.gap is None) or (
             gap is not None and sol.gap is not None and abs(gap - sol.gap) > 1e-6 + 1e-6 * gap
         ):
@@ -313,13 +312,8 @@ def _check_optimal(ctx: VerifyContext, wanted: tuple[float, float, str]) -> list
     says the solve overrode it; then at least the recorded requested gap."""
     sol, out = ctx.solution, list[Violation]()
     relative, absolute, what = wanted
-    gap = None if sol.bound is None or sol.objective is None else _gap(sol.objective, sol.bound)
-    distance = None if sol.bound is None or sol.objective is None else sol.bound - sol.objective
-    proven = gap is not None and (
-        gap <= relative * (1 + GAP_SLACK) + 1e-12
-        or (distance is not None and abs(distance) <= absolute * (1 + GAP_SLACK) + 1e-12)
-    )
-    if not proven:
+    gap = relative_gap(sol.objective, sol.bound)
+    if not within_gap(sol.objective, sol.bound, relative, absolute):
         shown = "undefined" if gap is None else f"{gap:.6g}"
         out.append(
             ctx.violation(
@@ -392,9 +386,3 @@ def _number(x: object) -> float | None:
     if isinstance(x, bool) or not isinstance(x, int | float) or not math.isfinite(x):
         return None
     return float(x)
-
-
-def _gap(objective: float, bound: float) -> float | None:
-    if abs(objective) < 1e-10:
-        return 0.0 if abs(bound - objective) < 1e-10 else None
-    return abs(bound - objective) / abs(objective)

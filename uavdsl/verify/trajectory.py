@@ -23,7 +23,14 @@ from typing import TYPE_CHECKING, Any
 
 from uavdsl.results.files import read_bounded_text, read_solution
 from uavdsl.results.report import CSV_ABS_TOL, CSV_REL_TOL, VerifyReport, Violation
-from uavdsl.results.table import misfit, trajectory_csv, trajectory_header, trajectory_rows
+from uavdsl.results.table import (
+    misfit,
+    plugin_columns,
+    series_grid,
+    trajectory_csv,
+    trajectory_header,
+    trajectory_rows,
+)
 from uavdsl.verify.engine import verify_solution
 
 if TYPE_CHECKING:
@@ -125,6 +132,8 @@ class _Comparison:
     """Per UAV: time → fine step (first of equal times), and (time, step) sorted by time."""
     out: list[Violation] = field(default_factory=list)
     differ: dict[tuple[str, str], _Mismatch] = field(default_factory=dict)
+    skipped: set[str] = field(default_factory=set)
+    """Columns not compared: coarse plugin series a writer before issue 18 left empty."""
 
     def __post_init__(self) -> None:
         self.header = trajectory_header(self.solution)
@@ -161,6 +170,7 @@ class _Comparison:
             n, m = len(body), len(self.expected)
             msg = f"{n} data rows, solution.json gives {m} (one per UAV and fine step)"
             self.fail(None, None, msg, abs(n - m))
+        self.skipped = _left_empty(self.solution, self.header, body)
         want: list[Key] = [(uav, step) for uav, step, _ in self.expected]
         have = [self.key(row, i) for i, row in enumerate(body, start=2)]
         known = set(want)
@@ -240,6 +250,8 @@ class _Comparison:
             self.fail(uav, self.hours(uav, step), msg, abs(len(row) - len(cells)))
             return
         for column, value, cell in zip(self.header, cells, row, strict=True):
+            if column in self.skipped:
+                continue
             off = _difference(value, cell)
             if off is None:
                 continue
@@ -248,6 +260,28 @@ class _Comparison:
             if off > d.worst:
                 d.worst, d.step = off, step
                 d.message = f"{column} is {_clip(cell)}, solution.json gives {_shown(value)}"
+
+
+def _left_empty(solution: Solution, header: list[str], body: list[list[str]]) -> set[str]:
+    """Coarse plugin series (``wind.zone_<id>``) whose column is empty on every row: the layout
+    of tables written before issue 18, which left them out. They hold nothing to compare, and
+    the plugin's own checks read the series from ``solution.json``; any other blank is still a
+    difference."""
+    steps = solution.time_grid.steps
+    coarse = {
+        name
+        for name in plugin_columns(solution)
+        if all(
+            series_grid(len(u.series[name]), len(u.t), steps) == "coarse"
+            for u in solution.uavs
+            if name in u.series
+        )
+    }
+    return {
+        column
+        for i, column in enumerate(header)
+        if column in coarse and all(i < len(row) and row[i] == "" for row in body)
+    }
 
 
 def _align(want: Sequence[Key], have: Sequence[Key]) -> list[tuple[int, int]]:

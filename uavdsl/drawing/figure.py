@@ -36,11 +36,11 @@ def plot_solution(
     sol: Solution, path: Path, registry: Registry | None = None, basemap: bool = False
 ) -> Path:
     """Write the figure to ``path``: PNG, PDF or SVG by its suffix (``.html``: interactive, see
-    :func:`uavdsl.plot.html.write_html`); ``basemap``: map tiles under the top view
+    :func:`uavdsl.drawing.html.write_html`); ``basemap``: map tiles under the top view
     (:func:`add_basemap`)."""
     suffix = path.suffix.lower()
     if suffix == ".html":
-        from uavdsl.plot.html import write_html
+        from uavdsl.drawing.html import write_html
 
         return write_html(sol, path, registry)
     if suffix not in FORMATS:
