@@ -108,9 +108,10 @@ def _stdlib() -> frozenset[str]:
 
 
 def test_uavdsl_names_no_plugin() -> None:
-    """No module of uavdsl imports a plugin or names one other than the core (the contract's
-    base plugin): what a plugin adds reaches the engine through hooks and typed context."""
-    names = {p.name for p in builtin_registry()} - {"core"}
+    """No module of uavdsl imports a plugin or spells a plugin's name (the contract's base
+    plugin only as ``CORE``, defined once): what a plugin adds reaches the engine through hooks
+    and typed context."""
+    names = {p.name for p in builtin_registry()}
     bad = []
     for path in _files(PACKAGE):
         rel = str(path.relative_to(ROOT))
@@ -119,10 +120,14 @@ def test_uavdsl_names_no_plugin() -> None:
                 bad.append(f"{rel}:{line}: imports {module}")
         if rel in MISSION_WRITERS:
             continue
+        if rel == "uavdsl/contract/plugin.py":
+            names_here = names - {"core"}  # CORE = "core"
+        else:
+            names_here = names
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
             if isinstance(node, ast.Constant) and isinstance(node.value, str):
                 head = node.value.split(".")[0]
-                if head in names and (node.value == head or node.value[len(head)] == "."):
+                if head in names_here and (node.value == head or node.value[len(head)] == "."):
                     bad.append(f"{rel}:{node.lineno}: names plugin {node.value!r}")
     assert not bad, "\n".join(bad)
 

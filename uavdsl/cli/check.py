@@ -22,6 +22,7 @@ from uavdsl.cli.support import (
     out,
     print_json,
 )
+from uavdsl.contract.plugin import CORE
 
 
 @handled
@@ -111,8 +112,8 @@ def plugins(as_json: JsonOpt = False) -> None:
     for col in ("plugin", "YAML section", "equations", "requires", "replaces", "origin"):
         table.add_column(col, no_wrap=col in ("plugin", "origin"))
     for p in reg:
-        section = "(always)" if p.name == "core" else (p.name if p.Config else "-")
-        if p.default_active and p.name != "core":
+        section = "(always)" if p.name == CORE else (p.name if p.Config else "-")
+        if p.default_active and p.name != CORE:
             section += " (default on)"
         changes = [f"{t} → {what}" for t, what in p.replacements().items()]
         table.add_row(

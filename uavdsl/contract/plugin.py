@@ -44,6 +44,10 @@ from uavdsl.results.solution import Solution
 
 F = TypeVar("F", bound=Callable[..., Any])
 
+#: The base plugin of every mission: always active, built first, its sections are the mission's
+#: top level (``uavdsl_plugins.core`` registers under this name). The one plugin the engine names.
+CORE = "core"
+
 
 class PluginError(Exception):
     """A plugin cannot be loaded, breaks the contract, collides with another, or its

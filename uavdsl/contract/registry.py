@@ -14,7 +14,7 @@ from importlib.metadata import entry_points
 
 from pydantic import BaseModel
 
-from uavdsl.contract.plugin import HOOKS, MEMBER_PARAMS, Member, Plugin, PluginError
+from uavdsl.contract.plugin import CORE, HOOKS, MEMBER_PARAMS, Member, Plugin, PluginError
 
 GROUP = "uavdsl.plugins"
 
@@ -159,7 +159,7 @@ class Registry:
             visiting.discard(n)
             out.append(n)
 
-        for n in ["core", *sorted(wanted - {"core"})]:
+        for n in [CORE, *sorted(wanted - {CORE})]:
             if n in wanted:
                 visit(n, ())
         return [self.plugins[n] for n in out]
@@ -194,7 +194,7 @@ def builtin_registry() -> Registry:
 def discover(extra: Iterable[type[Plugin]] = ()) -> Registry:
     """Load every plugin of the entry-point group (plus ``extra`` classes, for tests)."""
     reg = Registry()
-    eps = sorted(entry_points(group=GROUP), key=lambda e: (e.name != "core", e.name))
+    eps = sorted(entry_points(group=GROUP), key=lambda e: (e.name != CORE, e.name))
     seen_values: set[str] = set()
     for ep in eps:
         if ep.value in seen_values:  # the same distribution found twice on sys.path
@@ -215,7 +215,7 @@ def discover(extra: Iterable[type[Plugin]] = ()) -> Registry:
         if cls.name in reg and type(reg[cls.name]) is cls:
             continue  # the same class, already installed through its entry point
         reg.add(cls, f"class {cls.__module__}.{cls.__qualname__}")
-    if "core" not in reg:
+    if CORE not in reg:
         raise PluginError("the core plugin is not registered (is uavdsl installed?)")
     return reg
 

@@ -17,7 +17,7 @@ import jinja2
 import yaml
 
 from uavdsl.assembly.builder import BuiltModel, build_model
-from uavdsl.contract.plugin import BuildError
+from uavdsl.contract.plugin import CORE, BuildError
 from uavdsl.contract.registry import PluginError, Registry
 from uavdsl.docsgen.labels import equation_labels
 from uavdsl.docsgen.markdown import code, md
@@ -98,7 +98,7 @@ class _Samples:
 
     def build(self, active: frozenset[str]) -> BuiltModel | None:
         if active not in self.cache:
-            disabled = [p.name for p in self.registry if p.name != "core" and p.name not in active]
+            disabled = [p.name for p in self.registry if p.name != CORE and p.name not in active]
             try:
                 mission = load_mission_text(
                     self.text(active), "<docs sample>", self.registry, disabled=disabled
@@ -113,7 +113,7 @@ def _activatable(registry: Registry) -> list[str]:
     """Non-core plugins the sample mission can switch on: a section with defaults, or always on."""
     out: list[str] = []
     for p in registry:
-        if p.name == "core":
+        if p.name == CORE:
             continue
         if p.Config is None:
             if p.default_active:
@@ -196,7 +196,7 @@ def member_rows(registry: Registry) -> MemberTable:
                 replaced_by=[t for _, t in replaced.get(full, [])],
                 replacers=list(dict.fromkeys(n for n, _ in replaced.get(full, []))),
             )
-            in_sample = p.name == "core" or p.name in active
+            in_sample = p.name == CORE or p.name in active
             if full not in found and in_sample and full in replaced:
                 # built in a sample without the plugins that replace it
                 alt = samples.build(active - _dependents(registry, (n for n, _ in replaced[full])))

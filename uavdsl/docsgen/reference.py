@@ -12,7 +12,7 @@ from typing import Any
 
 import jinja2
 
-from uavdsl.contract.plugin import Plugin
+from uavdsl.contract.plugin import CORE, Plugin
 from uavdsl.contract.registry import Registry
 from uavdsl.docsgen.markdown import code, md, slug
 
@@ -259,7 +259,7 @@ def reference_sections(
     doc = _SchemaDoc(schema)
     required = set(schema.get("required", []))
     props: dict[str, Any] = schema.get("properties", {})
-    plugin_names = {p.name for p in registry if p.name != "core"}
+    plugin_names = {p.name for p in registry if p.name != CORE}
     order = [k for k in props if k not in plugin_names] + [k for k in props if k in plugin_names]
 
     rendered: set[str] = set()

@@ -3,6 +3,7 @@ everything they require, minus ``--disable``; in build order."""
 
 from __future__ import annotations
 
+from uavdsl.contract.plugin import CORE
 from uavdsl.contract.registry import Registry
 from uavdsl.mission.model import CoreMission
 from uavdsl.mission.problems import Problem, error, warning
@@ -14,12 +15,12 @@ def active_plugins(
     """The active plugins' names in build order, and the problems: the core disabled, a section
     of a disabled plugin (ignored), a requirement that is disabled."""
     problems: list[Problem] = []
-    if "core" in disabled:
+    if CORE in disabled:
         problems.append(error((), "the core plugin cannot be disabled"))
-        disabled = disabled - {"core"}
-    wanted = {"core"}
+        disabled = disabled - {CORE}
+    wanted = {CORE}
     for p in registry:
-        present = getattr(spec, p.name, None) is not None and p.name != "core"
+        present = getattr(spec, p.name, None) is not None and p.name != CORE
         if present and p.name in disabled:
             problems.append(warning((p.name,), f"section ignored: plugin {p.name!r} is disabled"))
         elif present or p.default_active:

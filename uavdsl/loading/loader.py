@@ -23,7 +23,7 @@ from typing import Any
 
 from pydantic import ValidationError
 
-from uavdsl.contract.plugin import call
+from uavdsl.contract.plugin import CORE, call
 from uavdsl.contract.registry import Registry, discover
 from uavdsl.contract.resolved import ResolvedMission, resolve
 from uavdsl.loading.activation import active_plugins
@@ -97,7 +97,7 @@ def load_mission_data(
         if registry is None:
             registry = discover()
         was_on = set(names)
-        disabled = [p.name for p in registry if p.name != "core" and p.name not in was_on]
+        disabled = [p.name for p in registry if p.name != CORE and p.name not in was_on]
     return _load(YamlDocument(clean, SourceMap(), file), registry, disabled, to_solve=False)
 
 
@@ -154,7 +154,7 @@ def _load(
     # The core's checks cope with UAVs whose type did not resolve; a plugin may assume a fleet.
     complete = not any(p.is_error for p in problems)
     for plugin in registry.ordered(active):
-        if complete or plugin.name == "core":
+        if complete or plugin.name == CORE:
             problems += call(plugin, "check", loaded, configs[plugin.name])
     if to_solve:
         problems += solver_problems(spec.solver)

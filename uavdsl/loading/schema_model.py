@@ -11,7 +11,7 @@ from weakref import WeakKeyDictionary
 
 from pydantic import Field, create_model
 
-from uavdsl.contract.plugin import PluginError
+from uavdsl.contract.plugin import CORE, PluginError
 from uavdsl.contract.registry import Registry
 from uavdsl.mission.model import CoreMission
 
@@ -29,7 +29,7 @@ def mission_model(registry: Registry) -> type[CoreMission]:
 def _build(registry: Registry) -> type[CoreMission]:
     fields: dict[str, Any] = {}
     for plugin in registry:
-        if plugin.name == "core" or plugin.Config is None:
+        if plugin.name == CORE or plugin.Config is None:
             continue
         if plugin.name in CoreMission.model_fields:
             raise PluginError(f"plugin {plugin.name!r} would shadow the core section of that name")
