@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import itertools
 import os
 import sys
-import time
 from collections.abc import Iterator
+from typing import Any
 
 import pytest
 
@@ -31,12 +30,6 @@ def _peak_after(mib: int) -> float:
     peak = peak_rss_mb()
     del ballast
     return peak
-
-
-def _interval(seconds: float) -> tuple[float, float]:
-    start = time.monotonic()
-    time.sleep(seconds)
-    return start, time.monotonic()
 
 
 SQUARES = [Job(x, _square, (x,)) for x in range(6)]
@@ -69,7 +62,6 @@ def _die_on_two(x: int) -> int:
         import signal
 
         os.kill(os.getpid(), signal.SIGKILL)
-    time.sleep(0.2 if x < 2 else 0)
     return x
 
 
@@ -129,12 +121,78 @@ def test_dask_keeps_job_keys_and_runs_identical_jobs(scheduler: str) -> None:
     assert [d.value for d in done] == [16, 16, 16]
 
 
-def test_dask_workers_limits_the_jobs_running_at_once(scheduler: str) -> None:
-    done = list(run_batch([Job(i, _interval, (0.3,)) for i in range(3)], 1, dask=scheduler))
-    spans = sorted(d.value for d in done)
-    assert len(spans) == 3
-    # Both cluster workers are on this machine, so their monotonic clocks agree.
-    assert all(end <= next_start for (_, end), (next_start, _) in itertools.pairwise(spans))
+class _FakeFuture:
+    def __init__(self, fn: Any, args: tuple[Any, ...]) -> None:
+        self.fn, self.args, self.status = fn, args, "pending"
+        self.value: Any = None
+
+    def run(self) -> None:
+        self.value, self.status = self.fn(*self.args), "finished"
+
+    def result(self) -> Any:
+        return self.value
+
+
+class _FakeDistributed:
+    """A stand-in for ``distributed``: futures run one by one as ``as_completed`` hands them
+    out, and the most submitted-but-not-handed-out futures at any moment is recorded — the
+    number of jobs the cluster could have run at once."""
+
+    def __init__(self) -> None:
+        self.in_flight = 0
+        self.most = 0
+
+    def Client(self, address: str, set_as_default: bool) -> Any:
+        fake = self
+
+        class Client:
+            loop = None
+
+            def __enter__(self) -> Client:
+                return self
+
+            def __exit__(self, *exc: object) -> None:
+                return None
+
+            def submit(self, fn: Any, *args: Any, key: str, pure: bool) -> _FakeFuture:
+                fake.in_flight += 1
+                fake.most = max(fake.most, fake.in_flight)
+                return _FakeFuture(fn, args)
+
+            def cancel(self, futures: list[_FakeFuture]) -> None:
+                return None
+
+        return Client()
+
+    def as_completed(self, loop: object) -> Any:
+        fake = self
+
+        class Completed:
+            def __init__(self) -> None:
+                self.queue: list[_FakeFuture] = []
+
+            def add(self, fut: _FakeFuture) -> None:
+                self.queue.append(fut)
+
+            def __iter__(self) -> Iterator[_FakeFuture]:
+                while self.queue:
+                    fut = self.queue.pop(0)
+                    fut.run()
+                    fake.in_flight -= 1
+                    yield fut
+
+        return Completed()
+
+
+@pytest.mark.parametrize("workers", [1, 2, None])
+def test_dask_workers_limits_the_jobs_running_at_once(
+    workers: int | None, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    fake = _FakeDistributed()
+    monkeypatch.setitem(sys.modules, "distributed", fake)
+    done = list(run_batch([Job(i, _square, (i + 4,)) for i in range(5)], workers, dask="fake"))
+    assert sorted(d.key for d in done) == list(range(5))
+    assert fake.most == (workers or 5)  # None: every job is submitted, the cluster schedules
 
 
 def test_dask_missing_says_how_to_install(monkeypatch: pytest.MonkeyPatch) -> None:

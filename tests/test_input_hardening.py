@@ -13,7 +13,7 @@ import re
 import subprocess
 import sys
 import textwrap
-import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -292,17 +292,37 @@ def monster(extra: str = "") -> str:
     )
 
 
+def _calls(fn: Callable[[], object]) -> int:
+    """Python and C function calls ``fn`` makes: work, counted the same on every machine."""
+    count = 0
+
+    def profile(frame: object, event: str, arg: object) -> None:
+        nonlocal count
+        if event in ("call", "c_call"):
+            count += 1
+
+    sys.setprofile(profile)
+    try:
+        fn()
+    except MissionError:
+        pass
+    finally:
+        sys.setprofile(None)
+    return count
+
+
 def test_monster_is_refused_fast(tmp_path: Path) -> None:
+    """The guard does no per-fine-step work: fewer calls than one per UAV and fine step, for
+    the estimate and for the whole load (parsing 30 kB of YAML included)."""
     text = monster()
     unguarded = load_mission_text(monster("solver: {max_model: {memory: null}}\n"))
-    start = time.process_time()  # CPU time: other test workers do not count
+    per_fine_step = len(unguarded.uavs) * unguarded.grid.n_fine  # 5.1 million
     est = estimate_size(unguarded, unguarded.plugins)
-    assert time.process_time() - start < 0.5  # the guard itself; parsing 30 kB takes longer
     assert est.rows > 1e9 and est.memory_gb > 1e4
-    start = time.process_time()
+    assert _calls(lambda: estimate_size(unguarded, unguarded.plugins)) < per_fine_step / 5
+    assert _calls(lambda: load_mission_text(text, "m.yaml")) < per_fine_step
     with pytest.raises(MissionError) as exc:
         load_mission_text(text, "m.yaml")
-    assert time.process_time() - start < 2
     (problem,) = [p for p in exc.value.problems if p.is_error]
     assert problem.path == ("solver", "max_model")
     assert re.fullmatch(
@@ -619,14 +639,12 @@ def test_fifo_is_refused_without_blocking(tmp_path: Path) -> None:
 
 @pytest.mark.skipif(not Path("/dev/zero").exists(), reason="needs /dev/zero")
 def test_device_is_refused() -> None:
-    start = time.perf_counter()
-    result = invoke("validate", "/dev/zero")
+    result = invoke("validate", "/dev/zero")  # a read without bound would never end
     assert result.exit_code == 2
     assert result.stderr.splitlines() == [
         "/dev/zero: <root>: is a character device, not a mission file; give a regular YAML file",
         "/dev/zero: 1 error",
     ]
-    assert time.perf_counter() - start < 2
 
 
 def test_regular_files_through_symlinks_still_load(tmp_path: Path) -> None:

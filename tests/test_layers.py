@@ -120,10 +120,8 @@ def test_uavdsl_names_no_plugin() -> None:
                 bad.append(f"{rel}:{line}: imports {module}")
         if rel in MISSION_WRITERS:
             continue
-        if rel == "uavdsl/contract/plugin.py":
-            names_here = names - {"core"}  # CORE = "core"
-        else:
-            names_here = names
+        # contract/plugin.py defines CORE = "core", the one spelling allowed
+        names_here = names - {"core"} if rel == "uavdsl/contract/plugin.py" else names
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
             if isinstance(node, ast.Constant) and isinstance(node.value, str):
                 head = node.value.split(".")[0]

@@ -329,7 +329,6 @@ def test_sigterm_ends_the_search_without_a_half_written_folder(tmp_path: Path) -
     import signal
     import subprocess
     import sys
-    import time
 
     path = write(tmp_path, RcpFamily(uavs=3, seed=1))
     out = tmp_path / "plan"
@@ -339,9 +338,15 @@ def test_sigterm_ends_the_search_without_a_half_written_folder(tmp_path: Path) -
         stderr=subprocess.PIPE,
         text=True,
     )
-    time.sleep(12)  # T = 39 is settled in seconds; T = 40 takes ~40 s
+    assert proc.stderr is not None
+    settled = ""
+    for line in proc.stderr:  # wait for the event, not for a time: the first T settled
+        if line.startswith("T = "):
+            settled = line
+            break
+    assert settled.startswith("T = 39: infeasible"), settled  # T = 40 takes about 40 s more
     proc.send_signal(signal.SIGTERM)
-    _, err = proc.communicate(timeout=120)
+    _, err = proc.communicate()  # a hang is caught by pytest's timeout
     assert proc.returncode == 143
     assert "interrupted by SIGTERM" in err
     assert not out.exists()
