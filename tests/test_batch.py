@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import sys
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import pytest
@@ -56,26 +57,49 @@ def test_pool_runs_each_job_in_a_fresh_process() -> None:
     assert len(set(pids)) == 4 and os.getpid() not in pids
 
 
-def _die_on_two(x: int) -> int:
-    """Job 2 kills its own process, like the kernel's OOM killer would."""
-    if x == 2:
-        import signal
+class _Hang(Exception):
+    """A job waited far longer than any run of this test needs."""
 
+
+def _die_beside_three(x: int, folder: str) -> int:
+    """Job 2 kills its own process, like the kernel's OOM killer would, while job 3 runs beside
+    it: the two meet at the FIFO ``three`` (opening one end blocks until the other end is
+    opened), then 2 dies and 3 waits at the FIFO ``never``, which nobody opens, until the pool
+    ends its worker. The other jobs return at once. No clock is involved: the alarm only
+    turns a hang (e.g. 3 never starting) into this job's error."""
+    import signal
+
+    if x in (2, 3):
+
+        def hang(signum: int, frame: Any) -> None:
+            raise _Hang(f"job {x} waited 120 s")
+
+        signal.signal(signal.SIGALRM, hang)
+        signal.alarm(120)
+    if x == 2:
+        Path(folder, "three").open("rb").close()  # returns once job 3 has opened it too
         os.kill(os.getpid(), signal.SIGKILL)
+    if x == 3:
+        Path(folder, "three").open("wb").close()
+        Path(folder, "never").open("rb").close()
     return x
 
 
-def test_a_worker_killed_mid_batch_fails_its_jobs_only_and_the_batch_goes_on() -> None:
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs named pipes")
+def test_a_worker_killed_mid_batch_fails_its_jobs_only_and_the_batch_goes_on(
+    tmp_path: Path,
+) -> None:
+    """Two workers: 0 and 1 run first, then 2 and 3 together (a job starts when one ends);
+    2 dies while 3 runs, so exactly those two fail, and 4 and 5 run on a fresh pool."""
     from uavdsl.batch import DIED
 
-    done = {d.key: d for d in run_batch([Job(i, _die_on_two, (i,)) for i in range(6)], 2)}
+    os.mkfifo(tmp_path / "three")
+    os.mkfifo(tmp_path / "never")
+    jobs = [Job(i, _die_beside_three, (i, str(tmp_path))) for i in range(6)]
+    done = {d.key: d for d in run_batch(jobs, 2)}
     assert set(done) == set(range(6))  # every job reported
-    assert done[2].error == DIED
-    died = {k for k, d in done.items() if d.error == DIED}
-    assert len(died) <= 2  # only the jobs running at that moment (two workers)
-    for key in set(range(6)) - died:
-        assert done[key].ok and done[key].value == key
-    assert len({3, 4, 5} - died) >= 2  # the batch went on after the death
+    assert {k: d.error for k, d in done.items() if not d.ok} == {2: DIED, 3: DIED}
+    assert [done[k].value for k in (0, 1, 4, 5)] == [0, 1, 4, 5]  # the batch went on
 
 
 def test_one_worker_runs_in_this_process_in_order() -> None:

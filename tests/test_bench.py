@@ -25,7 +25,6 @@ from typing import Any
 
 import pytest
 import yaml
-from typer.testing import CliRunner, Result
 
 from uavdsl.assembly.builder import PAPER_SKIPS_CUTS, BuiltModel, build_model
 from uavdsl.bench.family import Family, FamilyError, mission_text
@@ -39,11 +38,12 @@ from uavdsl.bench.report import (
 )
 from uavdsl.bench.run import COLUMNS, read_rows, run_bench
 from uavdsl.bench.spec import load_spec
-from uavdsl.cli import EXIT_INVALID, EXIT_OK, app
+from uavdsl.cli import EXIT_INVALID, EXIT_OK
 from uavdsl.loading.loader import load_mission, load_mission_text
 from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import settings_for
+from uavdsl.testing import Invoke
 
 ROOT = Path(__file__).resolve().parents[1]
 SMOKE = ROOT / "benchmarks" / "smoke.yaml"
@@ -58,10 +58,6 @@ HORIZON = 4.0  # 40 steps of 0.1 h
 BENCH_WORKERS = 1
 #: Rounding of the generated coordinates (1 m) and windows.
 EPS = 1e-6
-
-
-def invoke(*args: str | Path) -> Result:
-    return CliRunner().invoke(app, [str(a) for a in args])
 
 
 # --- plane geometry (no shapely) --------------------------------------------------------------
@@ -221,7 +217,7 @@ def test_family_errors(family: Family, message: str) -> None:
     assert issubclass(FamilyError, ValueError)
 
 
-def test_cli_generate_writes_refuses_and_forces(tmp_path: Path) -> None:
+def test_cli_generate_writes_refuses_and_forces(tmp_path: Path, invoke: Invoke) -> None:
     target = tmp_path / "instance.yaml"
     result = invoke("generate", "-o", target, "--seed", "3")
     assert result.exit_code == EXIT_OK, result.output
@@ -239,7 +235,7 @@ def test_cli_generate_writes_refuses_and_forces(tmp_path: Path) -> None:
     assert target.read_text(encoding="utf-8") == mission_text(Family(4))
 
 
-def test_cli_generate_rejects_a_family_without_room(tmp_path: Path) -> None:
+def test_cli_generate_rejects_a_family_without_room(tmp_path: Path, invoke: Invoke) -> None:
     target = tmp_path / "short.yaml"
     result = invoke("generate", "-o", target, "--steps", "4")
     assert result.exit_code == EXIT_INVALID, result.output
@@ -303,7 +299,7 @@ def test_bad_spec_names_file_and_line(tmp_path: Path, case: str) -> None:
         assert int(where.group(1)) == line, str(exc)
 
 
-def test_cli_bench_bad_spec_exits_2_without_traceback(tmp_path: Path) -> None:
+def test_cli_bench_bad_spec_exits_2_without_traceback(tmp_path: Path, invoke: Invoke) -> None:
     text, _, _ = BAD_SPECS["unknown-key"]
     path = tmp_path / "bad.yaml"
     path.write_text(text, encoding="utf-8")
@@ -536,7 +532,7 @@ def _locked(path: Path) -> Iterator[None]:
 
 
 @pytest.fixture(scope="module")
-def local_bench(tmp_path_factory: pytest.TempPathFactory) -> BenchRun:
+def local_bench(tmp_path_factory: pytest.TempPathFactory, invoke: Invoke) -> BenchRun:
     """``uavdsl bench benchmarks/smoke.yaml -o DIR`` once per session, even over xdist workers
     (they share the parent of their temp folders; the first one runs it, the others read it)."""
     base = tmp_path_factory.getbasetemp()
@@ -573,7 +569,7 @@ def assert_solved(rows: list[dict[str, str]]) -> None:
         assert r["start"] in (("none",) if r["setting"] == "paper" else ("routes", "grounded")), key
         assert (r["fine_steps"], r["uavs"], r["steps"]) == ("1", "1", "12"), key
         assert float(r["time_limit"]) == 30.0, key
-        assert float(r["solve_seconds"]) > 0, key
+        assert float(r["solve_seconds"]) > 0, key  # measured; how long is the machine's business
 
 
 @pytest.mark.slow
@@ -621,7 +617,9 @@ def test_smoke_bench_bounds(local_bench: BenchRun) -> None:
 
 
 @pytest.mark.slow
-def test_smoke_bench_refuses_rerun_and_resumes(local_bench: BenchRun, tmp_path: Path) -> None:
+def test_smoke_bench_refuses_rerun_and_resumes(
+    local_bench: BenchRun, tmp_path: Path, invoke: Invoke
+) -> None:
     assert local_bench.exit_code == EXIT_OK, local_bench.output
     folder = tmp_path / "out"
     shutil.copytree(local_bench.folder, folder)
@@ -670,7 +668,7 @@ def test_smoke_bench_on_dask(local_bench: BenchRun, tmp_path: Path) -> None:
 
 
 @pytest.mark.slow
-def test_cli_solve_paper_formulation(tmp_path: Path) -> None:
+def test_cli_solve_paper_formulation(tmp_path: Path, invoke: Invoke) -> None:
     folder = tmp_path / "paper"
     result = invoke("solve", QUICKSTART, "--formulation", "paper", "-o", folder, "-q")
     assert result.exit_code == EXIT_OK, result.output
@@ -692,14 +690,15 @@ def test_short_runs_report_bounds_valid_for_the_longer_runs(
     local_bench: BenchRun, tmp_path: Path, method: str
 ) -> None:
     """A run stopped early (either solve method) reports a bound that no plan can beat: never
-    below the best verified objective the longer smoke runs found for the same mission."""
+    below the best verified objective the longer smoke runs found for the same mission. The
+    runs are stopped by work, not by a clock: HiGHS explores no node beyond the root."""
     from uavdsl.bench.run import RunArgs, run_one
     from uavdsl.bench.spec import Setting
 
     spec, missions = load_spec(SMOKE)
-    setting = Setting(name=f"short-{method}", time_limit=3.0, method=method)
+    setting = Setting(name=f"short-{method}", method=method, options={"mip_max_nodes": 0})
     for ref in missions:
-        row = run_one(RunArgs(ref, setting, 3.0, spec.gap, 1, str(tmp_path / "runs")))
+        row = run_one(RunArgs(ref, setting, spec.time_limit, spec.gap, 1, str(tmp_path / "runs")))
         assert row["method"] == method
         assert row["bound"] is not None, row
         cells = {k: "" if v is None else str(v) for k, v in row.items()}

@@ -14,34 +14,26 @@ import pytest
 
 from uavdsl.loading.loader import load_mission, load_mission_text
 from uavdsl.mission.shapes import box_halfspaces
-from uavdsl.pipeline import Solved, solve_loaded, solve_text
+from uavdsl.pipeline import solve_loaded, solve_text
 from uavdsl.results.solution import UavTrajectory
+from uavdsl.testing import Solved, variant
 from uavdsl.verify import segment_interior, verify_solution
 
 MISSIONS = Path(__file__).resolve().parents[1] / "missions"
-
-SURVEY = """
-name: survey
-time: {steps: 10, dt: 0.1, fine_steps: 2}
-area: {min: [0, 0, 0], max: [200, 200, 14]}
-uavs:
-  - {id: UAV-1, type: heron-tp, start: [20, 20, 0]OVERRIDES}
-waypoints:
-  - {id: A, position: [60, 30, 0], window: [0.2, 0.5]}
-  - {id: B, position: [80, 70, 0], window: [0.3, 0.8]}
-  - {id: C, position: [35, 75, 0], window: [0.5, 0.9]}
-"""
+TEST_MISSIONS = Path(__file__).parent / "missions"
 
 
 def survey(overrides: str = "") -> str:
-    return SURVEY.replace("OVERRIDES", f", overrides: {{{overrides}}}" if overrides else "")
+    """``survey.yaml``, with ``overrides`` of the Heron's parameters."""
+    start = "start: [20, 20, 0]}"
+    changes = {start: f"{start[:-1]}, overrides: {{{overrides}}}}}"} if overrides else {}
+    return variant(TEST_MISSIONS / "survey.yaml", replace=changes)
 
 
 @pytest.fixture(scope="module")
-def flown() -> Solved:
-    solved = solve_text(survey())
-    assert solved.solution.status == "optimal"
-    return solved
+def flown(survey_solved: Solved) -> Solved:
+    """The survey of conftest, solved once for the run."""
+    return survey_solved
 
 
 def _traj(solved: Solved) -> UavTrajectory:
@@ -140,20 +132,14 @@ def test_waypoint_outside_any_reachable_window_is_visited_once_its_window_moves(
     assert "ridge" in moved.visited()
 
 
-HUNTER = """
-name: takeoff
-time: {steps: 6, dt: 0.1, fine_steps: 5}
-area: {min: [0, 0, 0], max: [200, 200, 5]}
-uavs:
-  - {id: H, type: rq-5a-hunter, start: [20, 20, 0]ACC}
-waypoints:
-  - {id: W, position: [40, 30, 0]}
-"""
+#: The override that makes slow-hunter.yaml's Hunter slow.
+OVERRIDE = ", overrides: {max_acceleration: 9000}"
 
 
 def test_takes_off_and_lands_when_min_speed_is_within_one_fine_step_of_acceleration() -> None:
     """v̲ ≤ ā Δt_f: 167 ≤ 11788.87 km/h² · 1/60 h = 196.5 km/h — the take-off roll makes it."""
-    solved = solve_text(HUNTER.replace("ACC", ""))
+    text = variant(TEST_MISSIONS / "slow-hunter.yaml", replace={OVERRIDE: ""})  # type's ā
+    solved = solve_text(text)
     u = solved.mission.uavs["H"]
     assert u.min_speed <= u.max_acceleration * solved.mission.grid.dt_fine
     tr = solved.solution.uavs[0]
@@ -162,11 +148,14 @@ def test_takes_off_and_lands_when_min_speed_is_within_one_fine_step_of_accelerat
     assert verify_solution(solved.solution).ok
 
 
-def test_stays_on_the_ground_when_it_cannot_reach_min_speed_in_one_fine_step() -> None:
-    text = HUNTER.replace("ACC", ", overrides: {max_acceleration: 9000}")  # āΔt_f = 150 km/h
-    mission = load_mission_text(text)
+def test_stays_on_the_ground_when_it_cannot_reach_min_speed_in_one_fine_step(
+    slow_hunter_grounded: Solved,
+) -> None:
+    """slow-hunter.yaml: ā = 9000 km/h², so ā Δt_f = 150 km/h < v̲ = 167 km/h."""
+    mission = slow_hunter_grounded.mission
+    assert mission.uavs["H"].max_acceleration == 9000
     assert any("never take off" in w.message for w in mission.warnings)
-    tr = solve_loaded(mission).solution.uavs[0]
+    tr = slow_hunter_grounded.solution.uavs[0]
     assert sum(tr.airborne) == 0 and tr.visits == []
 
 

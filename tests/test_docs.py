@@ -10,9 +10,7 @@ from typing import Any
 
 import pyomo.environ as pyo
 import pytest
-from typer.testing import CliRunner
 
-from uavdsl.cli import app
 from uavdsl.contract.plugin import Plugin, family
 from uavdsl.contract.registry import Registry, discover
 from uavdsl.docsgen import (
@@ -25,6 +23,7 @@ from uavdsl.docsgen import (
 )
 from uavdsl.mission.base import Section
 from uavdsl.schema import mission_schema
+from uavdsl.testing import Invoke
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 PAGES = ("equations.md", "mission-reference.md")
@@ -158,36 +157,38 @@ def test_reference_units_and_defaults(pages: dict[str, str]) -> None:
 # --- (d) the CLI check ------------------------------------------------------------------------
 
 
-def test_cli_docs_check_passes() -> None:
-    result = CliRunner().invoke(app, ["docs", "--check", "-o", str(DOCS)])
+def test_cli_docs_check_passes(invoke: Invoke) -> None:
+    result = invoke("docs", "--check", "-o", str(DOCS))
     assert result.exit_code == 0, result.output
 
 
-def test_cli_docs_check_fails_on_a_stale_page(tmp_path: Path) -> None:
+def test_cli_docs_check_fails_on_a_stale_page(tmp_path: Path, invoke: Invoke) -> None:
     for name in PAGES:
         shutil.copy(DOCS / name, tmp_path / name)
     page = tmp_path / "equations.md"
     page.write_text(page.read_text(encoding="utf-8") + "edited\n", encoding="utf-8")
-    result = CliRunner().invoke(app, ["docs", "--check", "-o", str(tmp_path)])
+    result = invoke("docs", "--check", "-o", str(tmp_path))
     assert result.exit_code == 2
-    result = CliRunner().invoke(app, ["docs", "-o", str(tmp_path)])
+    result = invoke("docs", "-o", str(tmp_path))
     assert result.exit_code == 2 and "--force" in result.output  # never over an edit
     assert page.read_text(encoding="utf-8").endswith("edited\n")
-    result = CliRunner().invoke(app, ["docs", "-o", str(tmp_path), "--force"])
+    result = invoke("docs", "-o", str(tmp_path), "--force")
     assert result.exit_code == 0
-    result = CliRunner().invoke(app, ["docs", "--check", "-o", str(tmp_path)])
+    result = invoke("docs", "--check", "-o", str(tmp_path))
     assert result.exit_code == 0, result.output
 
 
-def test_cli_schema_never_overwrites_a_changed_file_without_force(tmp_path: Path) -> None:
-    assert CliRunner().invoke(app, ["schema", "-o", str(tmp_path)]).exit_code == 0
-    again = CliRunner().invoke(app, ["schema", "-o", str(tmp_path)])
+def test_cli_schema_never_overwrites_a_changed_file_without_force(
+    tmp_path: Path, invoke: Invoke
+) -> None:
+    assert invoke("schema", "-o", str(tmp_path)).exit_code == 0
+    again = invoke("schema", "-o", str(tmp_path))
     assert again.exit_code == 0 and "unchanged" in again.output
     mine = tmp_path / "mission.schema.json"
     mine.write_text("{}\n")
-    refused = CliRunner().invoke(app, ["schema", "-o", str(tmp_path)])
+    refused = invoke("schema", "-o", str(tmp_path))
     assert refused.exit_code == 2 and mine.read_text() == "{}\n"
-    forced = CliRunner().invoke(app, ["schema", "-o", str(tmp_path), "--force"])
+    forced = invoke("schema", "-o", str(tmp_path), "--force")
     assert forced.exit_code == 0 and json.loads(mine.read_text())["$schema"].endswith(
         "draft-07/schema#"
     )

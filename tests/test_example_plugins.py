@@ -14,14 +14,14 @@ import math
 from pathlib import Path
 
 import pytest
-from typer.testing import CliRunner
 
-from uavdsl.cli import EXIT_OK, EXIT_SOLVER_ERROR, app
+from uavdsl.cli import EXIT_OK, EXIT_SOLVER_ERROR
 from uavdsl.contract.plugin import Views
 from uavdsl.contract.registry import Registry, discover
 from uavdsl.loading.loader import load_mission_text
 from uavdsl.pipeline import Solved, solve_loaded
 from uavdsl.results.files import solution_json
+from uavdsl.testing import Invoke
 from uavdsl.verify import verify_solution
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "docs" / "examples"
@@ -112,14 +112,16 @@ def test_the_route_start_goes_round_it(stadium: Solved) -> None:
     assert min(math.hypot(x - 65, y - 40) for x, y in poly) >= 12  # circumscribed: it contains
 
 
-def test_a_tampered_plan_fails_verify_through_the_plugin(stadium: Solved, tmp_path: Path) -> None:
+def test_a_tampered_plan_fails_verify_through_the_plugin(
+    stadium: Solved, tmp_path: Path, invoke: Invoke
+) -> None:
     data = json.loads(solution_json(stadium.solution))
     tr = data["uavs"][0]
     t = next(t for t, x in enumerate(tr["x"]) if abs(x - 65) < 15 and tr["z"][t] > 0.5)
     tr["x"][t], tr["y"][t] = 65.0, 40.0 + 3.0  # 3 km from the centre: 9 km inside
     path = tmp_path / "tampered.json"
     path.write_text(json.dumps(data))
-    result = CliRunner().invoke(app, ["verify", str(path)])
+    result = invoke("verify", str(path))
     assert result.exit_code == EXIT_SOLVER_ERROR, result.output
     line = next(x for x in result.output.splitlines() if " nofly_circles: inside" in x)
     assert line.startswith(f"UAV-1 t={t * 0.05:.3f} h")
@@ -127,7 +129,7 @@ def test_a_tampered_plan_fails_verify_through_the_plugin(stadium: Solved, tmp_pa
     assert f"(+{depth:.4g})" in line
     clean = tmp_path / "clean.json"
     clean.write_text(solution_json(stadium.solution))
-    assert CliRunner().invoke(app, ["verify", str(clean)]).exit_code == EXIT_OK
+    assert invoke("verify", str(clean)).exit_code == EXIT_OK
 
 
 def test_the_circle_is_drawn(stadium: Solved) -> None:

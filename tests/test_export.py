@@ -25,6 +25,7 @@ from uavdsl.assembly.stats import family_stats
 from uavdsl.cli import EXIT_INVALID, EXIT_OK, app
 from uavdsl.contract.registry import discover
 from uavdsl.loading.loader import load_mission
+from uavdsl.testing import invoke
 
 DATA = Path(__file__).parent / "data" / "cli"
 
@@ -36,10 +37,6 @@ CORE_FAMILIES = {
     "band_choice", "speed_definition", "altitude_bands", "visit_conflicts",
 }  # fmt: skip
 SIZE_RE = re.compile(r"(?P<rows>\d+) rows, (?P<columns>\d+) columns, (?P<binaries>\d+) binaries")
-
-
-def invoke(*args: str | Path) -> Result:
-    return CliRunner().invoke(app, [str(a) for a in args])
 
 
 def copy_mission(directory: Path, source: str, **changes: Any) -> Path:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import sys
 import types
@@ -9,14 +10,13 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from typer.testing import CliRunner
 
-from uavdsl.cli import app
 from uavdsl.drawing.figure import BasemapError, add_basemap, solution_figure
 from uavdsl.loading.loader import load_mission_text
 from uavdsl.pipeline import settings_for, solve_loaded
 from uavdsl.results.files import solution_json, write_text_atomic
 from uavdsl.results.solution import Solution
+from uavdsl.testing import Invoke
 
 MISSION = """\
 name: fig
@@ -40,8 +40,12 @@ solver: {time_limit: 60 s}
 
 @pytest.fixture(scope="module")
 def solved(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Solution]:
+    """A plan that sees n and e (far is out of reach): the first one HiGHS finds (gap 1.0), in
+    about a second, far within the mission's 60 s; the same plan on any machine. The figures
+    need a plan, not the best one."""
     mission = load_mission_text(MISSION)
-    sol = solve_loaded(mission, settings_for(mission, time_limit=60)).solution
+    settings = dataclasses.replace(settings_for(mission), gap=1.0)
+    sol = solve_loaded(mission, settings).solution
     assert sol.uavs and {"n", "e"} <= set(sol.visited())
     folder = tmp_path_factory.mktemp("fig")
     write_text_atomic(folder / "solution.json", solution_json(sol))
@@ -87,9 +91,9 @@ def test_labels_do_not_overlap(solved: Any) -> None:
 
 
 @pytest.mark.parametrize("suffix", [".png", ".pdf", ".svg", ".html"])
-def test_plot_writes_each_format(solved: Any, suffix: str, tmp_path: Path) -> None:
+def test_plot_writes_each_format(solved: Any, suffix: str, tmp_path: Path, invoke: Invoke) -> None:
     target = tmp_path / f"plan{suffix}"
-    result = CliRunner().invoke(app, ["plot", str(solved[0]), "-o", str(target)])
+    result = invoke("plot", solved[0], "-o", target)
     assert result.exit_code == 0, result.output
     head = target.read_bytes()[:200]
     expected = {".png": b"\x89PNG", ".pdf": b"%PDF", ".svg": b"<?xml", ".html": b"<html"}
@@ -100,9 +104,9 @@ def test_plot_writes_each_format(solved: Any, suffix: str, tmp_path: Path) -> No
 
 
 def test_plot_refuses_unknown_suffix_and_names_the_missing_extra(
-    solved: Any, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+    solved: Any, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, invoke: Invoke
 ) -> None:
-    bad = CliRunner().invoke(app, ["plot", str(solved[0]), "-o", str(tmp_path / "x.jpg")])
+    bad = invoke("plot", solved[0], "-o", tmp_path / "x.jpg")
     assert bad.exit_code == 2 and ".png" in bad.output
     import importlib.util
 
@@ -110,7 +114,7 @@ def test_plot_refuses_unknown_suffix_and_names_the_missing_extra(
     monkeypatch.setattr(
         importlib.util, "find_spec", lambda name, *a: None if name == "plotly" else real(name, *a)
     )
-    missing = CliRunner().invoke(app, ["plot", str(solved[0]), "-o", str(tmp_path / "x.html")])
+    missing = invoke("plot", solved[0], "-o", tmp_path / "x.html")
     assert missing.exit_code == 2 and "pip install 'uavdsl[html]'" in missing.output
 
 

@@ -23,9 +23,8 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from typer.testing import CliRunner, Result
 
-from uavdsl.cli import EXIT_INVALID, EXIT_OK, EXIT_SOLVER_ERROR, app
+from uavdsl.cli import EXIT_INVALID, EXIT_OK, EXIT_SOLVER_ERROR
 from uavdsl.cli.support import available_cores
 from uavdsl.results import files
 from uavdsl.results.files import OutputFolder, OutputLockedError, read_bounded
@@ -41,6 +40,7 @@ from uavdsl.solver.highs import (
 )
 from uavdsl.solver.highs_backend import HighsBackend
 from uavdsl.solver.selection import use_backend
+from uavdsl.testing import invoke
 
 DATA = Path(__file__).parent / "data" / "cli"
 OUTPUT_FILES = {"solution.json", "trajectory.csv", "solver.log"}
@@ -48,10 +48,6 @@ ENOSPC_MESSAGE = "No space left on device"
 
 
 # --- helpers ---------------------------------------------------------------------------------
-
-
-def invoke(*args: str | Path) -> Result:
-    return CliRunner().invoke(app, [str(a) for a in args])
 
 
 def mission(tmp_path: Path, name: str = "tiny.yaml") -> Path:
@@ -387,7 +383,9 @@ def test_failed_resolve_leaves_the_old_result_intact(
     monkeypatch.setattr(lexicographic, "solve_model", crashing_solve)  # the main solve's home
     folder = old_result(tmp_path, tiny_result, "plot.png")
     before = snapshot(folder)
-    result = invoke("solve", mission(tmp_path, "small.yaml"), "-o", folder, "-q", "--force")
+    result = invoke(
+        "solve", mission(tmp_path, "small.yaml"), "-o", folder, "-q", "--force", check=False
+    )
     assert result.exit_code == 1, result.output
     assert "internal error: RuntimeError: solver crashed" in result.stderr
     assert snapshot(folder) == before

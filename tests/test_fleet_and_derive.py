@@ -6,11 +6,10 @@ import json
 from pathlib import Path
 
 import pytest
-from typer.testing import CliRunner
 
-from uavdsl.cli import app
 from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.fleet import acceleration_from_thrust
+from uavdsl.testing import Invoke
 
 FLEET = """
 name: fleet
@@ -45,7 +44,7 @@ def test_builtin_types_reproduce_tables_6_to_8() -> None:
     assert h.static_thrust == 1250 and r.static_thrust == 64
 
 
-def test_derive_prints_every_derived_parameter(tmp_path: Path) -> None:
+def test_derive_prints_every_derived_parameter(tmp_path: Path, invoke: Invoke) -> None:
     path = tmp_path / "m.yaml"
     path.write_text(
         FLEET
@@ -53,7 +52,7 @@ def test_derive_prints_every_derived_parameter(tmp_path: Path) -> None:
         + "mass_dynamics: {phi_alt1: 0.05, phi_alt2: 0.5}\n"
         + "airspaces: {zones: [{id: A, box: {min: [100, 100, 0], max: [120, 120, 5]}}]}\n"
     )
-    result = CliRunner().invoke(app, ["derive", str(path), "--json"])
+    result = invoke("derive", str(path), "--json")
     assert result.exit_code == 0, result.output
     data = json.loads(result.output)
     heron = data["H"]
@@ -71,5 +70,5 @@ def test_derive_prints_every_derived_parameter(tmp_path: Path) -> None:
     assert heron["core"]["visit_big_m_max_km"] > 0
     assert heron["core"]["speed_equality_big_m_kmh"] == pytest.approx(232 * (1 + 0.92388), rel=1e-4)
     assert heron["airspaces"]["side_big_m_max_km"] > 0
-    table = CliRunner().invoke(app, ["derive", str(path)])
+    table = invoke("derive", str(path))
     assert table.exit_code == 0 and "phi_acc" in table.output and "rho_alt" in table.output

@@ -3,31 +3,25 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
 
 from uavdsl.assembly.builder import build_model
 from uavdsl.assembly.stats import family_stats
 from uavdsl.loading.loader import load_mission_text
-from uavdsl.pipeline import Solved, solve_text
+from uavdsl.pipeline import solve_text
+from uavdsl.testing import Solved, mission_text
 from uavdsl_plugins.flight_dynamics.plugin import FlightDynamicsConfig, min_speed_steps
 
-HUNTER = """
-name: slow-accelerator
-time: {steps: 6, dt: 0.1, fine_steps: 5}
-area: {min: [0, 0, 0], max: [200, 200, 5]}
-uavs:
-  - {id: H, type: rq-5a-hunter, start: [20, 20, 0], overrides: {max_acceleration: 9000}}
-waypoints:
-  - {id: W, position: [40, 30, 0]}
-"""
+#: A Hunter made a slow accelerator (ā = 9000 km/h²) and a waypoint 22 km away.
+HUNTER = mission_text(Path(__file__).parent / "missions" / "slow-hunter.yaml")
 
 
 @pytest.fixture(scope="module")
-def slow() -> Solved:
-    solved = solve_text(HUNTER + "flight_dynamics: {}\n")
-    assert solved.solution.status == "optimal"
-    return solved
+def slow(slow_hunter_phases: Solved) -> Solved:
+    """HUNTER with ``flight_dynamics: {}``, solved once for the run (conftest)."""
+    return slow_hunter_phases
 
 
 def _b_bar(solved: Solved) -> list[int]:
@@ -35,9 +29,10 @@ def _b_bar(solved: Solved) -> list[int]:
     return [round(fd.b_bar["H", k].value) for k in solved.mission.grid.K]
 
 
-def test_without_flight_dynamics_it_cannot_take_off() -> None:
+def test_without_flight_dynamics_it_cannot_take_off(slow_hunter_grounded: Solved) -> None:
     """ā Δt_f = 9000/60 = 150 km/h < v̲ = 167 km/h: the core model keeps it on the ground."""
-    tr = solve_text(HUNTER).solution.uavs[0]
+    assert "flight_dynamics" not in slow_hunter_grounded.mission.active
+    tr = slow_hunter_grounded.solution.uavs[0]
     assert sum(tr.airborne) == 0 and tr.visits == []
 
 

@@ -18,11 +18,12 @@ from typing import Any
 
 import pytest
 import yaml
-from typer.testing import CliRunner
+from typer.testing import Result
 
-from uavdsl.cli import EXIT_INVALID, EXIT_OK, app
+from uavdsl.cli import EXIT_INVALID, EXIT_OK
 from uavdsl.loading.loader import load_mission, load_mission_text
 from uavdsl.mission.problems import MissionError, Problem, condense, error, quoted, warning
+from uavdsl.testing import invoke, mission_text
 
 ROOT = Path(__file__).parent.parent
 CORPUS = Path(__file__).parent / "data" / "hostile"
@@ -32,18 +33,12 @@ EXPECTED: dict[str, dict[str, str]] = json.loads(
 #: A problem line: ``FILE:LINE:COL: yaml.path: message``.
 LINE = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<path>\S+): (?P<msg>.+)$")
 
-BASE = """name: hostile
-time: {steps: 8, dt: 6 min, fine_steps: 1}
-area: {min: [0, 0, 0], max: [200, 200, 14]}
-uavs:
-  - {id: UAV-1, type: heron-tp, start: [20, 20, 0]}
-waypoints:
-  - {id: harbour, position: [60, 30, 0], window: [0.2, 0.6]}
-"""
+#: One Heron TP, one waypoint: the mutations of the number traps below start from it.
+BASE = mission_text(Path(__file__).parent / "missions" / "one-heron.yaml")
 
 
-def validate(path: Path) -> Any:
-    return CliRunner().invoke(app, ["validate", str(path)])
+def validate(path: Path) -> Result:
+    return invoke("validate", path)
 
 
 def test_the_corpus_is_complete() -> None:
@@ -242,28 +237,28 @@ def test_long_values_are_shortened_in_messages() -> None:
 )
 def test_yaml_11_numbers_are_refused(value: str, message: str) -> None:
     with pytest.raises(MissionError) as exc:
-        load_mission_text(BASE.replace("steps: 8", f"steps: {value}"), "m.yaml")
+        load_mission_text(BASE.replace("steps: 10", f"steps: {value}"), "m.yaml")
     found = [p for p in exc.value.problems if p.path == ("time", "steps")]
     assert found and message in found[0].message and found[0].line == 2, exc.value.problems
 
 
 @pytest.mark.parametrize(("value", "steps"), [("10", 10), ("0x0a", 10), ("1_0", 10)])
 def test_plain_numbers_still_read(value: str, steps: int) -> None:
-    mission = load_mission_text(BASE.replace("steps: 8", f"steps: {value}"), "m.yaml")
+    mission = load_mission_text(BASE.replace("steps: 10", f"steps: {value}"), "m.yaml")
     assert mission.grid.steps == steps
 
 
 def test_quoted_sexagesimal_is_text_with_a_unit_message() -> None:
     with pytest.raises(MissionError) as exc:
-        load_mission_text(BASE.replace("dt: 6 min", 'dt: "1:30"'), "m.yaml")
+        load_mission_text(BASE.replace("dt: 0.1", 'dt: "1:30"'), "m.yaml")
     assert any(p.path == ("time", "dt") for p in exc.value.problems)
 
 
 @pytest.mark.parametrize(
     ("replace", "path"),
     [
-        (("name: hostile\n", 'name: hostile\ndescription: "a \\udc80 b"\n'), ("description",)),
-        (("id: harbour", 'id: harbour, note: ["\\ud800"]'), ("waypoints", 0, "note", 0)),
+        (("name: t\n", 'name: t\ndescription: "a \\udc80 b"\n'), ("description",)),
+        (("id: WP-1", 'id: WP-1, note: ["\\ud800"]'), ("waypoints", 0, "note", 0)),
     ],
 )
 def test_lone_surrogates_are_named_where_they_stand(

@@ -19,10 +19,9 @@ from typing import Any
 
 import pytest
 import yaml
-from typer.testing import CliRunner, Result
+from typer.testing import Result
 
 from uavdsl.assembly.builder import build_model
-from uavdsl.cli import app
 from uavdsl.loading import solver_options
 from uavdsl.loading.loader import load_mission, load_mission_data, load_mission_text
 from uavdsl.loading.size import estimate_size
@@ -30,25 +29,15 @@ from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import solve_file
 from uavdsl.solver.export import ExportTargetError, UniqueLabeler, write_model
 from uavdsl.solver.extract import model_size
+from uavdsl.testing import invoke, mission_text
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = Path(__file__).parent / "data"
 COLLIDING = DATA / "hardening" / "colliding-ids.yaml"
 
-BASE = textwrap.dedent(
-    """\
-    name: t
-    time: {steps: 10, dt: 0.1, fine_steps: 1}
-    area: {min: [0, 0, 0], max: [200, 200, 14]}
-    uavs:
-      - {id: UAV-1, type: heron-tp, start: [20, 20, 0]}
-    waypoints:
-      - {id: WP-1, position: [60, 30, 0], window: [0.2, 0.6]}
-    """
-)
+MISSIONS = Path(__file__).parent / "missions"
+BASE = mission_text(MISSIONS / "one-heron.yaml")
 _LINE = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<col>\d+): (?P<path>\S+): (?P<msg>.*)$")
-
-runner = CliRunner()
 
 
 def at(text: str, needle: str, nth: int = 0) -> tuple[int, int]:
@@ -58,12 +47,6 @@ def at(text: str, needle: str, nth: int = 0) -> tuple[int, int]:
         index = text.index(needle, index + 1)
     line = text.count("\n", 0, index) + 1
     return line, index - (text.rfind("\n", 0, index) + 1) + 1
-
-
-def invoke(*args: str | Path) -> Result:
-    result = runner.invoke(app, [str(a) for a in args])
-    assert "Traceback" not in result.output and "internal error" not in result.output
-    return result
 
 
 def problems(result: Result, file: Path) -> list[tuple[int, int, str, str]]:
@@ -292,38 +275,46 @@ def monster(extra: str = "") -> str:
     )
 
 
-def _calls(fn: Callable[[], object]) -> int:
-    """Python and C function calls ``fn`` makes: work, counted the same on every machine."""
+def _calls(fn: Callable[[], object], limit: int = 50_000_000) -> tuple[int, MissionError | None]:
+    """How many function calls and returns (Python and C) ``fn()`` makes, and the
+    ``MissionError`` it ended with: a measure of its work that the machine's speed does not
+    change (run it once before, so that first-use caches are not counted). Past ``limit`` it
+    stops with an ``AssertionError`` rather than run on."""
     count = 0
+    refused = None
+    previous = sys.getprofile()
 
-    def profile(frame: object, event: str, arg: object) -> None:
+    def profile(frame: Any, event: str, arg: Any) -> None:
         nonlocal count
-        if event in ("call", "c_call"):
-            count += 1
+        count += 1
+        if count > limit:
+            raise AssertionError(f"more than {limit} calls")
 
     sys.setprofile(profile)
     try:
         fn()
-    except MissionError:
-        pass
+    except MissionError as exc:
+        refused = exc
     finally:
-        sys.setprofile(None)
-    return count
+        sys.setprofile(previous)
+    return count, refused
 
 
 def test_monster_is_refused_fast(tmp_path: Path) -> None:
-    """The guard does no per-fine-step work: fewer calls than one per UAV and fine step, for
-    the estimate and for the whole load (parsing 30 kB of YAML included)."""
+    """Work, not seconds: the estimate does no per-step work (the same calls for 2000 × 50
+    steps as for 20 × 1), and refusing the monster takes a few million calls where its model
+    would have 5e9 rows."""
     text = monster()
     unguarded = load_mission_text(monster("solver: {max_model: {memory: null}}\n"))
-    per_fine_step = len(unguarded.uavs) * unguarded.grid.n_fine  # 5.1 million
     est = estimate_size(unguarded, unguarded.plugins)
     assert est.rows > 1e9 and est.memory_gb > 1e4
-    assert _calls(lambda: estimate_size(unguarded, unguarded.plugins)) < per_fine_step / 5
-    assert _calls(lambda: load_mission_text(text, "m.yaml")) < per_fine_step
-    with pytest.raises(MissionError) as exc:
-        load_mission_text(text, "m.yaml")
-    (problem,) = [p for p in exc.value.problems if p.is_error]
+    small_grid = ("steps: 2000, dt: 0.005, fine_steps: 50", "steps: 20, dt: 0.5, fine_steps: 1")
+    small = load_mission_text(monster("solver: {max_model: {memory: null}}\n").replace(*small_grid))
+    big_calls, _ = _calls(lambda: estimate_size(unguarded, unguarded.plugins))
+    assert big_calls == _calls(lambda: estimate_size(small, small.plugins))[0]
+    _, exc = _calls(lambda: load_mission_text(text, "m.yaml"), limit=20_000_000)
+    assert exc is not None, "the monster loaded"
+    (problem,) = [p for p in exc.problems if p.is_error]
     assert problem.path == ("solver", "max_model")
     assert re.fullmatch(
         r"the model would have about \S+e\+09 rows, \S+e\+08 columns and \S+e\+07 binaries, "
@@ -366,6 +357,7 @@ def test_limits_are_configurable(tmp_path: Path) -> None:
 SHIPPED = sorted(
     [
         *(ROOT / "missions").glob("*.yaml"),
+        *MISSIONS.glob("*.yaml"),
         *(p for p in DATA.glob("**/*.yaml") if "hostile" not in p.parts),  # refused on purpose
     ],
     key=lambda p: str(p),
@@ -639,7 +631,8 @@ def test_fifo_is_refused_without_blocking(tmp_path: Path) -> None:
 
 @pytest.mark.skipif(not Path("/dev/zero").exists(), reason="needs /dev/zero")
 def test_device_is_refused() -> None:
-    result = invoke("validate", "/dev/zero")  # a read without bound would never end
+    """Refused by its kind, before a byte is read (read, it would be "larger than")."""
+    result = invoke("validate", "/dev/zero")
     assert result.exit_code == 2
     assert result.stderr.splitlines() == [
         "/dev/zero: <root>: is a character device, not a mission file; give a regular YAML file",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
 
@@ -10,20 +11,12 @@ from uavdsl.assembly.builder import build_model
 from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import Solved, solve_text
+from uavdsl.testing import mission_text
 from uavdsl.verify import verify_solution
 from uavdsl_plugins.mass_dynamics.plugin import phi_acc
 
-SURVEY = """
-name: heavy
-time: {steps: 10, dt: 0.1, fine_steps: 2}
-area: {min: [0, 0, 0], max: [200, 200, 14]}
-uavs:
-  - {id: UAV-1, type: heron-tp, start: [20, 20, 0]}
-waypoints:
-  - {id: A, position: [60, 30, 0], window: [0.2, 0.5]}
-  - {id: B, position: [80, 70, 0], window: [0.3, 0.8]}
-  - {id: C, position: [35, 75, 0], window: [0.5, 0.9]}
-"""
+#: A Heron TP seeing A, B and C in their windows (the core survey of test_core.py).
+SURVEY = mission_text(Path(__file__).parent / "missions" / "survey.yaml")
 MASS = "mass_dynamics: {phi_fuel: 0.01, phi_alt1: 0.05, phi_alt2: 0.5}\n"
 ABSENT = "mass_dynamics: {phi_fuel: 0, phi_acc: 0, phi_alt2: 1}\n"
 

@@ -1,4 +1,4 @@
-"""The shipped missions: each validates, solves in its documented time and passes the replay."""
+"""The shipped missions: each validates, solves to its documented plan and passes the replay."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ import pytest
 
 from uavdsl.loading.loader import load_mission
 from uavdsl.pipeline import settings_for, solve_loaded
+from uavdsl.results.solution import Solution
 from uavdsl.verify import verify_solution
 
 MISSIONS = Path(__file__).resolve().parents[1] / "missions"
@@ -20,11 +21,10 @@ def test_every_mission_validates(path: Path) -> None:
     assert len(path.read_text().splitlines()[1:4]) == 3  # a commented header
 
 
-def test_quickstart_is_optimal() -> None:
-    """Documented: optimal in seconds (the time is the benchmark's to measure, not a test's)."""
+def test_quickstart_is_optimal(quickstart_solution: Solution) -> None:
+    """Solved once for the run (conftest, through the notebook API); seconds on any machine."""
     mission = load_mission(MISSIONS / "quickstart.yaml")
-    solved = solve_loaded(mission, settings_for(mission, time_limit=240))
-    sol = solved.solution
+    sol = quickstart_solution
     assert sol.status == "optimal"
     assert sol.gap is not None and sol.gap <= 1e-4
     assert sorted(sol.visited()) == ["bridge", "harbour", "lighthouse"]
@@ -34,7 +34,8 @@ def test_quickstart_is_optimal() -> None:
 
 @pytest.mark.slow
 def test_two_types_share_the_waypoints_around_the_restricted_area() -> None:
-    """Documented: optimal in ~30 s on 2 cores; allowed up to 120 s here (machine noise)."""
+    """Documented: optimal in ~35 s on 2 cores. The limit of 240 s only ends a hang (HiGHS does
+    not return to Python for pytest-timeout); what is asserted is the optimum's."""
     mission = load_mission(MISSIONS / "two-types-airspace.yaml")
     solved = solve_loaded(mission, settings_for(mission, time_limit=240))
     sol = solved.solution

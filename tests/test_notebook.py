@@ -1,7 +1,8 @@
 """The notebook API: ``uavdsl.load`` / ``solve`` / ``plot`` and the solution's tables, and the
 plot drawing plugins' layers through their ``draw`` hooks.
 
-The quickstart mission is solved once for the module (about 6 s); the other tests reuse it.
+The quickstart mission is solved once for the run (about 6 s; conftest's
+``quickstart_solution``, which test_missions.py reads too); the tests here reuse it.
 """
 
 from __future__ import annotations
@@ -65,8 +66,9 @@ FINE = {
 
 
 @pytest.fixture(scope="module")
-def solution() -> Solution:
-    return uavdsl.solve(uavdsl.load(QUICKSTART), time_limit=120)
+def solution(quickstart_solution: Solution) -> Solution:
+    """``uavdsl.solve(uavdsl.load(QUICKSTART), time_limit=120)``, once for the run."""
+    return quickstart_solution
 
 
 def with_series(sol: Solution) -> Solution:

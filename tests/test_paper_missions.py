@@ -1,8 +1,10 @@
-"""The Sect. 4.2 analogues in missions/: full-size ones build and return a verified plan under a
-short time limit, the reduced ones solve to optimality and show what their feature does."""
+"""The Sect. 4.2 analogues in missions/: full-size ones build and return a verified plan when
+the search is cut short, the reduced ones solve to optimality and show what their feature
+does."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -24,6 +26,16 @@ def _solve(name: str, **limits: float) -> Solved:
     return solve_loaded(mission, settings_for(mission, **limits))  # type: ignore[arg-type]
 
 
+def _cut_short(name: str) -> Solved:
+    """The full-size mission under :data:`SHORT_LIMIT`, HiGHS's search ended at the root node:
+    the plan is the starting one (the route plan, or the grounded one where the route
+    heuristic found none within its share of the limit), as far as the root improves it."""
+    mission = load_mission(MISSIONS / f"{name}.yaml")
+    settings = settings_for(mission, time_limit=SHORT_LIMIT)
+    settings = dataclasses.replace(settings, options={**settings.options, "mip_max_nodes": 0})
+    return solve_loaded(mission, settings)
+
+
 def _verified(solved: Solved) -> None:
     report = verify_solution(solved.solution, solved.mission)
     assert report.ok, "\n".join(report.lines())
@@ -35,6 +47,7 @@ def test_full_size_missions_validate_and_build(name: str) -> None:
     built = build_model(mission)
     size = model_size(built)
     assert size["binaries"] > 1000 and size["rows"] > 5000  # paper-sized, not a toy
+    # (and no monster: it passed the loader's size guard, solver.max_model)
 
 
 #: The short limit: the route start gets half of it; on an idle 2-core machine it flies plans
@@ -45,14 +58,16 @@ SHORT_LIMIT = 25.0
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", FULL)
-def test_full_size_missions_return_a_verified_plan_within_a_short_limit(name: str) -> None:
-    """Whatever the machine's speed, the limit returns a plan (the grounded start is the safety
-    net) and the incumbent passes the replay, which recomputes everything from the mission."""
-    solved = _solve(name, time_limit=SHORT_LIMIT)
+def test_full_size_missions_return_a_verified_plan_when_cut_short(name: str) -> None:
+    """Whatever the machine's speed, a search cut short returns a plan (the grounded start is
+    the safety net) and the incumbent passes the replay, which recomputes everything from the
+    mission. HiGHS is stopped by work (no node beyond the root), not by the clock, so what is
+    asserted holds on any machine."""
+    solved = _cut_short(name)
     sol = solved.solution
     assert sol.status in ("feasible", "optimal")
     assert sol.solver["start_used"] in ("routes", "grounded")
-    assert sol.solver["time_limit"] == SHORT_LIMIT  # the limit asked for is the one recorded
+    assert sol.solver["time_limit"] == SHORT_LIMIT
     _verified(solved)
 
 
@@ -67,6 +82,7 @@ def windy() -> Solved:
 
 
 def test_wind_zones_small_is_optimal_and_verified(windy: Solved) -> None:
+    assert windy.solution.status == "optimal"
     _verified(windy)
     for tr in windy.solution.uavs:  # airborne, every UAV is in some zone: Table 9 covers all
         drift = [

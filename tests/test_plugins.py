@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import pyomo.environ as pyo
 import pytest
-from typer.testing import CliRunner
 
 from uavdsl.assembly.builder import build_model
 from uavdsl.assembly.stats import family_stats
-from uavdsl.cli import app
 from uavdsl.contract.build import BuildContext
 from uavdsl.contract.plugin import Plugin, family, objective_term
 from uavdsl.contract.registry import PluginError, discover
@@ -18,16 +17,11 @@ from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.base import Section
 from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import solve_loaded
+from uavdsl.testing import Invoke, variant
 
-MISSION = """
-name: plug
-time: {steps: 8, dt: 0.1, fine_steps: 1}
-area: {min: [0, 0, 0], max: [200, 200, 14]}
-uavs:
-  - {id: UAV-1, type: heron-tp, start: [20, 20, 0]}
-waypoints:
-  - {id: W, position: [60, 30, 0], window: [0.2, 0.6]}
-"""
+#: One Heron TP and one waypoint, 8 coarse steps of one fine step each.
+HERON = Path(__file__).parent / "missions" / "one-heron.yaml"
+MISSION = variant(HERON, replace={"steps: 10": "steps: 8"})
 
 
 class NoFuelConfig(Section):
@@ -164,17 +158,17 @@ def test_disabling_a_required_plugin_is_an_error() -> None:
         load_mission_text(MISSION + "onnofuel: {}\n", registry=reg, disabled=["nofuel"])
 
 
-def test_cli_plugins_lists_sections_equations_and_dependencies() -> None:
-    result = CliRunner().invoke(app, ["plugins"])
+def test_cli_plugins_lists_sections_equations_and_dependencies(invoke: Invoke) -> None:
+    result = invoke("plugins")
     assert result.exit_code == 0
     for text in ("core", "operating_range", "airspaces", "(2.20)", "(2.15')", "(2.3)"):
         assert text in result.output
 
 
-def test_cli_build_disable(tmp_path: Any) -> None:
+def test_cli_build_disable(tmp_path: Path, invoke: Invoke) -> None:
     path = tmp_path / "m.yaml"
     path.write_text(MISSION)
-    on = CliRunner().invoke(app, ["build", str(path), "--stats"])
-    off = CliRunner().invoke(app, ["build", str(path), "--stats", "--disable", "operating_range"])
+    on = invoke("build", path, "--stats")
+    off = invoke("build", path, "--stats", "--disable", "operating_range")
     assert on.exit_code == 0 and off.exit_code == 0
     assert "range_limit" in on.output and "range_limit" not in off.output

@@ -9,31 +9,31 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import pytest
-from typer.testing import CliRunner
 
-from uavdsl.batch import Job, run_batch
-from uavdsl.cli import add_command_groups, app
 from uavdsl.loading.loader import load_mission, load_mission_text
 from uavdsl.mission.problems import MissionError
 from uavdsl.pipeline import solve_file
 from uavdsl.results.solution import Solution
 from uavdsl.solver.highs import SolveSettings
+from uavdsl.testing import invoke
 from uavdsl.verify import verify_solution
 from uavdsl_plugins.rcp import bounds
 from uavdsl_plugins.rcp.construct import model_steps
 from uavdsl_plugins.rcp.generate import GenerateError, RcpFamily, generate, starts
-from uavdsl_plugins.rcp.sequential import solve_sequential
+from uavdsl_plugins.rcp.sequential import Iteration, SequentialResult, solve_sequential
 
 EPS = (9.26, 9.26, 1.0)
 CENTER = (140.0, 140.0)
-add_command_groups(app)
 
 
 def cli(*args: object) -> tuple[int, str]:
-    result = CliRunner().invoke(app, [str(a) for a in args])
+    """``uavdsl ARGS`` in-process (the rcp group mounted, as the console script mounts it)."""
+    result = invoke(*args)
     return result.exit_code, result.output
 
 
@@ -183,6 +183,12 @@ def _warm(tmp_path: Path, family: RcpFamily) -> tuple[Path, Solution]:
     return path, solved.solution
 
 
+@pytest.fixture(scope="module")
+def warm_n3(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Solution]:
+    """RcpFamily(uavs=3, seed=1) solved from the construction, once for the module."""
+    return _warm(tmp_path_factory.mktemp("rcp-n3"), RcpFamily(uavs=3, seed=1))
+
+
 SHIPPED = Path(__file__).resolve().parents[1] / "missions" / "rcp-2d-n4-s3.yaml"
 
 
@@ -190,14 +196,17 @@ def test_shipped_mission_is_the_generators() -> None:
     assert SHIPPED.read_text(encoding="utf-8") == generate(RcpFamily(uavs=4, seed=3))
 
 
-@pytest.mark.parametrize("family", [None, RcpFamily(uavs=3, seed=1)], ids=["shipped", "n3"])
-def test_construction_is_a_feasible_warm_start_2d(tmp_path: Path, family: RcpFamily | None) -> None:
-    """The shipped mission solves at its horizon from the construction in ~10 s."""
-    if family is None:
+@pytest.mark.parametrize("family", ["shipped", "n3"])
+def test_construction_is_a_feasible_warm_start_2d(
+    family: str, request: pytest.FixtureRequest
+) -> None:
+    """The shipped mission and RcpFamily(3, 1) solve at their horizons from the construction
+    (the shipped one in ~10 s)."""
+    if family == "shipped":
         path = SHIPPED
         sol = solve_file(path, SolveSettings(time_limit=120, gap=1.0)).solution
     else:
-        path, sol = _warm(tmp_path, family)
+        path, sol = request.getfixturevalue("warm_n3")
     assert sol.status in ("optimal", "feasible")
     assert sol.solver["start_used"] == "plugin"
     assert sol.time_grid.steps == model_steps(load_mission(path)).steps
@@ -228,8 +237,8 @@ def test_construction_needs_its_steps(tmp_path: Path) -> None:
     assert fixings(built.ctx, []) == []
 
 
-def test_verifier_catches_a_collision_and_a_restart(tmp_path: Path) -> None:
-    _, sol = _warm(tmp_path, RcpFamily(uavs=3, seed=1))
+def test_verifier_catches_a_collision_and_a_restart(warm_n3: tuple[Path, Solution]) -> None:
+    _, sol = warm_n3
     data = sol.model_dump()
     a, b = data["uavs"][0], data["uavs"][1]
     t = len(a["t"]) // 2
@@ -248,11 +257,43 @@ def test_verifier_catches_a_collision_and_a_restart(tmp_path: Path) -> None:
 # --- sequential method ------------------------------------------------------------------------
 
 
+EVEN2 = RcpFamily(uavs=2, seed=1, even=True)
+
+
+@dataclass
+class CliRun:
+    path: Path
+    out: Path
+    code: int
+    data: dict[str, Any]
+
+
+@pytest.fixture(scope="module")
+def even2_cli(tmp_path_factory: pytest.TempPathFactory) -> CliRun:
+    """``uavdsl rcp solve EVEN2 --json --keep-going``, once for the module: the CLI test reads
+    its files, the sequential method's test its result (the CLI prints what the method found)."""
+    folder = tmp_path_factory.mktemp("rcp-even2")
+    path, out = write(folder, EVEN2), folder / "plan"
+    code, text = cli("rcp", "solve", path, "-o", out, "--time-limit", 240, "--json", "--keep-going")
+    return CliRun(path, out, code, json.loads(text.splitlines()[-1]))
+
+
+def _from_cli(run: CliRun) -> SequentialResult:
+    """The sequential method's result as ``uavdsl rcp solve --json`` printed it."""
+    d = run.data
+    res = SequentialResult(d["t_min"], d["t_lower"], d["t_upper"], d["t_construction"], None)
+    res.t_best = d["t_best"]
+    res.iterations = [Iteration(**it) for it in d["iterations"]]
+    res.solution = Solution.model_validate_json((run.out / "solution.json").read_text("utf-8"))
+    assert res.corollary1 == d["corollary1"] and res.status == d["status"]
+    return res
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize(
     "family",
     [
-        RcpFamily(uavs=2, seed=1, even=True),
+        EVEN2,  # through the CLI (even2_cli): the same search, 240 s per iteration
         # seed 3: T_min = T_lower + 1 in ~35 s (seed 1 needs ~120 s, most of it to prove
         # T = 40 infeasible; seed 2 leaves two horizons undecided at 240 s)
         RcpFamily(uavs=3, seed=3),
@@ -260,9 +301,15 @@ def test_verifier_catches_a_collision_and_a_restart(tmp_path: Path) -> None:
     ],
     ids=lambda f: f.name,
 )
-def test_sequential_method_finds_t_min(tmp_path: Path, family: RcpFamily) -> None:
-    path = write(tmp_path, family)
-    res = solve_sequential(path, time_limit=240, keep_going=True)
+def test_sequential_method_finds_t_min(
+    tmp_path: Path, family: RcpFamily, request: pytest.FixtureRequest
+) -> None:
+    if family is EVEN2:
+        run: CliRun = request.getfixturevalue("even2_cli")
+        path, res = run.path, _from_cli(run)
+    else:
+        path = write(tmp_path, family)
+        res = solve_sequential(path, time_limit=240, keep_going=True)
     assert res.t_best is not None and res.solution is not None
     assert res.t_lower <= res.t_best <= max(res.t_upper, res.t_construction)
     assert res.iterations[0].t == res.t_lower
@@ -279,33 +326,13 @@ def test_sequential_method_finds_t_min(tmp_path: Path, family: RcpFamily) -> Non
 
 
 @pytest.mark.slow
-def test_rcp_solve_cli_writes_the_plan(tmp_path: Path) -> None:
-    path = write(tmp_path, RcpFamily(uavs=2, seed=1, even=True))
-    out = tmp_path / "plan"
-    code, text = cli("rcp", "solve", path, "-o", out, "--time-limit", 120, "--json", "--keep-going")
-    data = json.loads(text.splitlines()[-1])
-    assert code in (0, 3)
+def test_rcp_solve_cli_writes_the_plan(even2_cli: CliRun) -> None:
+    data, out = even2_cli.data, even2_cli.out
+    assert even2_cli.code in (0, 3)
     assert set(data) >= {"t_min", "t_lower", "t_upper", "iterations"}
     sol = Solution.model_validate_json((out / "solution.json").read_text(encoding="utf-8"))
     assert sol.time_grid.steps == data["t_best"]
     assert (out / "trajectory.csv").exists()
-
-
-# --- batch runner -----------------------------------------------------------------------------
-
-
-def _square(x: int) -> int:
-    if x == 3:
-        raise ValueError("three")
-    return x * x
-
-
-@pytest.mark.parametrize("workers", [1, 2])
-def test_batch_runner_reports_every_job(workers: int) -> None:
-    done = {d.key: d for d in run_batch([Job(x, _square, (x,)) for x in range(6)], workers)}
-    assert sorted(done) == list(range(6))
-    assert [done[x].value for x in (0, 1, 2, 4, 5)] == [0, 1, 4, 16, 25]
-    assert done[3].error == "ValueError: three" and not done[3].ok
 
 
 # --- hostile input ----------------------------------------------------------------------------
@@ -326,6 +353,10 @@ def test_threads_and_workers_beyond_the_cores_are_refused(tmp_path: Path) -> Non
 
 @pytest.mark.slow
 def test_sigterm_ends_the_search_without_a_half_written_folder(tmp_path: Path) -> None:
+    """SIGTERM while HiGHS searches T = 40 (after T = 39 was settled: the search has begun, no
+    plan yet) ends the search with 143 and leaves neither the output folder nor a staging one.
+
+    The signal waits for the child's own report of T = 39 on stderr, not for a clock."""
     import signal
     import subprocess
     import sys
@@ -334,19 +365,25 @@ def test_sigterm_ends_the_search_without_a_half_written_folder(tmp_path: Path) -
     out = tmp_path / "plan"
     proc = subprocess.Popen(
         [str(Path(sys.executable).parent / "uavdsl"), "rcp", "solve", str(path), "-o", str(out)],
-        stdout=subprocess.PIPE,
+        stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
         text=True,
     )
     assert proc.stderr is not None
-    settled = ""
-    for line in proc.stderr:  # wait for the event, not for a time: the first T settled
-        if line.startswith("T = "):
-            settled = line
-            break
-    assert settled.startswith("T = 39: infeasible"), settled  # T = 40 takes about 40 s more
-    proc.send_signal(signal.SIGTERM)
-    _, err = proc.communicate()  # a hang is caught by pytest's timeout
+    seen: list[str] = []
+    try:
+        for line in proc.stderr:  # one line per settled horizon: "T = 39: infeasible (...) in ..."
+            seen.append(line)
+            if line.startswith("T = "):
+                break
+        assert seen and seen[-1].startswith("T = 39: infeasible"), "".join(seen)
+        proc.send_signal(signal.SIGTERM)  # T = 40 takes HiGHS far longer than T = 39 did
+        err = "".join(seen) + proc.stderr.read()  # to the end of the output: the child exited
+        proc.wait(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
     assert proc.returncode == 143
     assert "interrupted by SIGTERM" in err
     assert not out.exists()

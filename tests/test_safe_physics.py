@@ -10,21 +10,28 @@ radio range. (Grounded UAVs drifting with the wind: tests/test_wind.py.)
 from __future__ import annotations
 
 import math
+from pathlib import Path
+from typing import TypeVar
 
 import pytest
 from pyomo.repn import generate_standard_repn
 
+from uavdsl import testing
 from uavdsl.assembly.builder import build_model
 from uavdsl.derive import derived_parameters
 from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.problems import MissionError, format_path
 from uavdsl.pipeline import Solved, settings_for, solve_loaded, solve_text
+from uavdsl.testing import variant
 from uavdsl.verify import verify_solution
+
+#: A solve of pipeline.solve_* or of uavdsl.testing.solve (the shared ones of conftest).
+S = TypeVar("S", Solved, testing.Solved)
 
 HERON_STALL, HERON_TOP = 130.0, 232.0
 
 
-def _ok(solved: Solved) -> Solved:
+def _ok(solved: S) -> S:
     report = verify_solution(solved.solution, solved.mission)
     assert report.ok, "\n".join(report.lines())
     return solved
@@ -114,25 +121,20 @@ def test_missions_flying_the_slowest_and_the_fastest_band_never_stall(
 
 # --- 3. take-off and landing phases ----------------------------------------------------------
 
-PHASES = """
-name: phases
-time: {steps: 6, dt: 0.1, fine_steps: 5}
-area: {min: [0, 0, 0], max: [200, 200, 5]}
-uavs:
-  - {id: H, type: rq-5a-hunter, start: [20, 20, 0], overrides: {max_acceleration: 9000}}
-waypoints:
-  - {id: W, position: [40, 30, 0]}
-flight_dynamics: {}
-"""
+#: slow-hunter.yaml with flight_dynamics: the Hunter's ā = 9000 km/h² is too low to reach v̲ in
+#: one fine step.
+PHASES = variant(Path(__file__).parent / "missions" / "slow-hunter.yaml", "flight_dynamics: {}")
 HUNTER_STALL = 167.0
 
 
-def test_take_off_and_landing_phases_are_slow_and_burn_fuel() -> None:
+def test_take_off_and_landing_phases_are_slow_and_burn_fuel(
+    slow_hunter_phases: testing.Solved,
+) -> None:
     """ā Δt_f = 150 km/h < v̲ = 167 km/h: the Hunter needs a take-off and a landing phase
     without a band. There it flies at most v̲ (the paper's (2.8'') without a band) and burns the
     phase fuel flow, by default the highest flow of the lowest altitude band (0.44 kg/min):
-    before, it could fly 204 km/h there on no fuel at all."""
-    solved = _ok(solve_text(PHASES))
+    before, it could fly 204 km/h there on no fuel at all. (PHASES, solved once: conftest.)"""
+    solved = _ok(slow_hunter_phases)
     tr, grid, u = solved.solution.uavs[0], solved.mission.grid, solved.mission.uavs["H"]
     phases = [k for k in grid.K if tr.airborne[k] and tr.band[k] is None]
     assert len(phases) == 2  # t̄ = 1: one step each for take-off and landing
@@ -242,12 +244,17 @@ airspaces:
 """
 
 
-def test_the_flown_arc_stays_outside_round_a_corner() -> None:
+@pytest.fixture(scope="module")
+def corner() -> Solved:
+    return _ok(solve_text(CORNER))
+
+
+def test_the_flown_arc_stays_outside_round_a_corner(corner: Solved) -> None:
     """Out to W1 and W2 and home round a box: the shortest path hugs its corners. With the
     samples and chords held outside only, the flown parabola cut 1.1 km into the box on the
     way home (n_f = 1: up to ā Δt_f²/8 = 8.3 km); the control point of every arc is held to the
     same side now, and the exact arc check of the verifier passes."""
-    solved = _ok(solve_text(CORNER))
+    solved = corner
     assert [v.waypoint for v in solved.solution.uavs[0].visits] == ["W1"]
     report = verify_solution(solved.solution)
     assert report.checks["airspace_arcs"] == solved.mission.grid.n_fine
@@ -284,12 +291,12 @@ def test_a_waypoint_just_inside_range_plus_radius_is_visitable() -> None:
     assert beyond.uavs[0].visits == []
 
 
-def test_the_plot_draws_the_flown_arcs_through_the_fine_points() -> None:
+def test_the_plot_draws_the_flown_arcs_through_the_fine_points(corner: Solved) -> None:
     """The plotted track is the flown parabola: it passes every fine point (so the plan and the
     picture agree) and, between them, bends where the chord would not."""
     from uavdsl.drawing.figure import flown_track
 
-    solved = _ok(solve_text(CORNER))
+    solved = corner
     tr, dt = solved.solution.uavs[0], solved.mission.grid.dt_fine
     xs, ys = flown_track(tr, dt, samples=4)
     assert len(xs) == 4 * (len(tr.t) - 1) + 1

@@ -11,26 +11,23 @@ import zipfile
 from pathlib import Path
 
 import pytest
-from typer.testing import CliRunner
 
 from uavdsl import __version__
-from uavdsl.cli import app
 from uavdsl.loading.loader import load_mission
+from uavdsl.testing import Invoke
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _run(*args: str) -> object:
-    return CliRunner().invoke(app, list(args))
-
-
-def test_version() -> None:
-    result = _run("--version")
+def test_version(invoke: Invoke) -> None:
+    result = invoke("--version")
     assert result.exit_code == 0 and result.output.strip() == f"uavdsl {__version__}"
 
 
-def test_init_writes_a_mission_that_validates_with_a_working_modeline(tmp_path: Path) -> None:
-    result = _run("init", "survey", "-o", str(tmp_path))
+def test_init_writes_a_mission_that_validates_with_a_working_modeline(
+    tmp_path: Path, invoke: Invoke
+) -> None:
+    result = invoke("init", "survey", "-o", str(tmp_path))
     assert result.exit_code == 0, result.output
     path = tmp_path / "survey.yaml"
     mission = load_mission(path)
@@ -40,16 +37,18 @@ def test_init_writes_a_mission_that_validates_with_a_working_modeline(tmp_path: 
     assert first.startswith("# yaml-language-server: $schema=file://")
     schema = Path(first.split("file://", 1)[1])
     assert json.loads(schema.read_text())["$id"].endswith("/mission.schema.json")
-    again = _run("init", "survey", "-o", str(tmp_path))
+    again = invoke("init", "survey", "-o", str(tmp_path))
     assert again.exit_code == 2 and "--force" in again.output
-    bad = _run("init", "no spaces", "-o", str(tmp_path))
+    bad = invoke("init", "no spaces", "-o", str(tmp_path))
     assert bad.exit_code == 2 and not (tmp_path / "no spaces.yaml").exists()
 
 
 @pytest.mark.slow
-def test_the_starter_mission_solves_to_optimality_and_exports_a_plan(tmp_path: Path) -> None:
-    assert _run("init", "starter", "-o", str(tmp_path)).exit_code == 0
-    result = _run(
+def test_the_starter_mission_solves_to_optimality_and_exports_a_plan(
+    tmp_path: Path, invoke: Invoke
+) -> None:
+    assert invoke("init", "starter", "-o", str(tmp_path)).exit_code == 0
+    result = invoke(
         "solve", str(tmp_path / "starter.yaml"), "-o", str(tmp_path / "out"), "--json",
         "--export", "qgc",
     )  # fmt: skip
@@ -61,12 +60,12 @@ def test_the_starter_mission_solves_to_optimality_and_exports_a_plan(tmp_path: P
     assert plan["fileType"] == "Plan" and plan["mission"]["items"]
 
 
-def test_examples_lists_and_copies_every_shipped_mission(tmp_path: Path) -> None:
-    listed = _run("examples", "--json")
+def test_examples_lists_and_copies_every_shipped_mission(tmp_path: Path, invoke: Invoke) -> None:
+    listed = invoke("examples", "--json")
     assert listed.exit_code == 0
     names = {e["name"] for e in json.loads(listed.stdout)}
     assert names == {p.stem for p in (ROOT / "missions").glob("*.yaml")}
-    copied = _run("examples", "--copy", "quickstart", "-o", str(tmp_path))
+    copied = invoke("examples", "--copy", "quickstart", "-o", str(tmp_path))
     assert copied.exit_code == 0, copied.output
     text = (tmp_path / "quickstart.yaml").read_text()
     assert text.splitlines()[0].startswith("# yaml-language-server: $schema=file://")
@@ -75,28 +74,28 @@ def test_examples_lists_and_copies_every_shipped_mission(tmp_path: Path) -> None
         == (ROOT / "missions" / "quickstart.yaml").read_text().split("\n", 1)[1]
     )
     assert load_mission(tmp_path / "quickstart.yaml").name == "quickstart"
-    assert _run("examples", "--copy", "quickstart", "-o", str(tmp_path)).exit_code == 2
-    missing = _run("examples", "--copy", "nope", "-o", str(tmp_path))
+    assert invoke("examples", "--copy", "quickstart", "-o", str(tmp_path)).exit_code == 2
+    missing = invoke("examples", "--copy", "nope", "-o", str(tmp_path))
     assert missing.exit_code == 2 and "uavdsl examples" in missing.output
 
 
-def test_json_reports_are_json(tmp_path: Path) -> None:
+def test_json_reports_are_json(tmp_path: Path, invoke: Invoke) -> None:
     quick = str(ROOT / "missions" / "quickstart.yaml")
-    ok = json.loads(_run("validate", quick, "--json").stdout)
+    ok = json.loads(invoke("validate", quick, "--json").stdout)
     assert ok["ok"] is True and ok["waypoints"] == ["harbour", "bridge", "lighthouse"]
     broken = tmp_path / "b.yaml"
     broken.write_text(
         (ROOT / "missions" / "quickstart.yaml").read_text().replace("steps: 12", "steps: 0")
     )
-    bad = _run("validate", str(broken), "--json")
+    bad = invoke("validate", str(broken), "--json")
     assert bad.exit_code == 2
     (problem,) = json.loads(bad.stdout)["problems"]
     assert problem["path"] == "time.steps" and problem["line"] == 16
-    plugins = json.loads(_run("plugins", "--json").stdout)
+    plugins = json.loads(invoke("plugins", "--json").stdout)
     assert {"core", "airspaces", "wind"} <= {p["name"] for p in plugins}
-    built = json.loads(_run("build", quick, "--stats", "--json").stdout)
+    built = json.loads(invoke("build", quick, "--stats", "--json").stdout)
     assert built["rows"] > 0 and sum(f["rows"] for f in built["families"]) == built["rows"]
-    derived = json.loads(_run("derive", quick, "--json").stdout)
+    derived = json.loads(invoke("derive", quick, "--json").stdout)
     assert "UAV-1" in derived
 
 

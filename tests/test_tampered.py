@@ -13,10 +13,10 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from typer.testing import CliRunner
 
-from uavdsl.cli import EXIT_OK, EXIT_SOLVER_ERROR, app
+from uavdsl.cli import EXIT_OK, EXIT_SOLVER_ERROR
 from uavdsl.results.files import read_solution, trajectory_csv
+from uavdsl.testing import Invoke
 from uavdsl.verify import verify_result, verify_solution
 
 CORPUS = Path(__file__).parent / "data" / "tampered"
@@ -28,21 +28,21 @@ def _valid() -> dict[str, Any]:
     return data
 
 
-def test_the_untouched_plan_passes() -> None:
-    result = CliRunner().invoke(app, ["verify", str(CORPUS / "valid.json")])
+def test_the_untouched_plan_passes(invoke: Invoke) -> None:
+    result = invoke("verify", str(CORPUS / "valid.json"))
     assert result.exit_code == EXIT_OK, result.output
     assert result.output.splitlines()[-1].startswith("verification passed:")
     assert "trajectory.csv" not in result.output  # a lone file has no table beside it
 
 
-def test_the_untouched_folder_passes_with_its_table_checked(tmp_path: Path) -> None:
+def test_the_untouched_folder_passes_with_its_table_checked(tmp_path: Path, invoke: Invoke) -> None:
     """The valid plan as ``uavdsl solve`` leaves it: solution.json and the writer's table."""
     sol = read_solution(CORPUS / "valid.json")
     (tmp_path / "solution.json").write_bytes((CORPUS / "valid.json").read_bytes())
     (tmp_path / "trajectory.csv").write_text(trajectory_csv(sol), encoding="utf-8")
     rows = len(sol.uavs) * len(sol.time_grid.t)
     for target in (tmp_path, tmp_path / "solution.json"):
-        result = CliRunner().invoke(app, ["verify", str(target)])
+        result = invoke("verify", str(target))
         assert result.exit_code == EXIT_OK, result.output
         assert f"trajectory.csv: {rows} checked, ok" in result.output.splitlines()
     # the same table re-printed with CRLF and 12 significant digits is still the same table
@@ -74,7 +74,9 @@ def test_the_corpus_folders_hold_the_valid_solution() -> None:
         assert verify_solution(read_solution(CORPUS / name)).ok
 
 
-def test_a_version_1_file_without_requested_gap_still_verifies(tmp_path: Path) -> None:
+def test_a_version_1_file_without_requested_gap_still_verifies(
+    tmp_path: Path, invoke: Invoke
+) -> None:
     """Files written before requested_gap: the gap asked for is unknown, a note, no failure."""
     data = _valid()
     del data["requested_gap"]
@@ -84,7 +86,7 @@ def test_a_version_1_file_without_requested_gap_still_verifies(tmp_path: Path) -
     report = verify_solution(read_solution(path))
     assert report.ok, "\n".join(report.lines())
     assert "requested gap unknown" in report.skipped["summary"]
-    result = CliRunner().invoke(app, ["verify", str(path)])
+    result = invoke("verify", str(path))
     assert result.exit_code == EXIT_OK, result.output
     assert any(
         line.startswith("summary: 1 checked, ok (requested gap unknown")
@@ -157,9 +159,11 @@ def test_the_corpus_covers_every_kind_of_tampering_the_issue_lists() -> None:
 
 
 @pytest.mark.parametrize("entry", ENTRIES, ids=[e["file"] for e in ENTRIES])
-def test_each_tampering_is_caught_with_uav_time_and_amount(entry: dict[str, Any]) -> None:
+def test_each_tampering_is_caught_with_uav_time_and_amount(
+    entry: dict[str, Any], invoke: Invoke
+) -> None:
     path = CORPUS / entry["file"]
-    result = CliRunner().invoke(app, ["verify", str(path)])
+    result = invoke("verify", str(path))
     assert result.exit_code == EXIT_SOLVER_ERROR, result.output
     assert "verification FAILED" in result.output
 

@@ -9,32 +9,23 @@ import re
 import subprocess
 import sys
 import textwrap
+import threading
 from pathlib import Path
+from typing import Any
 
 import pytest
-from typer.testing import CliRunner, Result
+from typer.testing import Result
 
-from uavdsl.cli import app
 from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.problems import MissionError
 from uavdsl.mission.source import MAX_BYTES, MAX_DEPTH, MAX_NODES
+from uavdsl.testing import invoke, mission_text
 
 # Line/column landmarks of BASE, used throughout:
 #   2:8 time.steps   2:19 time.dt    5:5 uavs[0]   5:17 uavs[0].type   5:33 uavs[0].start
 #   7:5 waypoints[0]   7:16 waypoints[0].position   7:39 waypoints[0].window
-BASE = textwrap.dedent(
-    """\
-    name: t
-    time: {steps: 10, dt: 0.1, fine_steps: 1}
-    area: {min: [0, 0, 0], max: [200, 200, 14]}
-    uavs:
-      - {id: UAV-1, type: heron-tp, start: [20, 20, 0]}
-    waypoints:
-      - {id: WP-1, position: [60, 30, 0], window: [0.2, 0.6]}
-    """
-)
+BASE = mission_text(Path(__file__).parent / "missions" / "one-heron.yaml")
 
-runner = CliRunner()
 _LINE = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<col>\d+): (?P<path>.+?): (?P<msg>.*)$")
 
 Expected = tuple[int, int, str, str]  # line, column, yaml path, message fragment
@@ -50,11 +41,8 @@ def write(tmp_path: Path, text: str | bytes, name: str = "mission.yaml") -> Path
 
 
 def validate(path: Path | str, *args: str) -> Result:
-    result = runner.invoke(app, ["validate", str(path), *args])
-    assert "Traceback" not in result.output
-    assert result.exception is None or isinstance(result.exception, SystemExit), result.output
-    assert "internal error" not in result.output
-    return result
+    """``uavdsl validate PATH``: never a traceback, an internal error or an exception."""
+    return invoke("validate", path, *args)
 
 
 def problems(result: Result, file: Path | str) -> list[tuple[int, int, str, str]]:
@@ -217,16 +205,29 @@ def test_duplicate_key_is_reported_with_schema_errors(tmp_path: Path) -> None:
     )
 
 
-def test_alias_bomb_stops_fast(tmp_path: Path) -> None:
+def test_alias_bomb_stops_fast(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """9**9 values through aliases: refused after converting at most MAX_NODES of them (the
+    work is bounded by the count, whatever the machine)."""
+    from uavdsl.mission import source
+
     rows = ['a: &a ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]']
     for prev, cur in zip("abcdefgh", "bcdefghi", strict=True):
         rows.append(f"{cur}: &{cur} [{', '.join([f'*{prev}'] * 9)}]")  # 9**9 values in the end
-    # the refusal itself says the expansion stopped at MAX_NODES values, not at 9**9
+    converted = 0
+    convert = source._Converter.convert
+
+    def counted(self: Any, node: Any, path: Any) -> Any:
+        nonlocal converted
+        converted += 1
+        return convert(self, node, path)
+
+    monkeypatch.setattr(source._Converter, "convert", counted)
     check(
         tmp_path,
         "\n".join(rows) + "\n",
         (6, 1, "f", f"the document expands to more than {MAX_NODES} values through its aliases"),
     )
+    assert MAX_NODES < converted <= MAX_NODES + 1  # stopped at the cap, not at 9**9 = 387 420 489
 
 
 @pytest.mark.parametrize(
@@ -335,11 +336,36 @@ def test_utf8_bom_is_fine(tmp_path: Path) -> None:
     check(tmp_path, "\ufeff".encode() + BASE.encode(), code=0)
 
 
-def test_huge_file_is_refused_fast(tmp_path: Path) -> None:
+def test_huge_file_is_refused_fast(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Refused by its size before it is parsed; a file of 16 GiB is refused the same way, so no
+    more than MAX_BYTES + 1 bytes are ever read."""
+    from uavdsl.mission import source
+
+    read = 0
+    os_read = os.read
+
+    def counted(fd: int, n: int) -> bytes:
+        nonlocal read
+        chunk = os_read(fd, n)
+        if threading.current_thread() is threading.main_thread():  # not xdist's own channel
+            read += len(chunk)
+        return chunk
+
+    def composed(*args: object) -> None:
+        raise AssertionError("a file above MAX_BYTES was parsed")
+
+    monkeypatch.setattr(os, "read", counted)
+    monkeypatch.setattr(source, "_compose", composed)
     path = write(tmp_path, BASE + ("# padding " * 10 + "\n") * (MAX_BYTES // 100))
-    result = validate(path)  # refused by its size, before any parsing
-    assert result.exit_code == 2
-    assert f"{path}: <root>: the file is larger than {MAX_BYTES} bytes" in result.output
+    sparse = tmp_path / "sparse.yaml"
+    with sparse.open("wb") as f:
+        f.write(BASE.encode())
+        f.truncate(2**34)  # a hole: 16 GiB long, no disk used
+    for target in (path, sparse):
+        result = validate(target)
+        assert result.exit_code == 2
+        assert f"{target}: <root>: the file is larger than {MAX_BYTES} bytes" in result.output
+    assert read <= 2 * (MAX_BYTES + 1)
 
 
 # --- the schema: types, keys, units, numbers ------------------------------------------------------
@@ -545,7 +571,6 @@ def test_missing_keys_are_named_at_the_parent(tmp_path: Path) -> None:
             id="unknown-unit",
         ),
         pytest.param('"3 +/ )"', "cannot read '3 +/ )' as a number with a unit", id="garbage"),
-        pytest.param('"9**9**9 h"', "cannot read '9**9**9 h'", id="power-tower"),
         pytest.param('"h"', "cannot read 'h' as a number with a unit", id="no-number"),
         pytest.param(
             '"3"', "'3' has no unit; write a plain number (in h) or add a unit", id="no-unit"
@@ -949,7 +974,12 @@ def _script() -> str:
 
 
 def test_console_script_reports_errors(tmp_path: Path) -> None:
-    path = write(tmp_path, BASE.replace("waypoints:", "waypionts:").replace("dt: 0.1", "dt: .nan"))
+    """In a process of its own, so that a hang fails here (the timeout is far above the second
+    it takes) instead of stalling the run: ``"9**9**9 km/h"`` is refused unread (pint would
+    compute a number of 370 million digits)."""
+    tower = 'start: [20, 20, 0], overrides: {max_speed: "9**9**9 km/h"}}'
+    text = BASE.replace("waypoints:", "waypionts:").replace("dt: 0.1", "dt: .nan")
+    path = write(tmp_path, text.replace("start: [20, 20, 0]}", tower))
     proc = subprocess.run(
         [_script(), "validate", str(path)], capture_output=True, text=True, timeout=120
     )
@@ -957,8 +987,10 @@ def test_console_script_reports_errors(tmp_path: Path) -> None:
     assert "Traceback" not in proc.stderr + proc.stdout
     assert proc.stderr.splitlines() == [
         f"{path}:2:19: time.dt: must be a finite number, got nan",
+        f"{path}:5:65: uavs[0].overrides.max_speed: cannot read '9**9**9 km/h' as a number with "
+        "a unit; write e.g. '1.5 km/h'",
         f"{path}:6:1: waypionts: unknown key 'waypionts'; did you mean 'waypoints'?",
-        f"{path}: 2 errors",
+        f"{path}: 3 errors",
     ]
 
 
