@@ -65,8 +65,16 @@ def solve(
     gap: Annotated[
         float | None, typer.Option("--gap", help="Relative MIP gap.", show_default=False)
     ] = None,
-    threads: Annotated[int | None, typer.Option("--threads", show_default=False)] = None,
-    seed: Annotated[int | None, typer.Option("--seed", show_default=False)] = None,
+    threads: Annotated[
+        int | None,
+        typer.Option(
+            "--threads", help="HiGHS threads, at most the cores here.", show_default=False
+        ),
+    ] = None,
+    seed: Annotated[
+        int | None,
+        typer.Option("--seed", help="HiGHS random seed (>= 0).", show_default=False),
+    ] = None,
     start: Annotated[
         StartKind | None,
         typer.Option("--start", help="Starting solution: routes (default), grounded or none."),
