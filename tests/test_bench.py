@@ -38,7 +38,7 @@ from uavdsl.bench.report import (
 )
 from uavdsl.bench.run import COLUMNS, read_rows, run_bench
 from uavdsl.bench.spec import load_spec
-from uavdsl.cli import EXIT_INVALID, EXIT_OK
+from uavdsl.cli.support import EXIT_INVALID, EXIT_OK
 from uavdsl.loading.loader import load_mission, load_mission_text
 from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.problems import MissionError

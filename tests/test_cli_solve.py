@@ -29,7 +29,7 @@ from pyomo.contrib.solver.common.results import SolutionStatus, TerminationCondi
 from typer.testing import Result
 
 import uavdsl
-from uavdsl.cli import (
+from uavdsl.cli.support import (
     EXIT_FEASIBLE,
     EXIT_INFEASIBLE,
     EXIT_INVALID,

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from uavdsl.cli import EXIT_OK, EXIT_SOLVER_ERROR
+from uavdsl.cli.support import EXIT_OK, EXIT_SOLVER_ERROR
 from uavdsl.contract.plugin import Views
 from uavdsl.contract.registry import Registry, discover
 from uavdsl.loading.loader import load_mission_text

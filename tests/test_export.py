@@ -22,7 +22,8 @@ from typer.testing import CliRunner, Result
 
 from uavdsl.assembly.builder import build_model
 from uavdsl.assembly.stats import family_stats
-from uavdsl.cli import EXIT_INVALID, EXIT_OK, app
+from uavdsl.cli import app
+from uavdsl.cli.support import EXIT_INVALID, EXIT_OK
 from uavdsl.contract.registry import discover
 from uavdsl.loading.loader import load_mission
 from uavdsl.testing import invoke

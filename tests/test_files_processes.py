@@ -24,21 +24,14 @@ from typing import Any
 
 import pytest
 
-from uavdsl.cli import EXIT_INVALID, EXIT_OK, EXIT_SOLVER_ERROR
-from uavdsl.cli.support import available_cores
+from uavdsl.cli.support import EXIT_INVALID, EXIT_OK, EXIT_SOLVER_ERROR, available_cores
 from uavdsl.results import files
 from uavdsl.results.files import OutputFolder, OutputLockedError, read_bounded
 from uavdsl.solver.backend import RunRequest, RunResult, Termination
 from uavdsl.solver.fake import FakeBackend
-from uavdsl.solver.highs import (
-    Interrupted,
-    InterruptGuard,
-    LogStream,
-    SolveSettings,
-    current_guard,
-    solve_model,
-)
+from uavdsl.solver.highs import LogStream, SolveSettings, solve_model
 from uavdsl.solver.highs_backend import HighsBackend
+from uavdsl.solver.interrupts import Interrupted, InterruptGuard, current_guard
 from uavdsl.solver.selection import use_backend
 from uavdsl.testing import invoke
 

@@ -20,7 +20,7 @@ import pytest
 import yaml
 from typer.testing import Result
 
-from uavdsl.cli import EXIT_INVALID, EXIT_OK
+from uavdsl.cli.support import EXIT_INVALID, EXIT_OK
 from uavdsl.loading.loader import load_mission, load_mission_text
 from uavdsl.mission.problems import MissionError, Problem, condense, error, quoted, warning
 from uavdsl.testing import invoke, mission_text

@@ -14,7 +14,7 @@ from typing import Any
 
 import pytest
 
-from uavdsl.cli import EXIT_OK, EXIT_SOLVER_ERROR
+from uavdsl.cli.support import EXIT_OK, EXIT_SOLVER_ERROR
 from uavdsl.results.files import read_solution, trajectory_csv
 from uavdsl.testing import Invoke
 from uavdsl.verify import verify_result, verify_solution

@@ -18,7 +18,8 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from uavdsl.cli import EXIT_INVALID, EXIT_SOLVER_ERROR, app
+from uavdsl.cli import app
+from uavdsl.cli.support import EXIT_INVALID, EXIT_SOLVER_ERROR
 from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.loaded import LoadedMission
 from uavdsl.pipeline import Solved, solve_text

@@ -31,33 +31,9 @@ from typing import Annotated, Any
 import typer
 
 from uavdsl.cli import bench, build, check, plots, project, solve
-from uavdsl.cli.support import (
-    EXIT_FEASIBLE,
-    EXIT_INFEASIBLE,
-    EXIT_INTERNAL,
-    EXIT_INVALID,
-    EXIT_NO_SOLUTION,
-    EXIT_OK,
-    EXIT_SOLVER_ERROR,
-    STATUS_EXIT,
-    err,
-    out,
-)
+from uavdsl.cli.support import EXIT_INTERNAL, EXIT_OK, err, out
 
-__all__ = [
-    "COMMANDS_GROUP",
-    "EXIT_FEASIBLE",
-    "EXIT_INFEASIBLE",
-    "EXIT_INTERNAL",
-    "EXIT_INVALID",
-    "EXIT_NO_SOLUTION",
-    "EXIT_OK",
-    "EXIT_SOLVER_ERROR",
-    "STATUS_EXIT",
-    "add_command_groups",
-    "app",
-    "main",
-]
+__all__ = ["COMMANDS_GROUP", "add_command_groups", "app", "main"]
 
 app = typer.Typer(
     name="uavdsl",

@@ -38,7 +38,8 @@ if TYPE_CHECKING:  # the commands import lazily: `uavdsl --help` stays fast
     from uavdsl.assembly.builder import BuiltModel
     from uavdsl.results.files import OutputFolder
     from uavdsl.results.solution import Solution
-    from uavdsl.solver.highs import InterruptGuard, SolveSettings
+    from uavdsl.solver.highs import SolveSettings
+    from uavdsl.solver.interrupts import InterruptGuard
 
 
 class StartKind(StrEnum):
@@ -118,7 +119,7 @@ def solve(
     from uavdsl.assembly.builder import build_model
     from uavdsl.pipeline import settings_for, within_budget
     from uavdsl.results.files import OutputFolder, default_output_dir
-    from uavdsl.solver.highs import InterruptGuard
+    from uavdsl.solver.interrupts import InterruptGuard
 
     began = time.perf_counter()  # the time limit is the budget from here to the written result
     cores = available_cores()
@@ -190,7 +191,7 @@ def _solve_into(
     recorded)."""
     from uavdsl.results.files import OutputWriteError
     from uavdsl.solver.extract import extract_solution
-    from uavdsl.solver.highs import Interrupted
+    from uavdsl.solver.interrupts import Interrupted
     from uavdsl.solver.progress import ProgressDisplay
     from uavdsl.solver.start import solve_with_start
 

@@ -140,7 +140,7 @@ def handled(fn: _F) -> _F:
         from uavdsl.mission.problems import MissionError, condense
         from uavdsl.results.files import FilesError
         from uavdsl.safe_read import UnreadableFile
-        from uavdsl.solver.highs import Interrupted
+        from uavdsl.solver.interrupts import Interrupted
 
         try:
             return fn(*args, **kwargs)

@@ -35,18 +35,15 @@ from typing import Any, TextIO
 from uavdsl.results.objective import relative_gap, within_gap
 from uavdsl.results.solution import RequestedGap, Status
 from uavdsl.solver.backend import RunRequest, RunResult, SolverBackend, Termination
-from uavdsl.solver.interrupts import Interrupted, InterruptGuard, current_guard
+from uavdsl.solver.interrupts import InterruptGuard, current_guard
 from uavdsl.solver.selection import new_backend
 
 __all__ = [
     "VIOLATION_TOL",
-    "InterruptGuard",
-    "Interrupted",
     "LogStream",
     "Progress",
     "SolveOutcome",
     "SolveSettings",
-    "current_guard",
     "parse_progress",
     "reusable_highs",
     "solve_model",

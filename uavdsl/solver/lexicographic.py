@@ -29,13 +29,8 @@ import pyomo.environ as pyo
 
 from uavdsl.assembly.builder import BuiltModel
 from uavdsl.results.objective import bounds_sum, within_gap
-from uavdsl.solver.highs import (
-    Interrupted,
-    Progress,
-    SolveOutcome,
-    SolveSettings,
-    solve_model,
-)
+from uavdsl.solver.highs import Progress, SolveOutcome, SolveSettings, solve_model
+from uavdsl.solver.interrupts import Interrupted
 
 
 @dataclass(frozen=True)

@@ -33,13 +33,7 @@ from uavdsl.assembly.builder import BuiltModel
 from uavdsl.contract.build import CoreVars
 from uavdsl.contract.plugin import PlanningHints, call
 from uavdsl.solver.backend import SolverBackend
-from uavdsl.solver.highs import (
-    Progress,
-    SolveOutcome,
-    SolveSettings,
-    reusable_highs,
-    solve_model,
-)
+from uavdsl.solver.highs import Progress, SolveOutcome, SolveSettings, reusable_highs, solve_model
 from uavdsl.solver.lexicographic import solve_prepared
 from uavdsl.solver.relaxed import complete, solve_relaxed
 from uavdsl.solver.route_mip import plan_routes_exact
