@@ -32,3 +32,8 @@ altitude_bands:                  # per throttle band: loiter, cruise, military
     ceiling: 13.716 km
     descent_rate: [8 m/s, 24 m/s, 24 m/s]
     fuel_flow: [0.70 kg/min, 0.88 kg/min, 1.78 kg/min]
+# Take-off and landing of the exports and the model's final approach (not in the paper):
+takeoff_altitude: 150 m         # NAV_TAKEOFF climbs to this height above the field
+glide_slope: 4 deg              # steepest final-approach path angle
+approach_altitude: 300 m        # the final approach begins this high above the field
+max_bank: 30 deg                # turn radius v^2/(g tan 30 deg) = 230 m at 130 km/h

@@ -24,3 +24,8 @@ altitude_bands:                  # per throttle band: loiter, cruise, military
     ceiling: 4.572 km
     descent_rate: [2 m/s, 6 m/s, 6 m/s]
     fuel_flow: [0.14 kg/min, 0.17 kg/min, 0.32 kg/min]
+# Take-off and landing of the exports and the model's final approach (not in the paper):
+takeoff_altitude: 100 m         # NAV_TAKEOFF climbs to this height above the field
+glide_slope: 5 deg              # steepest final-approach path angle
+approach_altitude: 200 m        # the final approach begins this high above the field
+max_bank: 30 deg                # turn radius v^2/(g tan 30 deg) = 380 m at 167 km/h

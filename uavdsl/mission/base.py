@@ -20,6 +20,7 @@ if TYPE_CHECKING:  # to the type checker these are floats; at run time they conv
     FuelFlow: TypeAlias = float
     FuelPerClimb: TypeAlias = float
     Force: TypeAlias = float
+    Angle: TypeAlias = float
 else:
     Km = Quantity("km")
     Hours = Quantity("h")
@@ -30,6 +31,7 @@ else:
     FuelFlow = Quantity("kg/h")
     FuelPerClimb = Quantity("kg/km")
     Force = Quantity("kgf")
+    Angle = Quantity("deg")
 
 
 class Section(BaseModel):

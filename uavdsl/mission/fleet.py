@@ -83,6 +83,10 @@ class UavParams:
     climb_rates: tuple[tuple[float, ...], ...]  # v̄^{z,+}_{u,i,j}
     band_speeds: tuple[tuple[float, ...], ...]  # θ_{u,i,j}
     band_max_speeds: tuple[float, ...]  # v̄_{u,i}
+    takeoff_altitude: float = 0.1  # km above the airfield
+    glide_slope: float = 5.0  # degrees
+    approach_altitude: float = 0.3  # km above the airfield
+    max_bank: float = 30.0  # degrees
 
     @property
     def max_altitude(self) -> float:
@@ -268,9 +272,17 @@ def resolve_uav(
             band_max_speeds=tuple(
                 b.max_speed or max(s) for b, s in zip(bands, band_speeds, strict=True)
             ),
+            takeoff_altitude=_or(t.takeoff_altitude, UavParams.takeoff_altitude),
+            glide_slope=_or(t.glide_slope, UavParams.glide_slope),
+            approach_altitude=_or(t.approach_altitude, UavParams.approach_altitude),
+            max_bank=_or(t.max_bank, UavParams.max_bank),
         ),
         [],
     )
+
+
+def _or(value: float | None, default: float) -> float:
+    return default if value is None else value
 
 
 def _check_type(t: UavTypeSpec, where: YamlPath) -> list[Problem]:

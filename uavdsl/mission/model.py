@@ -13,6 +13,7 @@ from pydantic import AwareDatetime, BeforeValidator, Field, field_validator, mod
 
 from uavdsl.mission.base import (
     Acceleration,
+    Angle,
     Force,
     FuelFlow,
     FuelPerClimb,
@@ -147,6 +148,18 @@ class UavTypeSpec(Section):
     """Minimum flight altitude ``h̲_u = H_{u,0}``: floor of the lowest altitude band."""
     sensor_radius: Km | None = Field(default=None, gt=0)
     """Default operational distance ``δ_{u,w}`` to a waypoint (3-D, km)."""
+    takeoff_altitude: Km | None = Field(default=None, gt=0, le=3)
+    """Height above the airfield to which the exported ``NAV_TAKEOFF`` climbs straight ahead
+    before the first planned waypoint (ArduPlane ``TKOFF_ALT``; default 100 m)."""
+    glide_slope: Angle | None = Field(default=None, gt=0, le=20)
+    """Steepest path angle of the final approach (degrees, e.g. ``"4 deg"``; default 5°): the
+    model's last fine steps before a landing descend no steeper, straight in (docs/model.md)."""
+    approach_altitude: Km | None = Field(default=None, gt=0, le=5)
+    """Height above the airfield at which the final approach on the glide slope begins; sets
+    how many fine steps before a landing the glide-slope rows hold (default 300 m)."""
+    max_bank: Angle | None = Field(default=None, gt=0, le=60)
+    """Steepest bank angle the autopilot flies turns with (degrees; default 30°): the turn radius
+    ``v²/(g tan φ)`` the exports are checked against."""
     throttle_bands: list[ThrottleBand] | None = Field(default=None, min_length=1)
     """Throttle bands ``V_u``, slowest first."""
     altitude_bands: list[AltitudeBand] | None = Field(default=None, min_length=1)

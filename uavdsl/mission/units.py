@@ -27,6 +27,7 @@ MODEL_UNITS = {
     "kg/h": "fuel flow",
     "kg/km": "fuel per climbed distance",
     "kgf": "force",
+    "deg": "angle",
 }
 
 #: Plausible magnitudes per model unit: ``(smallest non-zero, largest)`` absolute value, checked
