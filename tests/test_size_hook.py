@@ -113,13 +113,14 @@ def test_a_wrong_size_is_named(registry: Registry) -> None:
         call(WrongSizePlugin(), "size", mission, None)
 
 
-#: (rows, columns, binaries, nonzeros) the estimate gave before it was split into the hooks.
+#: (rows, columns, binaries, nonzeros) the estimate gave before it was split into the hooks,
+#: plus the final approach's rows of each landing UAV (issue 19: ``core.glide_slope``).
 BEFORE_HOOKS = {
-    DATA / "all-plugins.yaml": (6611, 915, 465, 26364),
-    DATA / "cli" / "tiny.yaml": (429, 186, 90, 2903),
-    ROOT / "missions" / "quickstart.yaml": (2711, 816, 424, 16552),
-    ROOT / "missions" / "altitude-range-small.yaml": (6922, 994, 560, 27887),
-    ROOT / "missions" / "two-types-airspace.yaml": (7195, 1515, 883, 33842),
+    DATA / "all-plugins.yaml": (6627, 915, 465, 26428),
+    DATA / "cli" / "tiny.yaml": (433, 186, 90, 2919),
+    ROOT / "missions" / "quickstart.yaml": (2723, 816, 424, 16600),
+    ROOT / "missions" / "altitude-range-small.yaml": (6954, 994, 560, 28015),
+    ROOT / "missions" / "two-types-airspace.yaml": (7223, 1515, 883, 33954),
 }
 
 

@@ -77,6 +77,7 @@ from uavdsl.loading.size import (
     zone_steps,
 )
 from uavdsl.machine import available_cores
+from uavdsl.mission.altitude import Altitude, parse_altitude
 from uavdsl.mission.base import (
     Acceleration,
     Force,
@@ -93,12 +94,14 @@ from uavdsl.mission.base import (
 )
 from uavdsl.mission.fleet import UavParams, acceleration_from_thrust, given_endpoints
 from uavdsl.mission.geo import AREA_KEY, BASE_KEY, FRAME_KEY, LocalFrame, note_warning
+from uavdsl.mission.landing import approach_steps, glide_ratio, lands
 from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.model import Identifier
 from uavdsl.mission.points import Vec2, Vec3
 from uavdsl.mission.problems import MissionError, Problem, YamlPath, error, quoted, warning
 from uavdsl.mission.shapes import (
     HalfSpace3,
+    PrismSpec,
     ShapeSpec,
     boxes_outside,
     footprint,
@@ -206,6 +209,7 @@ __all__ = [
     "VISIT_LOSS_KM",
     "ZONE_TOL",
     "Acceleration",
+    "Altitude",
     "Box",
     "BuildContext",
     "BuildError",
@@ -240,6 +244,7 @@ __all__ = [
     "PluginCrash",
     "PluginError",
     "PluginSet",
+    "PrismSpec",
     "Problem",
     "ReplayUav",
     "ResolvedMission",
@@ -262,6 +267,7 @@ __all__ = [
     "Violation",
     "YamlPath",
     "acceleration_from_thrust",
+    "approach_steps",
     "arc_control",
     "arc_depth",
     "arc_interior",
@@ -287,9 +293,11 @@ __all__ = [
     "fmt_v",
     "footprint",
     "given_endpoints",
+    "glide_ratio",
     "halfspaces_per_step",
     "handled",
     "interior_volume",
+    "lands",
     "load_mission",
     "load_mission_data",
     "load_mission_text",
@@ -298,6 +306,7 @@ __all__ = [
     "objective_term",
     "out",
     "pair_gaps",
+    "parse_altitude",
     "per_uav",
     "polygon_for_loss",
     "position",

@@ -48,11 +48,13 @@ from uavdsl.plugin import (
     boundary_radius,
     box_max_dot,
     family,
+    lands,
     norm_cap,
     objective_term,
     selector,
     sphere_for_loss,
 )
+from uavdsl_plugins.core.approach import Approach, approach
 from uavdsl_plugins.core.checks import check_core
 from uavdsl_plugins.core.conflicts import clique_window, conflict_cliques, pair_gaps
 from uavdsl_plugins.core.reach import box_distance, reach_boxes
@@ -411,6 +413,70 @@ class CorePlugin(Plugin):
             [(u, k) for u in ctx.uavs for k in ctx.grid.K[:-1]],
             rule=lambda _m, u, k: m.b_plus[u, k] <= m.b_plus[u, k + 1],
             doc="(2.12) takes off at most once",
+        )
+
+    @family("final approach (ours, docs/model.md)")
+    def glide_slope(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """A landing UAV's last fine steps descend no steeper than its glide slope, straight in
+        (:mod:`uavdsl_plugins.core.approach`)."""
+        grid, poly = ctx.grid, ctx.polygon
+        log = ctx.mission.spec.linearization.heading_encoding == "log"
+        width = selector.bits(poly.size) if log else 1
+        fly = set(ctx.index.fly_t)
+        drift = ctx.slots.drift
+        plans: dict[str, Approach] = {}
+        descent_rows: list[tuple[str, int, int, int, int]] = []
+        straight_rows: list[tuple[str, int, int, int, int]] = []
+        for uid, u in ctx.uavs.items():
+            if not lands(u):
+                continue
+            plan = approach(u, grid, max(0.0, ctx.envelopes[uid].max_ground_speed - u.max_speed))
+            plans[uid] = plan
+            descent_rows += [
+                (uid, t, k, last, e)
+                for t, k, last in plan.descent
+                if (uid, t) in fly
+                for e in range(poly.size)
+            ]
+            straight_rows += [
+                (uid, t, a, last, e)
+                for t, a, last in plan.straight
+                if (uid, t) in fly and (uid, t + 1) in fly
+                for e in range(poly.size)
+            ]
+
+        def off(u: str, t: int, e: int) -> Any:
+            """0 when the velocity lies on edge ``e`` at ``t``, at least 1 otherwise."""
+            if log:
+                bits = [m.heading[u, t, i] for i in range(width)]
+                return selector.hamming_expr(bits, selector.gray_code(e, width))
+            return 1 - m.heading[u, t, e]
+
+        def descent_rule(_m: Any, u: str, t: int, k: int, last: int, e: int) -> Any:
+            plan = plans[u]
+            dx, dy = poly.directions[e]
+            tail = sum(dx * wx + dy * wy for wx, wy in drift.get((u, t), ()))  # d_e · w̃(t)
+            cap = plan.slope * (ctx.uavs[u].min_speed + tail)
+            cap += plan.big_m * (off(u, t, e) + 1 - m.b_minus[u, k] + m.b_minus[u, last])
+            if grid.is_last_fine_of_coarse(t):  # the touchdown step: half the chord
+                cap -= (
+                    plan.slope * ctx.uavs[u].min_speed / 2 * (m.b_minus[u, k] - m.b_minus[u, k + 1])
+                )
+            return m.descent[u, t] <= cap
+
+        m.glide_slope = pyo.Constraint(
+            descent_rows,
+            rule=descent_rule,
+            doc="final approach: descent at most tan(glide slope) x the ground advance along the "
+            "velocity's polygon edge (wind included)",
+        )
+        m.glide_slope_straight = pyo.Constraint(
+            straight_rows,
+            rule=lambda _m, u, t, a, last, e: (
+                off(u, t + 1, e)
+                <= width * off(u, t, e) + width * (1 - m.b_minus[u, a] + m.b_minus[u, last])
+            ),
+            doc="final approach: straight in (the velocity keeps its polygon edge)",
         )
 
     @family("(2.13)")

@@ -6,6 +6,8 @@ from __future__ import annotations
 from uavdsl.plugin import (
     LoadedMission,
     ModelSize,
+    approach_steps,
+    lands,
     reachable_steps,
     selector,
     size_grid,
@@ -44,4 +46,9 @@ def core_size(mission: LoadedMission) -> ModelSize:
         t.add(visits * sphere, 4)  # visit distance
         t.add(3 * visits, 3)  # visit once, in flight, airborne long enough
         t.add(binaries=visits)
+        if lands(u):  # the final approach: per coarse step, closed form (no per-step work)
+            steps, per = mission.grid.steps, mission.grid.per_coarse
+            n_app = approach_steps(u, mission.grid.dt_fine)
+            t.add(steps * min(n_app, per) * P, heading + 4)  # glide slope, per edge
+            t.add(steps * min(max(n_app - 1, 0), per) * P, 2 * heading + 2)  # straight in
     return t

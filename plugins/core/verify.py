@@ -27,10 +27,13 @@ from uavdsl.plugin import (
     TimeGrid,
     VerifyContext,
     Violation,
+    approach_steps,
     boundary_radius,
     dyn_tol,
     fmt_pt,
     fmt_v,
+    glide_ratio,
+    lands,
 )
 
 Check = Callable[[VerifyContext, ReplayUav], list[Violation]]
@@ -62,6 +65,7 @@ def verify(ctx: VerifyContext) -> list[Violation]:
         ("core.altitude_bands", check_altitude_bands),
         ("core.fuel_start", check_fuel_start),
         ("core.fuel_balance", check_fuel_balance),
+        ("core.glide_slope", check_glide_slope),
     ]
     out: list[Violation] = []
     for u in ctx.uavs.values():
@@ -698,3 +702,43 @@ def check_objective(ctx: VerifyContext) -> list[Violation]:
 def _theta(ctx: VerifyContext, u: ReplayUav, t: int) -> float:
     band = u.bands[ctx.grid.coarse(t)]
     return 0.0 if band is None else ctx.band_speed[u.id][band[0]][band[1]]
+
+
+# --- the final approach (ours) ---------------------------------------------------------------
+
+
+def check_glide_slope(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:
+    """A landing UAV's last ``approach_steps`` fine steps before touchdown descend no steeper
+    than its glide slope, leg by leg and from the approach's first point straight to the
+    touchdown (what the exported approach waypoint and ``NAV_LAND`` fly)."""
+    p, grid, tr = u.params, ctx.grid, u.traj
+    flown = u.airborne_steps()
+    if not lands(p) or not flown or flown[-1] >= grid.steps:
+        return []
+    touchdown = grid.fine_of(flown[-1] + 1)
+    first = max(0, touchdown - approach_steps(p, grid.dt_fine))
+    slope, out = glide_ratio(p), []
+
+    def steeper(a: int, b: int) -> float:
+        """How far the descent from ``a`` to ``b`` exceeds the glide slope (km)."""
+        run = math.hypot(tr.x[b] - tr.x[a], tr.y[b] - tr.y[a])
+        return tr.z[a] - tr.z[b] - slope * run
+
+    legs = [(t, t + 1) for t in range(first, touchdown)]
+    for a, b in [*legs, (first, touchdown)] if touchdown - first > 1 else legs:
+        ctx.count("glide_slope")
+        excess = steeper(a, b)
+        if excess > ALTITUDE_TOL + DISTANCE_TOL:
+            run = math.hypot(tr.x[b] - tr.x[a], tr.y[b] - tr.y[a])
+            angle = math.degrees(math.atan2(tr.z[a] - tr.z[b], run))
+            out.append(
+                ctx.violation(
+                    "glide_slope",
+                    u.id,
+                    b,
+                    f"the final approach from t={grid.time(a):.3f} h descends at {angle:.2f}°, "
+                    f"steeper than the glide slope {p.glide_slope:g}°",
+                    excess,
+                )
+            )
+    return out
