@@ -2,9 +2,10 @@
 #
 # A geographic mission: one Heron TP from Emmen air base (Lucerne, Switzerland) photographs four
 # sites in central Switzerland in one morning sortie, around a temporary restricted area over
-# Mount Pilatus. Every position is WGS84 latitude/longitude with altitudes above mean sea level;
-# uavdsl converts them once, at load time, into its local km frame about `origin` (x east,
-# y north, z above the origin's altitude; docs/geography.md) and back for every export:
+# Mount Pilatus. Every position is WGS84 latitude/longitude with altitudes above mean sea level
+# (AMSL) unless they say `AGL` or `above origin`; uavdsl converts them once, at load time, into
+# its local km frame about `origin` (x east, y north, z above the origin's altitude;
+# docs/geography.md) and back for every export:
 #     uavdsl solve missions/emmen-survey.yaml -o out/emmen --export qgc --export geojson
 #
 # Coordinates are those of the real places (rounded to 1e-3 degrees, about 100 m); the sortie,
@@ -20,12 +21,12 @@ time:
   dt: 6 min
   fine_steps: 1
 
-area:                # a latitude/longitude box; z from the runway up to the type's ceiling
+area:                # a latitude/longitude box, from the runway up above the Heron's ceiling
   south: 46.70
   west: 7.85
   north: 47.40
   east: 8.85
-  ceiling: 14 km
+  ceiling: 14 km AGL # above the ground, which the model has flat at the runway's altitude
 
 uavs:
   - id: HERON-1
@@ -42,14 +43,15 @@ waypoints:
 
 airspaces:
   zones:
-    - id: pilatus-tra           # temporary restricted area, ground to 3.5 km above the runway
+    - id: pilatus-tra           # temporary restricted area, ground to 3926 m AMSL
       prism:
         footprint:
           - {lat: 46.93, lon: 8.18}
           - {lat: 46.93, lon: 8.33}
           - {lat: 47.03, lon: 8.33}
           - {lat: 47.03, lon: 8.18}
-        ceiling: 3.5 km
+        floor: 0 m AGL          # from the ground
+        ceiling: 3926 m AMSL    # 3.5 km above the runway
 
 solver:
   time_limit: 60 s

@@ -48,7 +48,7 @@ def _mission(tmp_path: Path, imports: str, extra: str = "") -> Path:
         "name: imp\n"
         "origin: {lat: 47.0, lon: 8.2, alt: 430 m}\n"
         "time: {steps: 8, dt: 6 min, fine_steps: 0}\n"
-        "area: {south: 46.8, west: 7.9, north: 47.35, east: 8.7, ceiling: 14}\n"
+        "area: {south: 46.8, west: 7.9, north: 47.35, east: 8.7, ceiling: 14 km AGL}\n"
         "uavs:\n  - {id: U1, type: heron-tp, start: {lat: 46.85, lon: 8.3}}\n"
         f"{extra}"
         "airspaces:\n  import:\n" + imports

@@ -35,7 +35,7 @@ CORE_FAMILIES = {
     "start", "end", "altitude_limits", "motion_horizontal", "velocity_update", "motion_vertical",
     "speed_limits", "acceleration_limits", "airborne_definition", "landing_once", "takeoff_once",
     "visit_distance", "visit_once", "visit_airborne", "fuel_start", "fuel_balance",
-    "band_choice", "speed_definition", "altitude_bands", "visit_conflicts",
+    "band_choice", "speed_definition", "altitude_bands", "visit_conflicts", "glide_slope",
 }  # fmt: skip
 SIZE_RE = re.compile(r"(?P<rows>\d+) rows, (?P<columns>\d+) columns, (?P<binaries>\d+) binaries")
 

@@ -50,7 +50,7 @@ MISSION = """\
 name: geo
 origin: {lat: 47.0, lon: 8.0, alt: 430 m}
 time: {steps: 8, dt: 6 min, fine_steps: 0}
-area: {south: 46.6, west: 7.5, north: 47.4, east: 8.5, ceiling: 14}
+area: {south: 46.6, west: 7.5, north: 47.4, east: 8.5, ceiling: 14 km AGL}
 uavs:
   - {id: U1, type: heron-tp, start: {lat: 47.0, lon: 8.0}}
 waypoints:

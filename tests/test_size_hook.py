@@ -114,13 +114,14 @@ def test_a_wrong_size_is_named(registry: Registry) -> None:
 
 
 #: (rows, columns, binaries, nonzeros) the estimate gave before it was split into the hooks,
-#: plus the final approach's rows of each landing UAV (issue 19: ``core.glide_slope``).
+#: plus the final approach's rows of each landing UAV, one per polygon edge (issue 19:
+#: ``core.glide_slope``).
 BEFORE_HOOKS = {
-    DATA / "all-plugins.yaml": (6627, 915, 465, 26428),
-    DATA / "cli" / "tiny.yaml": (433, 186, 90, 2919),
-    ROOT / "missions" / "quickstart.yaml": (2723, 816, 424, 16600),
-    ROOT / "missions" / "altitude-range-small.yaml": (6954, 994, 560, 28015),
-    ROOT / "missions" / "two-types-airspace.yaml": (7223, 1515, 883, 33954),
+    DATA / "all-plugins.yaml": (6755, 915, 465, 28332),
+    DATA / "cli" / "tiny.yaml": (465, 186, 90, 3395),
+    ROOT / "missions" / "quickstart.yaml": (2819, 816, 424, 18028),
+    ROOT / "missions" / "altitude-range-small.yaml": (7210, 994, 560, 31823),
+    ROOT / "missions" / "two-types-airspace.yaml": (7447, 1515, 883, 37286),
 }
 
 

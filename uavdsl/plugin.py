@@ -112,6 +112,7 @@ from uavdsl.mission.shapes import (
     signed_depth,
 )
 from uavdsl.mission.units import convert
+from uavdsl.mission.visits import dwell_steps, visit_band, visit_points
 from uavdsl.mission.zones import MapZone
 from uavdsl.results.files import OutputFolder, check_new_file, write_bytes_atomic, write_text_atomic
 from uavdsl.results.report import (
@@ -283,6 +284,7 @@ __all__ = [
     "current_guard",
     "directions_for",
     "draw_prism",
+    "dwell_steps",
     "dyn_tol",
     "err",
     "error",
@@ -329,6 +331,8 @@ __all__ = [
     "sphere_direction_count",
     "sphere_for_loss",
     "uav_colour",
+    "visit_band",
+    "visit_points",
     "warning",
     "write_bytes_atomic",
     "write_text_atomic",

@@ -44,8 +44,12 @@ from pydantic import (
     AfterValidator,
     ConfigDict,
     Field,
+    ModelWrapValidatorHandler,
+    PrivateAttr,
+    SerializerFunctionWrapHandler,
     ValidationError,
     ValidationInfo,
+    model_serializer,
     model_validator,
 )
 
@@ -59,11 +63,13 @@ from uavdsl.plugin import (
     Identifier,
     Km,
     LoadedMission,
+    LocalFrame,
     MapZone,
     ModelSize,
     OutsideOneFace,
     PlanningHints,
     Plugin,
+    PrismSpec,
     Problem,
     Section,
     ShapeSpec,
@@ -85,8 +91,39 @@ from uavdsl.plugin import (
     warning,
 )
 from uavdsl_plugins.airspaces.imports import AirspaceImport, import_airspaces
+from uavdsl_plugins.airspaces.limits import (
+    explicit,
+    explicit_text,
+    limit_warnings,
+    prism_limits,
+)
 from uavdsl_plugins.airspaces.raw_zones import ImportFailure
 from uavdsl_plugins.airspaces.size import airspaces_size
+
+
+class ZonePrism(PrismSpec):
+    """A zone's prism, whose ``floor`` and ``ceiling`` may name their reference
+    (``limits.py``); after validation they are the local ``z`` (km)."""
+
+    _limit_warnings: list[tuple[str, str]] = PrivateAttr(default_factory=list)
+    """``(key, message)`` of each limit that named no reference in a mission with an origin:
+    :class:`AirspacesConfig` reports them at the zone (a field validator knows no path)."""
+
+    @model_validator(mode="wrap")
+    @classmethod
+    def _limits(
+        cls, data: Any, handler: ModelWrapValidatorHandler[ZonePrism], info: ValidationInfo
+    ) -> ZonePrism:
+        frame = _frame(info)
+        prism = handler(prism_limits(data, frame))
+        prism._limit_warnings = [(k, m) for k, m in limit_warnings(data, frame)]
+        return prism
+
+
+def _frame(info: ValidationInfo) -> LocalFrame | None:
+    context = info.context if isinstance(info.context, dict) else {}
+    frame = context.get(FRAME_KEY)
+    return frame if isinstance(frame, LocalFrame) else None
 
 
 class Airspace(ShapeSpec):
@@ -96,6 +133,30 @@ class Airspace(ShapeSpec):
     """Unique name."""
     source: str | None = None
     """Where an imported airspace comes from (``file:line``), set by ``import``."""
+    prism: ZonePrism | None = None  # type: ignore[assignment]
+    """Vertical prism over a convex polygon. Its ``floor`` and ``ceiling`` say what they are
+    measured from: ``"3926 m AMSL"`` (needs ``origin``), ``"3500 m AGL"`` (above the ground,
+    flat at the origin's altitude) or ``"3.5 km above origin"`` (the local ``z``). Without a
+    reference they are the local ``z`` in a mission without ``origin``; with one they are read
+    the way that keeps the zone largest (a ceiling at the higher, a floor at the lower of the
+    AMSL and above-origin readings), with a warning."""
+
+    @model_serializer(mode="wrap")
+    def _explicit_limits(self, handler: SerializerFunctionWrapHandler) -> Any:
+        """The prism's limits written ``"… km above origin"``: the mission embedded in
+        ``solution.json`` reloads them as they were solved, with or without an origin."""
+        out = handler(self)
+        prism = out.get("prism") if isinstance(out, dict) else None
+        if isinstance(prism, dict):
+            out["prism"] = {
+                **prism,
+                **{
+                    k: explicit_text(float(prism[k]))
+                    for k in ("floor", "ceiling")
+                    if isinstance(prism.get(k), int | float)
+                },
+            }
+        return out
 
 
 def _import_entry(spec: AirspaceImport, info: ValidationInfo) -> AirspaceImport:
@@ -110,8 +171,10 @@ def _import_entry(spec: AirspaceImport, info: ValidationInfo) -> AirspaceImport:
         raise ValueError(str(exc)) from None
     added: list[Airspace] = []
     for e in result.entries:
+        limits = {k: explicit(v) for k, v in e["prism"].items() if k in ("floor", "ceiling")}
         try:
-            added.append(Airspace.model_validate(e, context=info.context))
+            entry = {**e, "prism": {**e["prism"], **limits}}  # z already: say so
+            added.append(Airspace.model_validate(entry, context=info.context))
         except ValidationError as exc:  # a bug of the import, still a message
             reason = exc.errors()[0]["msg"] if exc.errors() else str(exc)
             raise ValueError(f"{e.get('source')}: prism {e.get('id')}: {reason}") from None
@@ -137,6 +200,17 @@ class AirspacesConfig(Section):
     )
     """Airspace files (GeoJSON, OpenAir, ED-269) whose zones are added to ``zones`` as convex
     prisms when the mission is loaded (``imports.py``; needs ``origin``)."""
+
+    @model_validator(mode="after")
+    def _limit_references(self, info: ValidationInfo) -> AirspacesConfig:
+        """Warn about every hand-written prism limit that names no reference in a mission
+        with an origin (``limits.py``: read so that the zone is no smaller), at the limit.
+        An *after* validator: a *before* one would hand the rest of the section to strict
+        validation as Python data, where lists are no tuples."""
+        for i, zone in enumerate(self.zones):
+            for key, message in zone.prism._limit_warnings if zone.prism else ():
+                note_warning(info.context, ("airspaces", "zones", i, "prism", key), message)
+        return self
 
     @model_validator(mode="after")
     def _imported(self, info: ValidationInfo) -> AirspacesConfig:

@@ -6,16 +6,20 @@ touchdown point ``τ_L`` (the first grounded coarse point after the flight). Wit
 non-increasing, "touchdown within ``(t, t + N]``" is ``b⁻(⟦t⟧) − b⁻(K(t))`` with
 ``K(t) = ⌊(t + N)/(n_f + 1)⌋``: one indicator per fine step, no new binaries.
 
-* **Straight in**: on consecutive approach points the velocity stays on one edge ``e`` of the
-  speed polygon (``heading`` binaries equal), so the mean velocity of a step has ``d_e · v̄ ≥
-  v̲_u`` and every chord advances at least ``(v̲_u + d_e · w̃) Δt_f`` along ``d_e``. On the
-  touchdown step the aircraft stops, the airspeed's share of the chord is half as long.
-* **Glide slope**: the descent rate of an approach step is at most ``tan γ_u`` times the
-  ground advance along ``d_e``, ``v̲_u + d_e · w̃(t)`` (the wind slot's drift of that step, so
-  a headwind shortens the advance and a tailwind lengthens it; halved speed on the touchdown
-  step), one row per edge, void off the chosen edge. So every leg and the whole approach, from
-  its first point straight to the touchdown, descend no steeper than ``γ_u`` — what
-  ``uavdsl verify`` checks and the exports fly.
+* **Glide slope** (``glide_slope``): for every edge ``e`` of the speed polygon (unit normal
+  ``d_e``), ``v^{z,-}(t) ≤ tan γ_u · d_e·(r(t+1) − r(t))/Δt_f``, void unless the velocity lies
+  on edge ``e`` at ``t``. ``d_e`` times the chord is at most its length whatever the wind, the
+  speed or the phase, so every approach leg descends no steeper than ``γ_u``; on the chosen
+  edge it is nearly the whole chord.
+* **Straight in** (``glide_slope_straight``): on consecutive approach points the velocity keeps
+  its edge, so the projections add up: the straight line from the approach's first point to
+  the touchdown (the exported approach waypoint → ``NAV_LAND``) descends no steeper either.
+* **Below stall** (``glide_slope_edgeless``, one-hot encoding only): with no edge chosen
+  (``flight_dynamics``' landing phase) an approach step may not descend, except the last
+  ``h̲_u`` at touchdown.
+
+``uavdsl verify`` checks the legs and the whole approach against ``tan γ_u`` from the
+trajectory.
 """
 
 from __future__ import annotations
@@ -38,8 +42,8 @@ class Approach:
     slope: float
     """``tan γ_u``."""
     big_m: float
-    """Makes a row void off the approach or off the edge: at least the largest descent rate
-    plus ``tan γ_u (v̲_u + w̄_u)``."""
+    """Makes a row void off the approach or off the edge: the largest descent rate plus
+    ``tan γ_u`` times the fastest ground speed ``v̄_u + w̄_u`` (the largest backward advance)."""
 
 
 def approach(u: UavParams, grid: TimeGrid, strongest_wind: float) -> Approach:
@@ -56,5 +60,5 @@ def approach(u: UavParams, grid: TimeGrid, strongest_wind: float) -> Approach:
         if t + 1 < grid.n_fine and last >= first:
             straight.append((t, first - 1, last))
     slope = glide_ratio(u)
-    big_m = u.max_descent_rate + slope * (u.min_speed + strongest_wind)
+    big_m = u.max_descent_rate + slope * (u.max_speed + strongest_wind)
     return Approach(descent, straight, slope, big_m)

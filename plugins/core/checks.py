@@ -5,7 +5,15 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from uavdsl.plugin import LoadedMission, Problem, YamlPath, directions_for, error, warning
+from uavdsl.plugin import (
+    LoadedMission,
+    LocalFrame,
+    Problem,
+    YamlPath,
+    directions_for,
+    error,
+    warning,
+)
 from uavdsl_plugins.core.reach import horizontal_distance
 
 
@@ -15,11 +23,12 @@ def check_core(mission: LoadedMission) -> list[Problem]:
     out += _unique([u.id for u in spec.uavs], "uavs", "UAV")
     out += _unique([w.id for w in spec.waypoints], "waypoints", "waypoint")
     lo, hi = spec.area.min, spec.area.max
+    area = _area_text(mission)
 
     def inside(p: Sequence[float], path: YamlPath, what: str) -> bool:
         if all(lo[i] - 1e-9 <= p[i] <= hi[i] + 1e-9 for i in range(3)):
             return True
-        out.append(error(path, f"{what} {_vec(p)} lies outside the area {_vec(lo)}–{_vec(hi)}"))
+        out.append(error(path, f"{what} {_point_text(mission, p)} lies outside the area {area}"))
         return False
 
     for idx, u in enumerate(spec.uavs):
@@ -126,6 +135,31 @@ def _unique(ids: list[str], section: str, what: str) -> list[Problem]:
 
 def _vec(p: Sequence[float]) -> str:
     return "[" + ", ".join(f"{x:g}" for x in p) + "]"
+
+
+def _frame(mission: LoadedMission) -> LocalFrame | None:
+    origin = mission.spec.origin
+    return None if origin is None else LocalFrame.of(origin)
+
+
+def _point_text(mission: LoadedMission, p: Sequence[float]) -> str:
+    """A position as the mission speaks: latitude, longitude and altitude AMSL with an
+    origin, ``[x, y, z]`` km without."""
+    frame = _frame(mission)
+    return _vec(p) if frame is None else frame.describe_point((p[0], p[1], p[2]))
+
+
+def _area_text(mission: LoadedMission) -> str:
+    """The area in the mission's terms, and where it comes from: its line in the file, or
+    that it was derived from the positions."""
+    lo, hi = mission.spec.area.min, mission.spec.area.max
+    frame = _frame(mission)
+    box = f"{_vec(lo)}–{_vec(hi)}" if frame is None else frame.describe_box(lo, hi)
+    if mission.area_derived:
+        return f"{box} (derived from the positions)"
+    if ("area",) in mission.source.marks:
+        return f"{box} (area: line {mission.source.marks[('area',)][0]})"
+    return box
 
 
 def _reachable(mission: LoadedMission, w_index: int) -> bool:

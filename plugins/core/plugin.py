@@ -53,12 +53,15 @@ from uavdsl.plugin import (
     objective_term,
     selector,
     sphere_for_loss,
+    visit_band,
+    visit_points,
 )
 from uavdsl_plugins.core.approach import Approach, approach
 from uavdsl_plugins.core.checks import check_core
 from uavdsl_plugins.core.conflicts import clique_window, conflict_cliques, pair_gaps
 from uavdsl_plugins.core.reach import box_distance, reach_boxes
 from uavdsl_plugins.core.size import core_size
+from uavdsl_plugins.core.survey import check_survey
 
 
 def visit_polyhedron(mission: LoadedMission) -> NormPolytope:
@@ -98,7 +101,7 @@ class CorePlugin(Plugin):
 
     # --- checks / derived parameters --------------------------------------------------------
     def check(self, mission: LoadedMission, cfg: Any) -> list[Problem]:
-        return check_core(mission)
+        return check_core(mission) + check_survey(mission)
 
     def objective_bounds(self, mission: LoadedMission, cfg: Any) -> dict[str, tuple[float, float]]:
         """Largest penalty / reward of the subordinate terms of (3), as in (29)–(30)."""
@@ -423,7 +426,6 @@ class CorePlugin(Plugin):
         log = ctx.mission.spec.linearization.heading_encoding == "log"
         width = selector.bits(poly.size) if log else 1
         fly = set(ctx.index.fly_t)
-        drift = ctx.slots.drift
         plans: dict[str, Approach] = {}
         descent_rows: list[tuple[str, int, int, int, int]] = []
         straight_rows: list[tuple[str, int, int, int, int]] = []
@@ -455,21 +457,33 @@ class CorePlugin(Plugin):
         def descent_rule(_m: Any, u: str, t: int, k: int, last: int, e: int) -> Any:
             plan = plans[u]
             dx, dy = poly.directions[e]
-            tail = sum(dx * wx + dy * wy for wx, wy in drift.get((u, t), ()))  # d_e · w̃(t)
-            cap = plan.slope * (ctx.uavs[u].min_speed + tail)
-            cap += plan.big_m * (off(u, t, e) + 1 - m.b_minus[u, k] + m.b_minus[u, last])
-            if grid.is_last_fine_of_coarse(t):  # the touchdown step: half the chord
-                cap -= (
-                    plan.slope * ctx.uavs[u].min_speed / 2 * (m.b_minus[u, k] - m.b_minus[u, k + 1])
-                )
-            return m.descent[u, t] <= cap
+            advance = dx * (m.x[u, t + 1] - m.x[u, t]) + dy * (m.y[u, t + 1] - m.y[u, t])
+            void = off(u, t, e) + 1 - m.b_minus[u, k] + m.b_minus[u, last]
+            return m.descent[u, t] <= plan.slope * advance / dt + plan.big_m * void
 
+        def edgeless_rule(_m: Any, u: str, t: int, k: int, last: int) -> Any:
+            """One-hot with no edge chosen (``flight_dynamics``' landing phase, slower than
+            stall): no descent but the touchdown's last ``h̲_u``."""
+            p, plan = ctx.uavs[u], plans[u]
+            touchdown = m.b_minus[u, k] - m.b_minus[u, k + 1] if k + 1 <= last else 0
+            chosen = sum(m.heading[u, t, e] for e in range(poly.size))
+            void = chosen + 1 - m.b_minus[u, k] + m.b_minus[u, last]
+            return m.descent[u, t] <= p.min_altitude / dt * touchdown + plan.big_m * void
+
+        dt = grid.dt_fine
         m.glide_slope = pyo.Constraint(
             descent_rows,
             rule=descent_rule,
-            doc="final approach: descent at most tan(glide slope) x the ground advance along the "
-            "velocity's polygon edge (wind included)",
+            doc="final approach: descent at most tan(glide slope) x the chord's advance along "
+            "the velocity's polygon edge",
         )
+        if not log:
+            edgeless = sorted({(u, t, k, last) for u, t, k, last, _e in descent_rows})
+            m.glide_slope_edgeless = pyo.Constraint(
+                edgeless,
+                rule=edgeless_rule,
+                doc="final approach: no descent below stall speed (no polygon edge)",
+            )
         m.glide_slope_straight = pyo.Constraint(
             straight_rows,
             rule=lambda _m, u, t, a, last, e: (
@@ -522,6 +536,74 @@ class CorePlugin(Plugin):
 
         m.visit_distance = pyo.Constraint(
             rows, rule=rule, doc="(2.13) within sensor range when visiting"
+        )
+
+    @family("(2.13) survey altitude (ours)")
+    def visit_altitude(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """A visit of a waypoint with ``visit_altitude`` is flown inside the band on every fine
+        point it holds (:mod:`uavdsl.mission.visits`): ``z ≥ low·d``, ``z ≤ high + M(1 − d)``
+        with ``M`` the reach box's top above ``high``."""
+        spec, g = ctx.mission.spec, ctx.grid
+        wps = {w.id: w for w in spec.waypoints}
+        bands = {w.id: band for w in spec.waypoints if (band := visit_band(spec, w)) is not None}
+        low_rows, high_rows = [], []
+        for u, w, k in ctx.index.visits:
+            if w not in bands:
+                continue
+            low, high = bands[w]
+            for t in visit_points(wps[w], g, k):
+                if low > ctx.reach[u][t][0][2]:
+                    low_rows.append((u, w, k, t))
+                if high < ctx.reach[u][t][1][2]:
+                    high_rows.append((u, w, k, t))
+        m.visit_altitude_low = pyo.Constraint(
+            low_rows,
+            rule=lambda _m, u, w, k, t: m.z[u, t] >= bands[w][0] * m.d[u, w, k],
+            doc="(2.13) survey: a visit flies at or above the band's low altitude",
+        )
+        m.visit_altitude_high = pyo.Constraint(
+            high_rows,
+            rule=lambda _m, u, w, k, t: (
+                m.z[u, t]
+                <= bands[w][1] + (ctx.reach[u][t][1][2] - bands[w][1]) * (1 - m.d[u, w, k])
+            ),
+            doc="(2.13) survey: a visit flies at or below the band's high altitude",
+        )
+
+    @family("(2.13) survey dwell (ours)")
+    def visit_dwell(self, ctx: BuildContext, m: Any, cfg: Any) -> None:
+        """A visit of a waypoint with ``dwell`` keeps the UAV within ``δ_{u,w}`` on the fine
+        points after the visit's coarse point too: (2.13) on each, same polyhedron and big-M
+        from that point's reach box."""
+        sph, g = visit_polyhedron(ctx.mission), ctx.grid
+        wps = {w.id: (i, w) for i, w in enumerate(ctx.mission.spec.waypoints)}
+        rows: list[tuple[str, str, int, int, int]] = []
+        big_m: dict[tuple[str, str, int, int, int], float] = {}
+        for u, w, k in ctx.index.visits:
+            i, wp = wps[w]
+            reach = sph.factor * sensor_radius(ctx.mission, i, ctx.uavs[u])
+            for t in visit_points(wp, g, k)[1:]:
+                lo, hi = ctx.reach[u][t]
+                rel_lo = [lo[a] - wp.position[a] for a in range(3)]
+                rel_hi = [hi[a] - wp.position[a] for a in range(3)]
+                for e in range(sph.size):
+                    worst = box_max_dot(sph.directions[e], rel_lo, rel_hi)
+                    if worst > reach:
+                        rows.append((u, w, k, t, e))
+                        big_m[(u, w, k, t, e)] = worst - reach
+
+        def rule(_m: Any, u: str, w: str, k: int, t: int, e: int) -> Any:
+            i, wp = wps[w]
+            rel = (
+                m.x[u, t] - wp.position[0],
+                m.y[u, t] - wp.position[1],
+                m.z[u, t] - wp.position[2],
+            )
+            reach = sph.factor * sensor_radius(ctx.mission, i, ctx.uavs[u])
+            return sph.dot(e, *rel) <= reach + big_m[(u, w, k, t, e)] * (1 - m.d[u, w, k])
+
+        m.visit_dwell = pyo.Constraint(
+            rows, rule=rule, doc="(2.13) survey: within sensor range for the whole dwell"
         )
 
     @family("(2.14)")
@@ -867,6 +949,8 @@ def visit_index(ctx: BuildContext) -> list[tuple[str, str, int]]:
     for i, w in enumerate(ctx.mission.spec.waypoints):
         opens, closes = w.window or (0.0, g.horizon)
         for k in g.coarse_in_window(opens, closes):
+            if visit_points(w, g, k)[-1] > g.n_fine:  # the dwell would outlast the horizon
+                continue
             for uid, u in ctx.uavs.items():
                 if box_distance(w.position, ctx.reach[uid][g.fine_of(k)]) <= sensor_radius(
                     ctx.mission, i, u

@@ -7,6 +7,7 @@ from uavdsl.plugin import (
     LoadedMission,
     ModelSize,
     approach_steps,
+    dwell_steps,
     lands,
     reachable_steps,
     selector,
@@ -39,16 +40,24 @@ def core_size(mission: LoadedMission) -> ModelSize:
         t.add(n.F * (len(selector.unused_codes(P)) if log else 1), heading + 1)  # one edge
         t.add(2 * n.F, B + 1)  # altitude bands
         t.add(columns=6 * n.N + 4 * n.M + 2 * n.K, binaries=n.Kf * (1 + B) + heading * n.F)
-        visits = sum(
+        per_waypoint = [
             len(reachable_steps(mission, u, w.position, mission.sensor_radius(i, u), w.window))
             for i, w in enumerate(mission.spec.waypoints)
-        )
+        ]
+        visits = sum(per_waypoint)
+        for w, count in zip(mission.spec.waypoints, per_waypoint, strict=True):
+            dwell = dwell_steps(w, mission.grid)
+            if w.visit_altitude is not None:  # survey altitude, on every point of the visit
+                t.add(2 * count * (dwell + 1), 2)
+            t.add(count * dwell * sphere, 4)  # survey dwell
         t.add(visits * sphere, 4)  # visit distance
         t.add(3 * visits, 3)  # visit once, in flight, airborne long enough
         t.add(binaries=visits)
         if lands(u):  # the final approach: per coarse step, closed form (no per-step work)
             steps, per = mission.grid.steps, mission.grid.per_coarse
             n_app = approach_steps(u, mission.grid.dt_fine)
-            t.add(steps * min(n_app, per) * P, heading + 4)  # glide slope, per edge
+            t.add(steps * min(n_app, per) * P, heading + 6)  # glide slope, per edge
+            if not log:
+                t.add(steps * min(n_app, per), P + 3)  # no edge: no descent
             t.add(steps * min(max(n_app - 1, 0), per) * P, 2 * heading + 2)  # straight in
     return t

@@ -34,6 +34,8 @@ from uavdsl.plugin import (
     fmt_v,
     glide_ratio,
     lands,
+    visit_band,
+    visit_points,
 )
 
 Check = Callable[[VerifyContext, ReplayUav], list[Violation]]
@@ -649,6 +651,7 @@ def check_visits(ctx: VerifyContext) -> list[Violation]:
             if dist > radius + DISTANCE_TOL:
                 msg = f"{wp.id}: distance {fmt_v(dist)} km > radius {fmt_v(radius)} km"
                 out.append(ctx.violation("visits", u.id, t, msg, dist - radius))
+            out += _survey(ctx, u, wi, k, radius)
             if abs(visit.distance - dist) > DISTANCE_MATCH_TOL:
                 msg = (
                     f"{wp.id}: reported distance {fmt_v(visit.distance)} km, true {fmt_v(dist)} km"
@@ -661,6 +664,33 @@ def check_visits(ctx: VerifyContext) -> list[Violation]:
         if len(who) > 1:
             msg = f"{w} visited {len(who)} times (by {', '.join(who)})"
             out.append(ctx.violation("visits", None, None, msg, len(who) - 1))
+    return out
+
+
+def _survey(ctx: VerifyContext, u: ReplayUav, wi: int, k: int, radius: float) -> list[Violation]:
+    """A survey visit: inside ``visit_altitude`` on every fine point it holds, and within the
+    radius on the dwell's fine points (:mod:`uavdsl.mission.visits`)."""
+    g, spec, out = ctx.grid, ctx.mission.spec, []
+    wp = spec.waypoints[wi]
+    band = visit_band(spec, wp)
+    for t in visit_points(wp, g, k):
+        if t > g.n_fine:
+            msg = f"{wp.id}: the dwell of {wp.dwell:g} h outlasts the horizon"
+            out.append(ctx.violation("visits", u.id, g.n_fine, msg, 1.0))
+            break
+        pos = u.position(t)
+        if band is not None and not band[0] - ALTITUDE_TOL <= pos[2] <= band[1] + ALTITUDE_TOL:
+            msg = (
+                f"{wp.id}: visited at z = {pos[2] * 1000:.0f} m, outside its visit altitude "
+                f"[{band[0] * 1000:.0f}, {band[1] * 1000:.0f}] m above the origin"
+            )
+            out.append(
+                ctx.violation("visits", u.id, t, msg, max(band[0] - pos[2], pos[2] - band[1]))
+            )
+        dist = math.dist(pos, wp.position)
+        if t != g.fine_of(k) and dist > radius + DISTANCE_TOL:
+            msg = f"{wp.id}: {fmt_v(dist)} km away during its dwell, radius {fmt_v(radius)} km"
+            out.append(ctx.violation("visits", u.id, t, msg, dist - radius))
     return out
 
 
@@ -720,9 +750,11 @@ def check_glide_slope(ctx: VerifyContext, u: ReplayUav) -> list[Violation]:
     slope, out = glide_ratio(p), []
 
     def steeper(a: int, b: int) -> float:
-        """How far the descent from ``a`` to ``b`` exceeds the glide slope (km)."""
+        """How far the descent from ``a`` to ``b`` exceeds the glide slope (km); the last
+        ``h̲_u`` before touchdown is the flare."""
         run = math.hypot(tr.x[b] - tr.x[a], tr.y[b] - tr.y[a])
-        return tr.z[a] - tr.z[b] - slope * run
+        flare = p.min_altitude if b == touchdown else 0.0
+        return tr.z[a] - tr.z[b] - slope * run - flare
 
     legs = [(t, t + 1) for t in range(first, touchdown)]
     for a, b in [*legs, (first, touchdown)] if touchdown - first > 1 else legs:

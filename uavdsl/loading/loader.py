@@ -17,9 +17,9 @@ from __future__ import annotations
 import json
 import math
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from pydantic import ValidationError
 
@@ -27,18 +27,30 @@ from uavdsl.contract.plugin import CORE, call
 from uavdsl.contract.registry import Registry, discover
 from uavdsl.contract.resolved import ResolvedMission, resolve
 from uavdsl.loading.activation import active_plugins
+from uavdsl.loading.salvage import salvaged_problems
 from uavdsl.loading.schema_model import mission_model
 from uavdsl.loading.size import size_problems
 from uavdsl.loading.solver_options import solver_problems
 from uavdsl.loading.weights import objective_weight_problems
+from uavdsl.mission.base import Section
 from uavdsl.mission.fleet import UavParams, resolve_type_specs, resolve_uav
-from uavdsl.mission.geo import AREA_KEY, BASE_KEY, FRAME_KEY, NEEDS_ORIGIN, NOTES_KEY, frame_for
+from uavdsl.mission.geo import (
+    AREA_KEY,
+    BASE_KEY,
+    FRAME_KEY,
+    NEEDS_ORIGIN,
+    NOTES_KEY,
+    LocalFrame,
+    frame_for,
+)
 from uavdsl.mission.loaded import LoadedMission
-from uavdsl.mission.model import CoreMission
+from uavdsl.mission.model import CoreMission, UavSpec, UavTypeSpec, Waypoint
 from uavdsl.mission.problems import MissionError, Problem, YamlPath, error, quoted
 from uavdsl.mission.source import SourceMap, YamlDocument, parse_document, read_document
 from uavdsl.mission.validation_errors import place, pydantic_problems
 from uavdsl.timegrid import TimeGrid
+
+_S = TypeVar("_S", bound=Section)
 
 
 def load_mission(
@@ -109,9 +121,11 @@ def _load(
     model = mission_model(registry)
     file = doc.file
     problems = [*doc.problems, *_unrepresentable(doc.data, ())]
+    data, area_derived, area_problems = _with_area(_without_surrogates(doc.data))
+    problems += [p for p in area_problems if not any(_under(p.path, q.path) for q in problems)]
     notes: list[Problem] = []  # warnings of the validators (an imported zone repaired, ...)
     try:
-        spec = _validate(model, _without_surrogates(doc.data), _folder(file), notes)
+        spec = _validate(model, data, _folder(file), notes)
     except ValidationError as exc:
         bad = [p.path for p in problems]
         problems += [
@@ -121,7 +135,17 @@ def _load(
         ]
     if any(p.path[:1] == ("origin",) for p in problems):  # the follow-ups of a bad origin
         problems = [p for p in problems if not p.message.endswith(NEEDS_ORIGIN)]
-    if problems:
+    if problems:  # with the semantic problems of what can still be read (salvage.py)
+        problems += salvaged_problems(
+            data,
+            problems,
+            lambda rest: _validate(model, rest, _folder(file)),
+            model,
+            registry,
+            disabled,
+            file,
+            doc.source,
+        )
         raise MissionError(file, place(doc.source, problems))
     problems += notes
 
@@ -150,7 +174,9 @@ def _load(
     for p in registry.ordered(active):  # the parameters as the active features see them
         if configs[p.name] is not None or p.Config is None:
             uavs = {uid: call(p, "adjust_uav", u, configs[p.name]) for uid, u in uavs.items()}
-    loaded = LoadedMission(file, spec, doc.source, uavs, grid, tuple(configs), configs)
+    loaded = LoadedMission(
+        file, spec, doc.source, uavs, grid, tuple(configs), configs, area_derived=area_derived
+    )
     # The core's checks cope with UAVs whose type did not resolve; a plugin may assume a fleet.
     complete = not any(p.is_error for p in problems)
     for plugin in registry.ordered(active):
@@ -169,8 +195,114 @@ def _load(
         raise MissionError(file, placed)
     warnings = [p for p in placed if not p.is_error]
     return ResolvedMission(
-        file, spec, doc.source, uavs, grid, tuple(configs), configs, warnings, plugins=plugins
+        file,
+        spec,
+        doc.source,
+        uavs,
+        grid,
+        tuple(configs),
+        configs,
+        warnings,
+        area_derived=area_derived,
+        plugins=plugins,
     )
+
+
+#: How far (km) a derived area reaches beyond the outermost positions, on top of the largest
+#: sensor radius: room to turn and to fly round a zone near the edge (docs/geography.md).
+DERIVED_AREA_MARGIN_KM = 10.0
+
+
+def _with_area(data: Any) -> tuple[Any, bool, list[Problem]]:
+    """``data`` with its ``area`` derived when a mission with an ``origin`` leaves it out (and
+    whether it was), or the error that says why there is none. The area must be known before
+    the main validation: imported airspaces are clipped to it (``AREA_KEY``)."""
+    if not isinstance(data, dict) or "area" in data:
+        return data, False, []
+    frame = frame_for(data)
+    if frame is None:  # no origin, or an invalid one (then this error is dropped with the rest)
+        message = (
+            "required key 'area' is missing: write `area: {min: [x, y, z], max: [x, y, z]}` "
+            "(km) or a {south, west, north, east, ceiling} box; an area left out is derived "
+            f"from the positions, which {NEEDS_ORIGIN}"
+        )
+        return data, False, [error(("area",), message)]
+    derived = derived_area(data, frame)
+    if derived is None:
+        message = (
+            "left out, and it cannot be derived from the positions while the UAVs (their "
+            "positions or types) have errors: fix those, or write `area`"
+        )
+        return data, False, [error(("area",), message)]
+    return {**data, "area": {"min": list(derived[0]), "max": list(derived[1])}}, True, []
+
+
+def _under(path: YamlPath, parent: YamlPath) -> bool:
+    return path[: len(parent)] == parent
+
+
+def derived_area(
+    data: dict[str, Any], frame: LocalFrame
+) -> tuple[tuple[float, float, float], tuple[float, float, float]] | None:
+    """The area of a mission that leaves it out: the box holding every position (UAV start,
+    end and ground station; waypoints), grown horizontally by the largest sensor radius (of
+    the fleet's types and the waypoints' radii) plus :data:`DERIVED_AREA_MARGIN_KM`, from the
+    ground (``z = 0``) to the fleet's highest service ceiling (or a higher position), corners
+    rounded outward to the metre. Reads only what it needs, each UAV, type and waypoint on its
+    own (the main validation reports the invalid ones); ``None`` when no UAV resolves."""
+    context = {FRAME_KEY: frame}
+
+    def valid(model: type[_S], raw: Any) -> _S | None:
+        try:
+            return model.model_validate_json(json.dumps(raw), strict=True, context=context)
+        except (ValidationError, TypeError, ValueError, RecursionError):
+            return None
+
+    raw_types = data.get("uav_types")
+    user_types = {
+        name: spec
+        for name, raw in (raw_types.items() if isinstance(raw_types, dict) else ())
+        if isinstance(name, str) and (spec := valid(UavTypeSpec, raw)) is not None
+    }
+    types_, _ = resolve_type_specs(user_types)
+    points: list[tuple[float, float, float]] = []
+    ceilings: list[float] = []
+    radii: list[float] = []
+    raw_uavs = data.get("uavs")
+    for idx, raw in enumerate(raw_uavs if isinstance(raw_uavs, list) else ()):
+        uav = valid(UavSpec, raw)
+        if uav is None:
+            continue
+        points += [p for p in (uav.start, uav.end, uav.ground_station) if p is not None]
+        params, _ = resolve_uav(uav, types_, user_types, ("uavs", idx))
+        if params is not None:
+            ceilings.append(params.max_altitude)
+            radii.append(params.sensor_radius)
+    raw_waypoints = data.get("waypoints")
+    for raw in raw_waypoints if isinstance(raw_waypoints, list) else ():
+        waypoint = valid(Waypoint, raw)
+        if waypoint is None:
+            continue
+        points.append(waypoint.position)
+        if isinstance(waypoint.radius, dict):
+            radii += waypoint.radius.values()
+        elif waypoint.radius is not None:
+            radii.append(waypoint.radius)
+    if not points or not ceilings:
+        return None
+    grow = max(radii, default=0.0) + DERIVED_AREA_MARGIN_KM
+    top = max(max(ceilings), *(p[2] for p in points))
+    low = (min(p[0] for p in points) - grow, min(p[1] for p in points) - grow, 0.0)
+    high = (max(p[0] for p in points) + grow, max(p[1] for p in points) + grow, top)
+    return (
+        (_metre(low[0], math.floor), _metre(low[1], math.floor), 0.0),
+        (_metre(high[0], math.ceil), _metre(high[1], math.ceil), _metre(high[2], math.ceil)),
+    )
+
+
+def _metre(km: float, direction: Callable[[float], int]) -> float:
+    """``km`` rounded to the metre, outward (``math.floor`` below, ``math.ceil`` above)."""
+    return direction(round(km * 1000.0, 6)) / 1000.0
 
 
 def _area_bounds(data: Any, frame: Any) -> tuple[Any, Any] | None:

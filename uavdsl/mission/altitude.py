@@ -17,7 +17,9 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeAlias
+
+from pydantic import PlainSerializer, PlainValidator, WithJsonSchema
 
 from uavdsl.mission.units import convert
 
@@ -82,3 +84,63 @@ def parse_altitude(value: Any, *, references: tuple[Reference, ...] | None = Non
         allowed = ", ".join(references)
         raise ValueError(f"{value!r}: this altitude is measured from {allowed} only")
     return out
+
+
+#: The JSON Schema of an altitude: a number (km) or a length with an optional reference word.
+ALTITUDE_SCHEMA: dict[str, Any] = {
+    "anyOf": [
+        {"type": "number"},
+        {
+            "type": "string",
+            "pattern": r"^\s*[-+0-9.eE]+\s*\S.*$",
+            "examples": ["2500 m", "8000 ft AMSL", "1500 m AGL", "0.3 km above origin"],
+        },
+    ],
+    "x-unit": "km",
+}
+
+
+def _field_value(value: Any) -> Altitude:
+    return parse_altitude(value)
+
+
+def amsl_km(value: Any) -> float:
+    """An altitude above mean sea level in km (the origin's): a number, a length, or a length
+    with ``AMSL``/``MSL``; ``AGL`` and ``above origin`` are refused, they would measure the
+    origin from itself."""
+    try:
+        return parse_altitude(value, references=("AMSL",)).km
+    except ValueError as exc:
+        if "measured from" in str(exc):
+            raise ValueError(
+                f"{value!r}: the origin's altitude is above mean sea level (AMSL): write e.g. "
+                "'593 m' or '593 m AMSL' (AGL and 'above origin' would measure it from itself)"
+            ) from None
+        raise
+
+
+if TYPE_CHECKING:
+    AltitudeField: TypeAlias = Altitude
+    AmslKm: TypeAlias = float
+else:
+    #: A pydantic field holding an :class:`Altitude` (written as a number in km or a string).
+    AltitudeField = Annotated[
+        Altitude,
+        PlainValidator(_field_value),
+        PlainSerializer(lambda a: a.text(), return_type=str),
+        WithJsonSchema(ALTITUDE_SCHEMA),
+    ]
+    #: A pydantic field of an altitude above mean sea level, kept in km.
+    AmslKm = Annotated[
+        float,
+        PlainValidator(amsl_km),
+        WithJsonSchema(
+            {
+                "anyOf": [
+                    {"type": "number"},
+                    {"type": "string", "pattern": r"^\s*[-+0-9.eE]+\s*\S.*$"},
+                ],
+                "x-unit": "km",
+            }
+        ),
+    ]

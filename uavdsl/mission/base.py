@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING, Generic, TypeAlias, TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from uavdsl.mission.altitude import AltitudeField
 from uavdsl.mission.units import Quantity
 
 # Each quantity type also bounds the magnitude after conversion (units.LIMITS, e.g. at most
@@ -47,8 +48,10 @@ class GeoPoint(Section):
     """Latitude (degrees)."""
     lon: float = Field(ge=-180.0, le=180.0)
     """Longitude (degrees)."""
-    alt: Km | None = None
-    """Altitude above mean sea level (km, or e.g. ``"1200 ft"``); default: the origin's."""
+    alt: AltitudeField | None = None
+    """Altitude: above mean sea level (``"1200 ft"``, ``"850 m AMSL"``, a plain number in km)
+    unless it says ``AGL`` (``"300 m AGL"``: above the ground, which the model has flat at the
+    origin's altitude) or ``above origin`` (the local ``z``); default: on the ground."""
 
 
 class GeoPoint2(Section):

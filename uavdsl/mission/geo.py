@@ -10,6 +10,10 @@ altitude, i.e. on the ground of the mission). Positions are converted once, at l
 * vertically as altitude above the origin's altitude, ``z = alt − origin.alt``, so altitude
   bands and ceilings keep their meaning (a tangent-plane "up" would sink 1.8 km at 150 km).
 
+Every geographic altitude says what it is measured from (:mod:`uavdsl.mission.altitude`):
+above mean sea level unless written ``AGL`` or ``above origin`` (both the local ``z``: the
+model's ground is flat at the origin's altitude); the origin's own altitude is AMSL only.
+
 The inverse, :meth:`LocalFrame.to_geodetic`, gives every export its coordinates back; the round
 trip is exact to well below a millimetre (tested within 1 m).
 """
@@ -17,13 +21,15 @@ trip is exact to well below a millimetre (tested within 1 m).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Any, TypeVar
 
 from pydantic import Field, ValidationError, ValidationInfo
 
-from uavdsl.mission.base import GeoPoint, GeoPoint2, Km, Section
+from uavdsl.mission.altitude import Altitude, AltitudeField, AmslKm
+from uavdsl.mission.base import GeoPoint, GeoPoint2, Section
 from uavdsl.mission.problems import YamlPath, warning
 
 _M = TypeVar("_M", bound=Section)
@@ -55,9 +61,9 @@ class Origin(Section):
     """Latitude (degrees, WGS84); the poles are outside what a local frame can serve."""
     lon: float = Field(ge=-180.0, le=180.0)
     """Longitude (degrees, WGS84)."""
-    alt: Km = 0.0
-    """Altitude above mean sea level (km, or e.g. ``"430 m"``): ``z = 0`` of the mission, usually
-    the elevation of the airfield."""
+    alt: AmslKm = 0.0
+    """Altitude above mean sea level (km, or e.g. ``"430 m"``, ``"1410 ft AMSL"``; never AGL):
+    ``z = 0`` of the mission, usually the elevation of the airfield."""
 
 
 class GeoBox(Section):
@@ -71,10 +77,15 @@ class GeoBox(Section):
     """Northern edge (degrees latitude)."""
     east: float = Field(ge=-180.0, le=180.0)
     """Eastern edge (degrees longitude); a box across the antimeridian is not supported."""
-    floor: Km = 0.0
-    """Lowest altitude above the origin's (km), usually 0 (the ground)."""
-    ceiling: Km
-    """Highest altitude above the origin's (km): caps every UAV's altitude."""
+    floor: AltitudeField = Field(
+        default=Altitude(0.0, "AGL"), json_schema_extra={"default": "0 m AGL"}
+    )
+    """Lowest altitude: above mean sea level unless it says ``AGL`` or ``above origin``
+    (e.g. ``"300 m AGL"``); default: the ground."""
+    ceiling: AltitudeField
+    """Highest altitude, caps every UAV's altitude: above mean sea level unless it says ``AGL``
+    or ``above origin`` (``"6000 m"`` is 6 km AMSL, ``"14 km AGL"`` 14 km above the ground,
+    which the model has flat at the origin's altitude)."""
 
 
 @dataclass(frozen=True)
@@ -139,7 +150,54 @@ class LocalFrame:
                 x, y, _ = self.to_local(la, lo)
                 xs.append(x)
                 ys.append(y)
-        return (min(xs), min(ys), box.floor), (max(xs), max(ys), box.ceiling)
+        floor, ceiling = self.z_of(box.floor), self.z_of(box.ceiling)
+        return (min(xs), min(ys), floor), (max(xs), max(ys), ceiling)
+
+    def z_of(self, altitude: Altitude) -> float:
+        """The local ``z`` (km) of a geographic altitude: AMSL unless it says otherwise."""
+        return _tidy(altitude.z(self.alt))
+
+    def describe_point(self, p: Sequence[float]) -> str:
+        """A local point as people read it: ``48.0814 N, 11.2831 E, 593 m AMSL``."""
+        lat, lon, alt = self.to_geodetic(p[0], p[1], p[2])
+        return f"{_degrees(lat, 'N', 'S')}, {_degrees(lon, 'E', 'W')}, {_metres(alt)} AMSL"
+
+    def describe_box(self, lo: Sequence[float], hi: Sequence[float]) -> str:
+        """A local box in latitude, longitude and altitude:
+        ``47.1000–47.9000 N, 10.8000–11.9000 E, 593–14593 m AMSL`` (the extremes of its edges,
+        which are curves in latitude and longitude)."""
+        xs: list[float] = []
+        ys: list[float] = []
+        for i in range(_EDGE_SAMPLES + 1):
+            f = i / _EDGE_SAMPLES
+            x = lo[0] + f * (hi[0] - lo[0])
+            y = lo[1] + f * (hi[1] - lo[1])
+            xs += [x, x, lo[0], hi[0]]
+            ys += [lo[1], hi[1], y, y]
+        lats, lons = self.to_geodetic_many(xs, ys)
+        floor, ceiling = (z + self.alt for z in (lo[2], hi[2]))
+        return (
+            f"{_span(min(lats), max(lats), 'N', 'S')}, {_span(min(lons), max(lons), 'E', 'W')}, "
+            f"{_metres(floor, unit=False)}–{_metres(ceiling)} AMSL"
+        )
+
+
+def _degrees(value: float, positive: str, negative: str, hemisphere: bool = True) -> str:
+    text = f"{abs(value):.4f}"
+    return f"{text} {positive if value >= 0 else negative}" if hemisphere else text
+
+
+def _span(low: float, high: float, positive: str, negative: str) -> str:
+    """``47.1000–47.9000 N``, or ``0.5000 S–0.5000 N`` across the equator (or meridian)."""
+    if (low >= 0) == (high >= 0):
+        first = _degrees(low, positive, negative, hemisphere=False)
+        return f"{first}–{_degrees(high, positive, negative)}"
+    return f"{_degrees(low, positive, negative)}–{_degrees(high, positive, negative)}"
+
+
+def _metres(km: float, unit: bool = True) -> str:
+    text = f"{round(km * 1000.0, 1):g}"
+    return f"{text} m" if unit else text
 
 
 def _tidy(v: float) -> float:
@@ -169,7 +227,9 @@ def point3(value: Any, info: ValidationInfo) -> Any:
     if not _is_geo(value):
         return _as_tuple(value)
     point = _parse(GeoPoint, value, info)
-    return _required_frame(info).to_local(point.lat, point.lon, point.alt)
+    frame = _required_frame(info)
+    x, y, _ = frame.to_local(point.lat, point.lon)
+    return (x, y, 0.0 if point.alt is None else frame.z_of(point.alt))
 
 
 def point2(value: Any, info: ValidationInfo) -> Any:
@@ -203,10 +263,13 @@ def box_data(value: Any, frame: LocalFrame | None, context: Any = None) -> Any:
         raise ValueError(_one_line(exc)) from None
     if geo.south >= geo.north or geo.west >= geo.east:
         raise ValueError("south must lie below north and west below east")
-    if geo.floor >= geo.ceiling:
-        raise ValueError("floor must lie below ceiling")
     if frame is None:
         raise _needs_origin("a {south, west, north, east} area")
+    if frame.z_of(geo.floor) >= frame.z_of(geo.ceiling):
+        raise ValueError(
+            f"floor {geo.floor.text()} must lie below ceiling {geo.ceiling.text()} "
+            f"(the origin lies at {_metres(frame.alt)} AMSL)"
+        )
     low, high = frame.wrap_box(geo)
     return {"min": low, "max": high}
 

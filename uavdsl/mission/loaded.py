@@ -28,6 +28,8 @@ class LoadedMission:
     configs: dict[str, Any]
     """Each active plugin's configuration (its section, or its defaults)."""
     warnings: list[Problem] = field(default_factory=list)
+    area_derived: bool = False
+    """Whether the mission left ``area`` out and the loader derived it from the positions."""
 
     @property
     def name(self) -> str:

@@ -9,8 +9,16 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import AwareDatetime, BeforeValidator, Field, field_validator, model_validator
+from pydantic import (
+    AwareDatetime,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    field_validator,
+    model_validator,
+)
 
+from uavdsl.mission.altitude import Altitude, AltitudeField
 from uavdsl.mission.base import (
     Acceleration,
     Angle,
@@ -59,15 +67,17 @@ class TimeSpec(Section):
 
 
 class Area(Section):
-    """The mission box; every position must lie inside it (km). In a mission with an
-    ``origin`` it may be written ``{south, west, north, east, floor, ceiling}`` (degrees and
-    altitudes above the origin's): the smallest local box that holds that latitude/longitude box.
-    """
+    """The mission box; every position must lie inside it. ``{min, max}`` are corners in the
+    local frame (km, ``z`` above the origin). In a mission with an ``origin`` it may be written
+    ``{south, west, north, east, floor, ceiling}`` (degrees; altitudes above mean sea level
+    unless they say ``AGL`` or ``above origin``): the smallest local box that holds that
+    latitude/longitude box. Left out in a mission with an ``origin``, it is derived from the
+    positions (docs/geography.md)."""
 
     min: Vec3
-    """Lower corner ``[x, y, z]``."""
+    """Lower corner ``[x, y, z]`` (km in the local frame)."""
     max: Vec3
-    """Upper corner ``[x, y, z]``; ``z`` caps every UAV's altitude."""
+    """Upper corner ``[x, y, z]`` (km in the local frame); ``z`` caps every UAV's altitude."""
 
     @model_validator(mode="after")
     def _ordered(self) -> Area:
@@ -204,13 +214,31 @@ class Waypoint(Section):
     """``[open, close]`` in hours; visits happen on coarse steps inside it (default: horizon)."""
     radius: Km | dict[str, Km] | None = None
     """Operational distance ``δ_{u,w}`` (3-D): one value, or per UAV id / type name. Default: the
-    type's ``sensor_radius``."""
+    type's ``sensor_radius`` (Heron TP 10 km, RQ-5A Hunter 3 km). A visit counts anywhere in the
+    ball of this radius about ``position``: slant range, not ground distance."""
+    visit_altitude: tuple[AltitudeField, AltitudeField] | None = None
+    """``[low, high]``: the altitude band a visit is flown in, on every fine point of the visit
+    (e.g. ``["1500 m AGL", "2500 m AGL"]``: ``AGL`` above this waypoint's position; ``AMSL``
+    above mean sea level, which needs an ``origin``; ``above origin`` the local ``z``; without a
+    reference AMSL in a mission with an ``origin``, the local ``z`` without one). The band must
+    lie within ``radius`` of the position. Default: any altitude within ``radius``."""
+    dwell: Hours | None = Field(default=None, gt=0)
+    """Minimum time in view (e.g. ``"4 min"``): the visiting UAV stays within ``radius`` (and
+    ``visit_altitude``) on the fine points from the visit's coarse step on, at least this long
+    (rounded up to whole fine steps). Default: one instant, the coarse step."""
 
     @field_validator("window")
     @classmethod
     def _ordered(cls, v: tuple[float, float] | None) -> tuple[float, float] | None:
         if v is not None and v[0] > v[1]:
             raise ValueError("window opens after it closes")
+        return v
+
+    @field_validator("visit_altitude")
+    @classmethod
+    def _band_ordered(cls, v: tuple[Altitude, Altitude] | None) -> tuple[Altitude, Altitude] | None:
+        if v is not None and v[0].reference == v[1].reference and v[0].km >= v[1].km:
+            raise ValueError("the band's low altitude must lie below its high one")
         return v
 
 
@@ -319,8 +347,18 @@ class Linearization(Section):
         return v
 
 
+def _area_optional(schema: dict[str, Any]) -> None:
+    """``area`` may be left out of a mission with an ``origin`` (the loader derives it), so the
+    schema does not require it; the loader refuses a mission without either."""
+    required = schema.get("required")
+    if isinstance(required, list) and "area" in required:
+        required.remove("area")
+
+
 class CoreMission(Section):
     """A mission: fleet, waypoints, time grid and settings; plugins add their own sections."""
+
+    model_config = ConfigDict(json_schema_extra=_area_optional)
 
     name: Identifier
     """Mission name; also the default output folder of ``uavdsl solve``."""
@@ -329,7 +367,10 @@ class CoreMission(Section):
     time: TimeSpec
     """Time grid."""
     area: Annotated[Area, BeforeValidator(box, json_schema_input_type=Area | GeoBox)]
-    """Mission box."""
+    """Mission box. Required without ``origin``; with one, when left out, the box that holds
+    every position (UAV start, end and ground station, waypoints) grown horizontally by the
+    largest sensor radius plus 10 km, from the ground (0) to the fleet's highest service
+    ceiling."""
     origin: Origin | None = None
     """Geodetic origin of the local frame (WGS84): with it, every position may be written
     ``{lat, lon, alt}`` and the plan exports to ground stations and GIS (docs/geography.md)."""
