@@ -43,6 +43,34 @@ def test_init_writes_a_mission_that_validates_with_a_working_modeline(
     assert bad.exit_code == 2 and not (tmp_path / "no spaces.yaml").exists()
 
 
+def test_the_starter_explains_visits_altitudes_and_the_objective_knobs(
+    tmp_path: Path, invoke: Invoke
+) -> None:
+    """Issue 19: the comments say what a visit means (sensor radius, slant range), how a survey
+    asks for an altitude band and a dwell, what altitudes are measured from, and which knobs set
+    the objective's preferences; the commented knobs are real keys (uncommented, it validates)."""
+    assert invoke("init", "survey", "-o", str(tmp_path)).exit_code == 0
+    text = (tmp_path / "survey.yaml").read_text(encoding="utf-8")
+    for words in ("sensor_radius", "slant range", "visit_altitude", "dwell", "AMSL", "AGL",
+                  "M_alt", "M_fuel", "M_vel", "M_air", "derives the mission box"):  # fmt: skip
+        assert words in text, words
+    assert "\narea:" not in text  # derived from the positions
+    knobs = next(ln for ln in text.splitlines() if ln.startswith("# objective:"))
+    survey = "#   visit_altitude: "
+    band = next(ln for ln in text.splitlines() if ln.startswith(survey)).split("#")[1]
+    dwell = next(ln for ln in text.splitlines() if ln.startswith("#   dwell:")).split("#")[1]
+    edited = text.replace(knobs, knobs[2:]).replace(
+        "  - {id: site-c, position: {lat: 47.260, lon: 7.890}, window: [0.5, 1.1]}",
+        "  - id: site-c\n    position: {lat: 47.260, lon: 7.890}\n"
+        f"    {band.strip()}\n    {dwell.strip()}",
+    )
+    (tmp_path / "edited.yaml").write_text(edited, encoding="utf-8")
+    mission = load_mission(tmp_path / "edited.yaml")
+    assert mission.spec.objective.M_alt == 1.0e3
+    site = mission.spec.waypoints[2]
+    assert site.visit_altitude is not None and site.dwell is not None
+
+
 @pytest.mark.slow
 def test_the_starter_mission_solves_to_optimality_and_exports_a_plan(
     tmp_path: Path, invoke: Invoke
@@ -56,6 +84,14 @@ def test_the_starter_mission_solves_to_optimality_and_exports_a_plan(
     summary = json.loads(result.stdout)
     assert summary["status"] == "optimal"
     assert len(summary["uavs"][0]["visits"]) == 3
+    solution = json.loads((tmp_path / "out" / "solution.json").read_text())
+    uav, per = solution["uavs"][0], solution["time_grid"]["fine_steps"] + 1
+    band = load_mission(tmp_path / "starter.yaml").spec.waypoints[1]
+    assert band.id == "site-b" and band.visit_altitude is not None
+    (visit,) = [v for v in uav["visits"] if v["waypoint"] == "site-b"]
+    ground = band.position[2]  # 1000-3000 m above the site, recomputed from the plan
+    assert 1.0 - 1e-6 <= uav["z"][visit["step"] * per] - ground <= 3.0 + 1e-6
+    assert visit["distance"] <= 4.0 + 1e-6
     plan = json.loads((tmp_path / "out" / "starter.plan").read_text())
     assert plan["fileType"] == "Plan" and plan["mission"]["items"]
 
