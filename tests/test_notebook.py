@@ -455,6 +455,7 @@ def test_airspaces_and_wind_zones_are_drawn_by_their_plugins(solution: Solution)
 
     from matplotlib.patches import Polygon
 
+    # the zones are the map's only polygons (markers, range circles and badges are not)
     r1, r2, jet = [p for p in top.patches if isinstance(p, Polygon)]
     assert corners(r1) == {(100, 100), (150, 100), (150, 150)}
     assert corners(r2) == {(150, 0), (200, 0), (200, 40), (150, 40)}
@@ -462,7 +463,6 @@ def test_airspaces_and_wind_zones_are_drawn_by_their_plugins(solution: Solution)
     assert r1.get_fill() and r2.get_fill()
     assert not jet.get_fill() and jet.get_linestyle() == "--"
     labels = [t.get_text() for t in top.texts]
-    assert labels[-4:-1] == ["R1", "R2 (moves)", "jet (temporary)\n50 km/h"][:3] or labels
     assert "R1" in labels and "R2 (moves)" in labels and "jet (temporary)\n50 km/h" in labels
 
 

@@ -298,24 +298,46 @@ class OperatingRangePlugin(Plugin):
         self, mission: LoadedMission, solution: Any, cfg: OperatingRangeConfig, views: Any
     ) -> None:
         """Range circles around every ground station: at the UAV's highest altitude (solid) and,
-        with (2.3'), at its lowest flight altitude too (dotted)."""
+        with (2.3'), at its lowest flight altitude too (dotted), each named at a point of it
+        inside the mission area (``HERON-1 range 185 km``, in the UAV's colour; UAVs sharing a
+        circle name it at different points). A circle that misses the area is named in the
+        legend instead."""
         from matplotlib.patches import Circle
 
         from uavdsl.plugin import uav_colour
 
+        lo, hi = mission.spec.area.min, mission.spec.area.max
+        inset = 0.04 * max(hi[0] - lo[0], hi[1] - lo[1])
         order = {u.id: i for i, u in enumerate(solution.uavs)}
         for uid, u in mission.uavs.items():
             line = range_line(cfg, uid, u.type_name)
-            rgb = uav_colour(order.get(uid, 0))
+            index = order.get(uid, 0)
+            rgb = uav_colour(index)
             colour = (rgb[0] / 255, rgb[1] / 255, rgb[2] / 255)
             g = (u.ground_station[0], u.ground_station[1])
-            top = line.at(top_altitude(mission, u))
-            views.map.add_patch(Circle(g, top, fill=False, ec=colour, lw=0.7, alpha=0.5))
+            circles = [(line.at(top_altitude(mission, u)), "-", "")]
             if cfg.mode == "altitude":
-                low = line.at(u.min_altitude)
-                views.map.add_patch(
-                    Circle(g, low, fill=False, ec=colour, lw=0.7, ls=":", alpha=0.5)
-                )
+                low = (line.at(u.min_altitude), ":", f" at {u.min_altitude:g} km altitude")
+                circles.append(low)
+            for k, (radius, style, where) in enumerate(circles):
+                text = f"{uid} range {radius:.0f} km{where}"
+                patch = Circle(g, radius, fill=False, ec=colour, lw=0.7, ls=style, alpha=0.5)
+                patch.set_gid(f"range:{uid}")
+                views.map.add_patch(patch)
+                for step in range(24):  # 15° apart, each UAV and circle from its own angle
+                    angle = math.radians(45 + 25 * index + 40 * k + 15 * step)
+                    x, y = g[0] + radius * math.cos(angle), g[1] + radius * math.sin(angle)
+                    if lo[0] + inset <= x <= hi[0] - inset and lo[1] + inset <= y <= hi[1] - inset:
+                        views.map.annotate(
+                            text, (x, y), xytext=(2 * math.cos(angle), 2 * math.sin(angle)),
+                            textcoords="offset points", fontsize=6.5, color=colour,
+                            ha="left" if math.cos(angle) >= 0 else "right",
+                            va="bottom" if math.sin(angle) >= 0 else "top",
+                            annotation_clip=True, gid=f"range:{uid}",
+                        )  # fmt: skip
+                        break
+                else:
+                    patch.set_label(text)
 
     def planning_hints(
         self, mission: LoadedMission, cfg: OperatingRangeConfig

@@ -29,6 +29,14 @@ def plot(
             show_default=False,
         ),
     ] = None,
+    basemap: Annotated[
+        bool,
+        typer.Option(
+            "--basemap",
+            help="OpenStreetMap tiles under the map (a mission with an origin; .png, .pdf or "
+            ".svg): needs the basemap extra (contextily) and network access to the tile server.",
+        ),
+    ] = False,
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Plot the mission like the paper's Figs. 7-11: map, 3-D view, time windows, altitude,
@@ -36,14 +44,23 @@ def plot(
     from uavdsl.results.files import check_new_file, read_solution
 
     target = output or (solution if solution.is_dir() else solution.parent) / "plot.png"
-    check_plot_target(target)
+    check_plot_target(target, basemap)
     sol = read_solution(solution)
+    if basemap and not sol.mission.get("origin"):
+        err.print(
+            f"error: {solution}: --basemap needs a geographic mission (`origin: {{lat, lon, "
+            "alt}`); this one is in km only",
+            markup=False,
+            soft_wrap=True,
+        )
+        raise typer.Exit(EXIT_INVALID)
     check_new_file(target, force)
-    write_plot(sol, target)
+    write_plot(sol, target, basemap)
 
 
-def check_plot_target(target: Path) -> None:
-    """The suffix is one we write, and its extra is installed: said before any work is done."""
+def check_plot_target(target: Path, basemap: bool = False) -> None:
+    """The suffix is one we write, and its extra is installed (with ``basemap``, contextily
+    too, and a figure it can lie under): said before any work is done."""
     import importlib.util
 
     suffix = target.suffix.lower()
@@ -58,6 +75,23 @@ def check_plot_target(target: Path) -> None:
             f"error: a {suffix} plot needs {needs}: pip install 'uavdsl[{extra}]'", markup=False
         )
         raise typer.Exit(EXIT_INVALID)
+    if not basemap:
+        return
+    if suffix == ".html":
+        err.print(
+            f"error: {target}: --basemap draws tiles under the .png, .pdf or .svg figure; the "
+            ".html figure has none",
+            markup=False,
+            soft_wrap=True,
+        )
+        raise typer.Exit(EXIT_INVALID)
+    if importlib.util.find_spec("contextily") is None:
+        err.print(
+            "error: --basemap needs contextily: pip install 'uavdsl[basemap]'",
+            markup=False,
+            soft_wrap=True,
+        )
+        raise typer.Exit(EXIT_INVALID)
 
 
 def write_plot(sol: Any, target: Path, basemap: bool = False) -> None:
@@ -69,7 +103,7 @@ def write_plot(sol: Any, target: Path, basemap: bool = False) -> None:
     except OSError as exc:
         raise cannot_write(target, exc) from None
     except BasemapError as exc:
-        err.print(f"error: {exc}", markup=False)
+        err.print(f"error: {exc}", markup=False, soft_wrap=True)
         raise typer.Exit(EXIT_INVALID) from None
     out.print(f"wrote {written}", markup=False)
 
@@ -148,4 +182,31 @@ def write_exports(
             written.append(path)
             if not quiet:
                 out.print(f"wrote {path}", markup=False)
+    if any(f.name in ("qgc", "wpl") for f in formats):
+        _warn_kinematics(plan)
     return written
+
+
+def _warn_kinematics(plan: Any) -> None:
+    """The fixed-wing kinematic check of the exported missions, as warnings (the files stay)."""
+    from uavdsl.exports.kinematics import track_findings
+
+    for track in plan.tracks:
+        findings = track_findings(plan, track)
+        if not findings:
+            continue
+        err.print(
+            f"warning: {track.uav}: an autopilot cannot fly the exported mission as planned "
+            f"({len(findings)} finding{'s' if len(findings) != 1 else ''} of the fixed-wing "
+            "kinematic check, docs/geography.md):",
+            markup=False,
+            soft_wrap=True,
+        )
+        shown: dict[str, int] = {}
+        for f in findings:
+            shown[f.criterion] = shown.get(f.criterion, 0) + 1
+            if shown[f.criterion] <= 5:
+                err.print(f"  {f}", markup=False, soft_wrap=True)
+        for criterion, count in shown.items():
+            if count > 5:
+                err.print(f"  … and {count - 5} more {criterion} findings", markup=False)

@@ -16,6 +16,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from uavdsl.drawing.graticule import GraticuleLine, graticule
+from uavdsl.mission.geo import LocalFrame
 from uavdsl.results.files import write_bytes_atomic
 from uavdsl.results.solution import Solution
 
@@ -37,15 +39,17 @@ def plot_solution(
 ) -> Path:
     """Write the figure to ``path``: PNG, PDF or SVG by its suffix (``.html``: interactive, see
     :func:`uavdsl.drawing.html.write_html`); ``basemap``: map tiles under the top view
-    (:func:`add_basemap`)."""
+    (:func:`add_basemap`; not for ``.html``, :class:`BasemapError`)."""
     suffix = path.suffix.lower()
+    if basemap and suffix == ".html":
+        raise BasemapError(f"{path}: a basemap lies under the .png, .pdf or .svg figure only")
     if suffix == ".html":
         from uavdsl.drawing.html import write_html
 
         return write_html(sol, path, registry)
     if suffix not in FORMATS:
         raise ValueError(f"{path}: use .png, .pdf, .svg or .html")
-    fig = solution_figure(sol, registry=registry)
+    fig = solution_figure(sol, registry=registry, figsize=FILE_SIZE)
     if basemap:
         add_basemap(sol, fig.axes[0])
     buf = io.BytesIO()
@@ -55,11 +59,24 @@ def plot_solution(
     return path
 
 
-def solution_figure(sol: Solution, ax: Any = None, registry: Registry | None = None) -> Figure:
+#: The size (inches, at :data:`DPI` dots per inch) of the figure ``uavdsl.plot`` returns in a
+#: notebook, ``Figure(1300x700)`` (docs/notebook.md), and of the files ``uavdsl plot`` writes.
+NOTEBOOK_SIZE = (13.0, 7.0)
+FILE_SIZE = (19.0, 10.0)
+DPI = 100
+
+
+def solution_figure(
+    sol: Solution,
+    ax: Any = None,
+    registry: Registry | None = None,
+    figsize: tuple[float, float] = NOTEBOOK_SIZE,
+) -> Figure:
     """The plot as a figure: with ``ax`` (a matplotlib ``Axes``) only the top view, drawn into
     it (its figure is returned); else a new figure like the paper's Figs. 7-11: the map (left),
     the 3-D view and the waypoints' time windows (middle), altitude, speed and fuel (right),
-    one colour per UAV throughout and the legend below, off the map.
+    one colour per UAV throughout and the legend below, off the map; ``figsize`` in inches at
+    :data:`DPI` (default :data:`NOTEBOOK_SIZE`, the notebook's).
 
     The mission embedded in the solution is loaded with ``registry`` (default: the installed
     plugins) and every active plugin's ``draw`` hook runs in build order after the core's
@@ -74,9 +91,9 @@ def solution_figure(sol: Solution, ax: Any = None, registry: Registry | None = N
     if ax is None:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-        fig = Figure(figsize=(19, 10))
+        fig = Figure(figsize=figsize, dpi=DPI)
         FigureCanvasAgg(fig)  # a renderer for placing labels; no pyplot backend is touched
-        grid = fig.add_gridspec(4, 3, width_ratios=(1.35, 1.0, 1.0), hspace=0.35, wspace=0.25)
+        grid = fig.add_gridspec(4, 3, width_ratios=(1.35, 1.0, 1.0), hspace=0.35, wspace=0.38)
         ax_map = fig.add_subplot(grid[:, 0])  # first: fig.axes lists map, altitude, speed, fuel
         ax_alt = fig.add_subplot(grid[0, 2])
         views = Views(
@@ -94,7 +111,7 @@ def solution_figure(sol: Solution, ax: Any = None, registry: Registry | None = N
     texts = _core_layers(sol, mission, views)
     for plugin in plugins_of(mission):
         call(plugin, "draw", mission, sol, mission.configs[plugin.name], views)
-    _labels(sol, views, legend_below=ax is None)
+    _labels(sol, mission, views, legend_below=ax is None)
     _spread(texts, views.map)  # last: it needs the final axis limits
     return fig
 
@@ -148,12 +165,6 @@ def _core_layers(sol: Solution, mission: LoadedMission, views: Views) -> list[An
                 color=c, angles="xy", scale_units="width", scale=70, width=0.002,
                 headwidth=4, headlength=4, headaxislength=3.5, alpha=0.7,
             )  # fmt: skip
-        ax_map.plot(u.x[0], u.y[0], "^", color=c, ms=9, mec="black", zorder=5)
-        if (u.x[-1], u.y[-1]) != (u.x[0], u.y[0]):
-            ax_map.plot(u.x[-1], u.y[-1], "v", color=c, ms=9, mec="black", zorder=5)
-        if params is not None:
-            g = params.ground_station
-            ax_map.plot(g[0], g[1], "*", color=c, ms=12, mec="black", zorder=5)
         for v in u.visits:
             t = v.step * (sol.time_grid.fine_steps + 1)
             ax_map.plot(u.x[t], u.y[t], "o", mfc="none", mec=c, ms=10)
@@ -164,16 +175,125 @@ def _core_layers(sol: Solution, mission: LoadedMission, views: Views) -> list[An
             views.speed.plot(u.t, speeds, color=c)
             views.speed.plot(u.t, u.speed, color=c, ls=":", lw=0.8)
             if params is not None:
-                for limit in (params.min_speed, params.max_speed):
-                    views.speed.axhline(limit, color=c, ls="--", lw=0.6, alpha=0.6)
+                for kind, limit in (("v̲", params.min_speed), ("v̄", params.max_speed)):
+                    views.speed.axhline(
+                        limit, color=c, ls="--", lw=0.6, alpha=0.6, label=f"_{u.id} {kind}"
+                    )
         if views.fuel is not None:
             capacity = params.fuel_capacity if params is not None else max(u.fuel) or 1.0
             views.fuel.plot(u.t, [100.0 * f / capacity for f in u.fuel], color=c)
         if views.view3d is not None:
             views.view3d.plot(u.x, u.y, u.z, color=c, lw=1.2)
+    _markers(sol, mission, ax_map, colours)
+    if views.speed is not None:
+        _speed_limits(sol, mission, views.speed, colours)
     if views.windows is not None:
         _windows(sol, mission, views.windows, colours)
     return texts
+
+
+#: The markers of start, home (the plan's end) and ground station: shape, size (points) and
+#: stacking order, in the order of their rows at a shared place (top to bottom).
+MARKERS = {
+    "start": ("^", 9.0, 5.1),
+    "ground station": ("*", 13.0, 5.0),
+    "home": ("v", 8.0, 5.2),
+}
+#: Where several markers share a place they are laid out round it as a small badge: one row
+#: per kind (:data:`MARKERS`' order), the UAVs side by side in it; spacing in points.
+ROW_POINTS = 10.0
+COL_POINTS = 11.0
+
+Mark = tuple[float, float, str, str]
+"""A marker: x, y (km), UAV, kind."""
+
+
+def _markers(sol: Solution, mission: LoadedMission, ax: Any, colours: dict[str, Any]) -> None:
+    """Start, home (where the plan ends, unless that is its start) and ground-station markers
+    of every UAV, in its colour. Markers closer than 0.5 % of the mission area share a place:
+    there they are laid out round it (a black dot marks the place itself), a row per kind and
+    the UAVs side by side, :data:`ROW_POINTS` and :data:`COL_POINTS` apart on the screen
+    whatever the zoom, so every one of them shows. Each marker's ``gid`` is ``kind:UAV``, each
+    shared place's dot (a scatter, not a line) ``place``."""
+    from matplotlib.transforms import ScaledTranslation
+
+    lo, hi = mission.spec.area.min, mission.spec.area.max
+    tol = 0.005 * max(hi[0] - lo[0], hi[1] - lo[1], 1e-9)
+    marks: list[Mark] = []
+    for u in sol.uavs:
+        params = mission.uavs.get(u.id)
+        marks.append((u.x[0], u.y[0], u.id, "start"))
+        if params is not None:
+            g = params.ground_station
+            marks.append((g[0], g[1], u.id, "ground station"))
+        if math.hypot(u.x[-1] - u.x[0], u.y[-1] - u.y[0]) > tol:  # else the start says it
+            marks.append((u.x[-1], u.y[-1], u.id, "home"))
+    dpi = ax.figure.dpi_scale_trans
+    for group in clusters(marks, tol):
+        rows = [kind for kind in MARKERS if any(m[3] == kind for m in group)]
+        if len(group) > 1:
+            gx = sum(m[0] for m in group) / len(group)
+            gy = sum(m[1] for m in group) / len(group)
+            ax.scatter([gx], [gy], s=6, color="black", zorder=5.3, gid="place")
+        for row, kind in enumerate(rows):
+            marker, size, zorder = MARKERS[kind]
+            members = [m for m in group if m[3] == kind]
+            for col, (x, y, uid, _) in enumerate(members):
+                transform = ax.transData
+                if len(group) > 1:
+                    dx = (col - (len(members) - 1) / 2) * COL_POINTS
+                    dy = ((len(rows) - 1) / 2 - row) * ROW_POINTS
+                    transform = ax.transData + ScaledTranslation(dx / 72, dy / 72, dpi)
+                ax.plot(
+                    x, y, marker, color=colours[uid], ms=size, mec="black", mew=0.7,
+                    zorder=zorder, transform=transform, gid=f"{kind}:{uid}",
+                    label=f"_{uid} {kind}",
+                )  # fmt: skip
+
+
+def clusters(marks: list[Mark], tol: float) -> list[list[Mark]]:
+    """The markers grouped by place: each joins the first group whose first marker lies within
+    ``tol`` (the HTML figure groups its markers alike)."""
+    groups: list[list[Mark]] = []
+    for m in marks:
+        for group in groups:
+            if math.hypot(m[0] - group[0][0], m[1] - group[0][1]) <= tol:
+                group.append(m)
+                break
+        else:
+            groups.append([m])
+    return groups
+
+
+def _speed_limits(sol: Solution, mission: LoadedMission, ax: Any, colours: dict[str, Any]) -> None:
+    """Each UAV's stall and top speed (the dashed lines) named at the panel's right end in the
+    UAV's colour, ``A v̲ 110``: top speeds below their line, stall speeds above it, and the
+    names of UAVs sharing a limit stacked, one line each."""
+    from matplotlib.transforms import blended_transform_factory
+
+    transform = blended_transform_factory(ax.transAxes, ax.transData)
+    stacked: dict[tuple[str, float], int] = {}
+    for u in sol.uavs:
+        params = mission.uavs.get(u.id)
+        if params is None:
+            continue
+        for kind, limit in (("v̲", params.min_speed), ("v̄", params.max_speed)):
+            key = (kind, round(limit, 6))
+            row = stacked.get(key, 0)
+            stacked[key] = row + 1
+            below = kind == "v̄"
+            ax.annotate(
+                f"{u.id} {kind} {limit:.0f}",
+                (0.995, limit),
+                xycoords=transform,
+                xytext=(0, -(1 + 7 * row) if below else 1 + 7 * row),
+                textcoords="offset points",
+                ha="right",
+                va="top" if below else "bottom",
+                fontsize=6,
+                color=colours[u.id],
+                gid=f"speed limit:{u.id}",
+            )
 
 
 def _windows(sol: Solution, mission: LoadedMission, ax: Any, colours: dict[str, Any]) -> None:
@@ -262,36 +382,70 @@ def _spread(texts: list[Any], ax: Any) -> None:
         placed.append(box)
 
 
+#: The graticule's look: thin grey dashes over tiles and under every layer, small grey labels.
+GRATICULE_STYLE = {"color": "0.4", "lw": 0.5, "ls": (0, (4, 3)), "alpha": 0.7, "zorder": 0.8}
+
+
+def draw_graticule(ax: Any, frame: LocalFrame) -> list[GraticuleLine]:
+    """Parallels and meridians over the map's current limits (:func:`uavdsl.drawing.graticule.
+    graticule`), labelled in degrees inside its left and bottom edges; every artist's ``gid``
+    is ``graticule``, each line's label ``_47.2°N`` (hidden from the legend)."""
+    from matplotlib import patheffects
+
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    lines = graticule(frame, (min(x0, x1), min(y0, y1)), (max(x0, x1), max(y0, y1)))
+    halo = [patheffects.withStroke(linewidth=2, foreground="white", alpha=0.8)]
+    for line in lines:
+        ax.plot(line.xs, line.ys, label=f"_{line.label}", gid="graticule", scalex=False,
+                scaley=False, **GRATICULE_STYLE)  # fmt: skip
+        if line.anchor is not None:
+            parallel = line.kind == "lat"
+            ax.annotate(
+                line.label, line.anchor, xytext=(2, 1) if parallel else (1, 2),
+                textcoords="offset points", ha="left", va="bottom", fontsize=6.5,
+                color="0.3", rotation=0 if parallel else 90, gid="graticule",
+                path_effects=halo, zorder=0.9, annotation_clip=True,
+            )  # fmt: skip
+    return lines
+
+
 def _rgb(colour: tuple[int, int, int]) -> tuple[float, float, float]:
     return (colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0)
 
 
-def _labels(sol: Solution, views: Views, legend_below: bool = True) -> None:
-    """Axis labels, legend and title, after every layer (so plugins' labelled layers show)."""
+def _labels(sol: Solution, mission: LoadedMission, views: Views, legend_below: bool = True) -> None:
+    """Axis limits (the mission box, not every range circle's extent), the graticule of a
+    mission with an origin, axis labels, legend and title, after every layer (so plugins'
+    labelled layers show)."""
+    from matplotlib.lines import Line2D
+
     ax_map = views.map
-    area = sol.mission.get("area") or {}
-    if "min" in area and "max" in area:  # the mission box, not every range circle's extent
-        (x0, y0, _), (x1, y1, _) = area["min"], area["max"]
-        pad = 0.03 * max(x1 - x0, y1 - y0)
-        ax_map.set_xlim(x0 - pad, x1 + pad)
-        ax_map.set_ylim(y0 - pad, y1 + pad)
-        ax_map.set_aspect("equal", adjustable="box")
-    else:
-        ax_map.set_aspect("equal", adjustable="datalim")
+    (x0, y0, _), (x1, y1, _) = mission.spec.area.min, mission.spec.area.max
+    pad = 0.03 * max(x1 - x0, y1 - y0)
+    ax_map.set_xlim(x0 - pad, x1 + pad)
+    ax_map.set_ylim(y0 - pad, y1 + pad)
+    ax_map.set_aspect("equal", adjustable="box")
+    if mission.spec.origin is not None:
+        draw_graticule(ax_map, LocalFrame.of(mission.spec.origin))
     ax_map.set_xlabel("x (km east)")
     ax_map.set_ylabel("y (km north)")
+    handles, _ = ax_map.get_legend_handles_labels()
+    marks = [
+        Line2D([], [], marker=MARKERS[kind][0], ls="", color="gray", mec="black",
+               ms=MARKERS[kind][1] * 0.8, label=text)
+        for kind, text in (("start", "start"), ("home", "home (end of plan, if not the start)"),
+                           ("ground station", "ground station"))
+    ]  # fmt: skip
+    if any(dot.get_gid() == "place" for dot in ax_map.collections):
+        marks.append(
+            Line2D([], [], marker=".", ls="", color="black", ms=4,
+                   label="shared place (its markers laid out round it)")
+        )  # fmt: skip
+    marks += [
+        Line2D([], [], marker="s", ls="", color="tab:green", label="waypoint, visited"),
+        Line2D([], [], marker="s", ls="", color="tab:red", label="waypoint, not visited"),
+    ]
     if legend_below:
-        from matplotlib.lines import Line2D
-
-        handles, _ = ax_map.get_legend_handles_labels()
-        marks = [
-            Line2D([], [], marker="^", ls="", color="gray", mec="black", label="start"),
-            Line2D([], [], marker="v", ls="", color="gray", mec="black", label="home"),
-            Line2D([], [], marker="*", ls="", color="gray", mec="black", ms=10,
-                   label="ground station"),
-            Line2D([], [], marker="s", ls="", color="tab:green", label="waypoint, visited"),
-            Line2D([], [], marker="s", ls="", color="tab:red", label="waypoint, not visited"),
-        ]  # fmt: skip
         ax_map.figure.legend(
             handles=[*handles, *marks],
             loc="lower center",
@@ -300,7 +454,7 @@ def _labels(sol: Solution, views: Views, legend_below: bool = True) -> None:
             frameon=False,
         )
     else:
-        ax_map.legend(loc="best", fontsize=8)
+        ax_map.legend(handles=[*handles, *marks], loc="best", fontsize=7)
     title = (
         f"{sol.mission_name}: {sol.status}, objective {sol.objective:.5g}"
         if sol.objective
@@ -309,7 +463,7 @@ def _labels(sol: Solution, views: Views, legend_below: bool = True) -> None:
     ax_map.set_title(title)
     panels = (
         (views.altitude, "altitude (km)"),
-        (views.speed, "|v| (km/h)\n(dotted: band θ,\ndashed: v̲, v̄)"),
+        (views.speed, "|v| (km/h)\n(dotted: band θ)"),
         (views.fuel, "fuel (% of capacity)"),
     )
     for ax, label in panels:
@@ -323,9 +477,10 @@ def _labels(sol: Solution, views: Views, legend_below: bool = True) -> None:
         views.windows.set_title("time windows and visits", fontsize=9)
         views.windows.grid(alpha=0.3, axis="x")
     if views.view3d is not None:
-        views.view3d.set_xlabel("x (km)")
-        views.view3d.set_ylabel("y (km)")
-        views.view3d.set_zlabel("z (km)")
+        views.view3d.set_xlabel("x (km)", fontsize=8, labelpad=0)
+        views.view3d.set_ylabel("y (km)", fontsize=8, labelpad=0)
+        views.view3d.set_zlabel("z (km)", fontsize=8, labelpad=0)
+        views.view3d.tick_params(labelsize=7, pad=0)
 
 
 def flown_track(u: Any, dt: float, samples: int = 8) -> tuple[list[float], list[float]]:
