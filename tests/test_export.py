@@ -339,7 +339,10 @@ def test_build_stats_lists_every_family_with_rows(wall_stats: Result) -> None:
         assert int(cells[3]) > 0, (plugin, family)  # rows
         assert int(cells[4]) >= int(cells[3]), (plugin, family)  # nonzeros
         assert cells[6] == "built"
-        label = r"\(\d+\.\d+'?\)(-\(\d+\.\d+'?\))?( valid inequality)?"
+        # the paper's equation, or a row of ours that docs/model.md derives
+        label = (
+            r"\(\d+\.\d+'?\)(-\(\d+\.\d+'?\))?( valid inequality)?|[a-z ]+ \(ours, docs/model\.md\)"
+        )
         assert re.fullmatch(label, cells[2]), cells[2]
     assert families[("core", "fuel_balance")][2] == "(2.20)"
     assert families[("core", "speed_definition")][2] == "(2.22)"
@@ -380,28 +383,31 @@ def test_build_size_matches_the_solution_and_the_export(
 
 
 def test_plugins_lists_the_builtin_plugins_with_their_equations() -> None:
-    result = invoke("plugins")
+    """``uavdsl plugins --json`` (the listing's layout: tests/test_cli_terminal.py)."""
+    result = invoke("plugins", "--json")
     assert result.exit_code == EXIT_OK, result.output
-    rows = {c[0]: c for c in table_rows(result.stdout, "uavdsl plugins")}
+    rows = {p["name"]: p for p in json.loads(result.stdout)}
     assert set(rows) >= {"core", "operating_range", "airspaces"}
     reg = discover()
     for p in reg:
         if p.name not in ("core", "operating_range", "airspaces"):
             continue
-        equations = rows[p.name][2]
+        equations = rows[p.name]["equations"]
         for eq in dict.fromkeys(p.equations):
             assert eq in equations, (p.name, eq)
-    core = [e.strip() for e in rows["core"][2].split(",")]
+    core = rows["core"]["equations"]
     for eq in ("(2.1)", "(2.13)", "(2.20)", "(2.22)", "(2.23)", "(3)"):
         assert eq in core, eq
-    assert rows["airspaces"][2] == "(2.15'), (2.16')"
-    assert rows["operating_range"][2] == "(2.3), (2.3')"
-    assert rows["core"][1] == "(always)"
-    assert rows["operating_range"][1] == "operating_range (default on)"
-    assert rows["airspaces"][1] == "airspaces"
+    assert rows["airspaces"]["equations"] == ["(2.15')", "(2.16')"]
+    assert rows["operating_range"]["equations"] == ["(2.3)", "(2.3')"]
+    assert rows["core"]["always_active"] is True
+    assert rows["operating_range"]["section"] == "operating_range"
+    assert rows["operating_range"]["default_active"] is True
+    assert rows["airspaces"]["section"] == "airspaces"
+    assert rows["airspaces"]["default_active"] is False
     for name in ("core", "operating_range", "airspaces"):
-        assert rows[name][3] == "-"  # requires nothing
-        assert rows[name][5].startswith(f"uavdsl_plugins.{name}:")
+        assert rows[name]["requires"] == []
+        assert rows[name]["origin"].startswith(f"entry point uavdsl_plugins.{name}:")
 
 
 def test_rounding_noise_never_becomes_a_coefficient(tmp_path: Path) -> None:

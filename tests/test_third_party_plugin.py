@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import importlib
 import importlib.metadata
+import json
 import os
 import subprocess
 import sys
@@ -213,19 +214,34 @@ def test_activated_without_a_section_caps_nobody(site: Path) -> None:
 
 
 def test_cli_lists_the_plugin(site: Path) -> None:
+    """In a process of its own (the entry points of the fake distribution), into a pipe: the
+    plugin's block in plain text, and with ``--json`` its distribution and version."""
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join(
         [str(site), str(EXAMPLE), *filter(None, [env.get("PYTHONPATH")])]
     )
-    proc = subprocess.run(
-        [sys.executable, "-m", "uavdsl.cli", "plugins"],
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=120,
-        check=False,
-    )
-    assert proc.returncode == 0, proc.stderr
-    (row,) = [line for line in proc.stdout.splitlines() if " airtime_cap " in line]
-    assert "extension" in row  # its equation label
-    assert "uavdsl_airtime_cap:" in row  # origin: the entry point (the table may truncate it)
+    env.pop("COLUMNS", None)
+
+    def plugins(*args: str) -> str:
+        proc = subprocess.run(
+            [sys.executable, "-m", "uavdsl.cli", "plugins", *args],
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=120,
+            check=False,
+        )
+        assert proc.returncode == 0, proc.stderr
+        return proc.stdout
+
+    text = plugins()
+    assert all(len(line) <= 80 for line in text.splitlines())  # COLUMNS unset: 80
+    (block,) = [b for b in text.split("\n\n") if b.startswith("airtime_cap\n")]
+    assert "extension" in block  # its equation label
+    assert f"origin        {ENTRY_POINT}" in block  # the entry point, whole
+    (entry,) = [p for p in json.loads(plugins("--json")) if p["name"] == "airtime_cap"]
+    assert entry["distribution"] == "uavdsl-airtime-cap"
+    assert entry["version"] == "0.1.0"
+    assert entry["origin"] == f"entry point {ENTRY_POINT}"
+    assert entry["section"] == "airtime_cap"
+    assert [f["name"] for f in entry["families"]] == ["airtime_cap.cap"]

@@ -93,6 +93,32 @@ def _console(stderr: bool) -> Console:
 out = _console(stderr=False)
 err = _console(stderr=True)
 
+
+def _flags_without_placeholder() -> None:
+    """Show no value placeholder after a flag in ``--help``, for every command of the process.
+
+    typer (0.29) renders the rich help's type column with ``TyperOption.display_type_rich``
+    for every option, so a flag that takes no value (``--json``, ``--force``, ``--help``) reads
+    ``--json <bool>``; click's own help and typer's plain help skip the type of a flag or a
+    counter. This makes the rich help do the same: the one place, so built-in and installed
+    command groups all get it. Options that take a value keep their placeholder."""
+    from typer.core import TyperOption
+
+    shown = getattr(TyperOption, "display_type_rich", None)
+    if shown is None or getattr(shown, "flags_plain", False):
+        return  # a typer without the hook (its help has no placeholders to hide), or done
+
+    def display_type_rich(self: TyperOption, ctx: Any) -> str | None:
+        if self.is_flag or self.count:
+            return None
+        return shown(self, ctx)
+
+    display_type_rich.flags_plain = True  # type: ignore[attr-defined]
+    TyperOption.display_type_rich = display_type_rich  # type: ignore[method-assign]
+
+
+_flags_without_placeholder()
+
 _F = TypeVar("_F", bound=Callable[..., Any])
 
 MissionArg = Annotated[Path, typer.Argument(help="Mission YAML file.", show_default=False)]

@@ -14,8 +14,9 @@ when the schema then misses it (a required key) or its parent fails, the whole r
 waypoint or UAV type — or the whole section (an optional one taken out, a required one:
 ``name``, ``time``, ``area``, ``uavs``, replaced by a neutral placeholder).
 
-Only what the user wrote speaks: a problem at or under a part taken out is dropped, so are the
-problems that the placeholders or the smaller fleet may cause (the time windows, the
+Only what the user wrote speaks: a problem at or under a part taken out is dropped, so is one
+of a record or section that lost a key with a meaning (a misspelt key has none), so are the
+problems that the placeholders or a changed fleet may cause (the time windows, the
 reachability of waypoints, the radius names of waypoints, a type that names a dropped type),
 and problems found only in a later round (they may follow from what was taken out). The paths
 and the messages' ``uavs[i]``, ``waypoints[i]`` speak of the file's own list indices. When
@@ -76,6 +77,8 @@ class Cuts:
     removed: set[YamlPath] = field(default_factory=set)
     """The single keys taken out of a record or section that stays, at their paths in the
     file."""
+    unknown: set[YamlPath] = field(default_factory=set)
+    """Those of :attr:`removed` that the schema does not know (misspelt keys)."""
     replaced: set[str] = field(default_factory=set)
     """The required sections replaced by placeholders."""
     kept: dict[str, list[int]] = field(default_factory=dict)
@@ -113,6 +116,11 @@ class Cuts:
         """Whether ``path`` (in the file) lies at or under a part taken out or replaced."""
         return self.covered(path) or any(_under(path, r) for r in self.removed)
 
+    def around(self, path: YamlPath) -> bool:
+        """Whether ``path`` (in the file, not the root) holds a key with a meaning that was
+        taken out: what is said of it may follow from the key missing."""
+        return bool(path) and any(_under(r, path) for r in self.removed - self.unknown)
+
     def changed(self, section: str) -> bool:
         """Whether anything in the top-level ``section`` was taken out or replaced."""
         parts = (*self.cut, *self.removed)
@@ -136,12 +144,12 @@ class Salvaged:
 
 def salvage(
     data: Any,
-    failed: Iterable[YamlPath],
+    failed: Iterable[Problem],
     validate: Callable[[Any], CoreMission],
     model: type[CoreMission],
 ) -> Salvaged | None:
-    """``data`` validated with the parts at the ``failed`` paths taken out (and what that
-    uncovers, for :data:`MAX_ROUNDS` rounds); ``None`` when nothing is left to check."""
+    """``data`` validated with the parts that the ``failed`` problems spoil taken out (and
+    what that uncovers, for :data:`MAX_ROUNDS` rounds); ``None`` when nothing is left."""
     if not isinstance(data, dict):
         return None
     placeholders = _placeholders()
@@ -149,13 +157,13 @@ def salvage(
     if not required <= set(placeholders):  # a required section nothing can stand in for
         return None
     cuts = Cuts()
-    pending = list(failed)
+    pending = [(p.path, _unknown_key(p)) for p in failed]
     for _ in range(MAX_ROUNDS):
         before, stood_in = cuts.size(), set(cuts.replaced)
-        for path in pending:
+        for path, unknown in pending:
             if not path or str(path[0]) in _UNREADABLE or str(path[0]) in stood_in:
                 return None  # the whole mission, its frame, or a placeholder fails
-            _take_out(path, data, cuts, required)
+            _take_out(path, unknown, data, cuts, required)
         if cuts.size() == before:
             return None  # no progress: the same parts fail again
         cuts.kept = {}
@@ -163,13 +171,24 @@ def salvage(
         try:
             return Salvaged(validate(working), cuts)
         except ValidationError as exc:
-            pending = [cuts.original(p.path) for p in pydantic_problems(exc, working, model)]
+            pending = [
+                (cuts.original(p.path), _unknown_key(p))
+                for p in pydantic_problems(exc, working, model)
+            ]
         except (ValueError, TypeError, RecursionError):
             return None
     return None
 
 
-def _take_out(path: YamlPath, data: dict[str, Any], cuts: Cuts, required: set[str]) -> None:
+def _unknown_key(p: Problem) -> bool:
+    """Whether ``p`` is a key the schema does not know (a misspelling): taking it out changes
+    nothing the mission means."""
+    return p.message.startswith("unknown key")
+
+
+def _take_out(
+    path: YamlPath, unknown: bool, data: dict[str, Any], cuts: Cuts, required: set[str]
+) -> None:
     """Mark the part of ``data`` that a problem at ``path`` spoils: the key that failed, or
     when that was taken out already (the schema misses it, or its parent fails now) its
     record of a UAV, waypoint or UAV type, else its top-level section (a required one is
@@ -180,6 +199,8 @@ def _take_out(path: YamlPath, data: dict[str, Any], cuts: Cuts, required: set[st
     related = any(_under(path, r) or _under(r, path) for r in cuts.removed)
     if leaf is not None and not related:
         cuts.removed.add(leaf)
+        if unknown and leaf == path:
+            cuts.unknown.add(leaf)
         return
     top = str(path[0])
     if top in _RECORDS and len(path) > 1 and isinstance(data.get(top), list | dict):
@@ -266,7 +287,7 @@ def salvaged_problems(
 
     Best effort: when nothing can be salvaged, or a check fails on what was, there are none
     (the structural problems are reported either way)."""
-    salvaged = salvage(data, [p.path for p in structural], validate, model)
+    salvaged = salvage(data, structural, validate, model)
     if salvaged is None:
         return []
     try:
@@ -281,7 +302,7 @@ def salvaged_problems(
             continue
         moved = Problem(cuts.original(p.path), cuts.original_message(p.message), p.severity)
         key = (moved.path, moved.message, moved.severity)
-        if cuts.touched(moved.path) or key in seen:
+        if cuts.touched(moved.path) or cuts.around(moved.path) or key in seen:
             continue
         seen.add(key)
         out.append(moved)
