@@ -204,9 +204,6 @@ MARKERS = {
 ROW_POINTS = 10.0
 COL_POINTS = 11.0
 
-Mark = tuple[float, float, str, str]
-"""A marker: x, y (km), UAV, kind."""
-
 
 def _markers(sol: Solution, mission: LoadedMission, ax: Any, colours: dict[str, Any]) -> None:
     """Start, home (where the plan ends, unless that is its start) and ground-station markers
@@ -217,8 +214,9 @@ def _markers(sol: Solution, mission: LoadedMission, ax: Any, colours: dict[str, 
     shared place's dot (a scatter, not a line) ``place``."""
     from matplotlib.transforms import ScaledTranslation
 
-    lo, hi = mission.spec.area.min, mission.spec.area.max
-    tol = 0.005 * max(hi[0] - lo[0], hi[1] - lo[1], 1e-9)
+    from uavdsl.drawing.places import Mark, clusters, place_tolerance
+
+    tol = place_tolerance(mission)
     marks: list[Mark] = []
     for u in sol.uavs:
         params = mission.uavs.get(u.id)
@@ -249,20 +247,6 @@ def _markers(sol: Solution, mission: LoadedMission, ax: Any, colours: dict[str, 
                     zorder=zorder, transform=transform, gid=f"{kind}:{uid}",
                     label=f"_{uid} {kind}",
                 )  # fmt: skip
-
-
-def clusters(marks: list[Mark], tol: float) -> list[list[Mark]]:
-    """The markers grouped by place: each joins the first group whose first marker lies within
-    ``tol`` (the HTML figure groups its markers alike)."""
-    groups: list[list[Mark]] = []
-    for m in marks:
-        for group in groups:
-            if math.hypot(m[0] - group[0][0], m[1] - group[0][1]) <= tol:
-                group.append(m)
-                break
-        else:
-            groups.append([m])
-    return groups
 
 
 def _speed_limits(sol: Solution, mission: LoadedMission, ax: Any, colours: dict[str, Any]) -> None:

@@ -111,11 +111,10 @@ def _markers(fig: Any, sol: Solution, mission: LoadedMission) -> None:
     marker by pixels as the matplotlib figure does, so markers sharing a place nest instead:
     kind by kind in :data:`MARKERS`' order and UAV by UAV, each smaller than the one before and
     drawn over it, so every one shows as a ring round the next."""
-    from uavdsl.drawing.figure import Mark, clusters
+    from uavdsl.drawing.places import Mark, clusters, place_tolerance
     from uavdsl.exports.plan import uav_colour
 
-    lo, hi = mission.spec.area.min, mission.spec.area.max
-    tol = 0.005 * max(hi[0] - lo[0], hi[1] - lo[1], 1e-9)
+    tol = place_tolerance(mission)
     marks: list[Mark] = []
     for u in sol.uavs:
         params = mission.uavs.get(u.id)
