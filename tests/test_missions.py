@@ -78,4 +78,4 @@ def test_the_geographic_mission_visits_every_site_and_exports_for_qgroundcontrol
     site = next(w for w in plan.waypoints if w.id == "engelberg")
     assert distance_m((site.lat, site.lon), (46.821, 8.401)) < 1.0  # type: ignore[arg-type]
     assert site.alt_m == pytest.approx(1000.0)
-    assert any(i["command"] == MAV_CMD_NAV_WAYPOINT for i in doc["mission"]["items"])
+    assert any(i.get("command") == MAV_CMD_NAV_WAYPOINT for i in doc["mission"]["items"])

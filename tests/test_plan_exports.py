@@ -1,5 +1,7 @@
 """Plan exports, each read back by a real reader: pymavlink (WPL), the geojson package and
-shapely (GeoJSON), JSON structure of QGroundControl's plan format."""
+shapely (GeoJSON), JSON structure of QGroundControl's plan format (its fixed-wing landing
+pattern expanded as QGroundControl does). The fixed-wing flyability of the MAVLink missions is
+tests/test_fixed_wing_exports.py's."""
 
 from __future__ import annotations
 
@@ -14,14 +16,18 @@ from typer.testing import CliRunner
 from uavdsl.cli import app
 from uavdsl.exports.mavlink import (
     MAV_CMD_DO_CHANGE_SPEED,
+    MAV_CMD_DO_LAND_START,
     MAV_CMD_NAV_LAND,
+    MAV_CMD_NAV_LOITER_TIME,
     MAV_CMD_NAV_TAKEOFF,
     MAV_CMD_NAV_WAYPOINT,
+    flights,
     mission_items,
 )
-from uavdsl.exports.plan import GeoPlan, geo_plan
+from uavdsl.exports.plan import GeoPlan, Track, geo_plan
 from uavdsl.loading.loader import load_mission_text
 from uavdsl.mission.geo import LocalFrame, distance_m
+from uavdsl.mission.landing import approach_steps
 from uavdsl.pipeline import settings_for, solve_loaded
 from uavdsl.results.files import solution_json, write_text_atomic
 from uavdsl.results.solution import Solution
@@ -31,7 +37,7 @@ name: two-sites
 origin: {lat: 46.95, lon: 7.45, alt: 510 m}
 start_time: 2027-03-01T07:30:00+01:00
 time: {steps: 10, dt: 6 min, fine_steps: 1}
-area: {south: 46.5, west: 6.9, north: 47.4, east: 8.1, ceiling: 14}
+area: {south: 46.5, west: 6.9, north: 47.4, east: 8.1, ceiling: 14 km AGL}
 uavs:
   - {id: A, type: heron-tp, start: {lat: 46.95, lon: 7.45}}
   - {id: B, type: heron-tp, start: {lat: 46.95, lon: 7.46}}
@@ -44,16 +50,18 @@ airspaces:
       prism:
         footprint: [{lat: 47.05, lon: 7.60}, {lat: 47.05, lon: 7.70}, {lat: 47.12, lon: 7.70},
                     {lat: 47.12, lon: 7.60}]
-        floor: 0
-        ceiling: 4
-solver: {time_limit: 60 s}
+        floor: 0 m AGL
+        ceiling: 4 km AGL
+solver: {start: none, score_bound: false, threads: 1, options: {mip_max_improving_sols: 4}}
 """
+#: Waypoints and loiters: the items at the trajectory's points.
+POSITIONS = (MAV_CMD_NAV_WAYPOINT, MAV_CMD_NAV_LOITER_TIME)
 
 
 @pytest.fixture(scope="module")
 def solved(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Solution]:
     mission = load_mission_text(MISSION)
-    sol = solve_loaded(mission, settings_for(mission, time_limit=60)).solution
+    sol = solve_loaded(mission, settings_for(mission)).solution  # a solution limit, no clock
     assert sol.uavs and len(sol.visited()) == 2, "both sites are reachable in time"
     folder = tmp_path_factory.mktemp("plan")
     write_text_atomic(folder / "solution.json", solution_json(sol))
@@ -84,12 +92,24 @@ def test_tracks_convert_back_to_the_solved_positions(plan: GeoPlan, solved: Any)
     )
 
 
+def _points(plan: GeoPlan, track: Track) -> list[int]:
+    """Fine indices of the trajectory points the mission flies through: every airborne coarse
+    step before the final approach, then the approach point (mavlink.py's docstring)."""
+    steps = approach_steps(plan.mission.uavs[track.uav], plan.solution.time_grid.dt_fine)
+    out: list[int] = []
+    for first, last in flights(track):
+        approach = max(first, last + 1 - steps)
+        out += [i for i in range(first, approach) if i % track.per_coarse == 0] + [approach]
+    return out
+
+
 def test_wpl_is_read_back_by_pymavlink_item_by_item(plan: GeoPlan, solved: Any) -> None:
     from pymavlink import mavwp
 
     folder = solved[0]
     result = _export(folder, "-f", "wpl", "-o", str(folder / "m.waypoints"))
     assert result.exit_code == 0, result.output
+    assert any(any(t.airborne) for t in plan.tracks)
     for track in plan.tracks:
         path = folder / f"m-{track.uav}.waypoints"
         loader = mavwp.MAVWPLoader()
@@ -106,21 +126,54 @@ def test_wpl_is_read_back_by_pymavlink_item_by_item(plan: GeoPlan, solved: Any) 
             )
             assert (got.x, got.y) == pytest.approx((item.lat, item.lon), abs=1e-7)
             assert got.z == pytest.approx(item.alt, abs=1e-3)
+        if not any(track.airborne):
+            assert expected == []
+            continue
         commands = [i.command for i in expected]
-        if any(track.airborne):
-            assert commands[0] == MAV_CMD_NAV_TAKEOFF and commands[-1] == MAV_CMD_NAV_LAND
-            airborne = sum(track.airborne)
-            assert commands.count(MAV_CMD_NAV_WAYPOINT) == airborne - 1
-            assert MAV_CMD_DO_CHANGE_SPEED in commands
+        assert commands[0] == MAV_CMD_NAV_TAKEOFF and MAV_CMD_DO_CHANGE_SPEED in commands
+        assert commands[-3:] == [MAV_CMD_DO_LAND_START, MAV_CMD_NAV_WAYPOINT, MAV_CMD_NAV_LAND]
+        # One waypoint or loiter per point; the approach point is a waypoint after the
+        # DO_LAND_START (and a loiter before it, where the plan waits there).
+        flown = [(i.lat, i.lon, i.alt) for i in expected if i.command in POSITIONS]
+        planned = [(track.lat[i], track.lon[i], track.alt_m[i]) for i in _points(plan, track)]
+        assert list(dict.fromkeys(flown)) == planned
 
 
 def test_every_visit_lies_on_the_mission_leg_at_its_coarse_step(plan: GeoPlan) -> None:
-    """A visit happens at a coarse step: its waypoint item is at the track's position then."""
+    """A visit happens at a coarse step: a waypoint or loiter is at the track's position then
+    (a visit on the final approach, which has no item, is on its way to the approach point)."""
+    checked = 0
     for track in plan.tracks:
-        nav = [i for i in mission_items(plan, track) if i.command == MAV_CMD_NAV_WAYPOINT]
+        nav = [i for i in mission_items(plan, track) if i.command in POSITIONS]
+        points = set(_points(plan, track))
         for visit in track.visits:
             i = track.coarse(visit["step"])
+            if i not in points:
+                continue
+            checked += 1
             assert any(distance_m((n.lat, n.lon), (track.lat[i], track.lon[i])) < 1.0 for n in nav)
+    assert checked == sum(len(t.visits) for t in plan.tracks) > 0
+
+
+def _qgc_expanded(items: list[dict[str, Any]]) -> list[tuple[int, float, float, float]]:
+    """``(command, lat, lon, alt)`` of the mission items QGroundControl sends for the
+    ``.plan``'s items: a fixed-wing landing pattern without loiter is ``DO_LAND_START``, a
+    waypoint at the approach coordinate and ``NAV_LAND`` (LandingComplexItem.cc)."""
+    out: list[tuple[int, float, float, float]] = []
+    for item in items:
+        if item["type"] == "SimpleItem":
+            lat, lon, alt = item["params"][4:]
+            out.append((item["command"], lat, lon, alt))
+            continue
+        assert item["complexItemType"] == "fwLandingPattern" and item["version"] == 2
+        assert item["useLoiterToAlt"] is False and item["altitudesAreRelative"] is False
+        (lat, lon, alt), land = item["landingApproachCoordinate"], item["landCoordinate"]
+        out += [
+            (MAV_CMD_DO_LAND_START, lat, lon, alt),
+            (MAV_CMD_NAV_WAYPOINT, lat, lon, alt),
+            (MAV_CMD_NAV_LAND, land[0], land[1], land[2]),
+        ]
+    return out
 
 
 def test_qgc_plan_has_the_mission_and_the_airspace_as_exclusion_fence(
@@ -135,14 +188,25 @@ def test_qgc_plan_has_the_mission_and_the_airspace_as_exclusion_fence(
         assert doc["fileType"] == "Plan" and doc["version"] == 1
         mission = doc["mission"]
         assert mission["version"] == 2 and mission["vehicleType"] == 1
+        assert mission["globalPlanAltitudeMode"] == 2  # AMSL
         expected = mission_items(plan, track)
-        assert [i["command"] for i in mission["items"]] == [i.command for i in expected]
-        assert [i["doJumpId"] for i in mission["items"]] == list(range(1, len(expected) + 1))
-        for got, item in zip(mission["items"], expected, strict=True):
-            assert got["params"][4:] == pytest.approx([item.lat, item.lon, item.alt], abs=1e-3)
-        assert mission["plannedHomePosition"][:2] == pytest.approx(
-            [track.lat[0], track.lon[0]], abs=1e-7
-        )
+        got = _qgc_expanded(mission["items"])
+        assert [g[0] for g in got] == [i.command for i in expected]
+        for (_, *position), item in zip(got, expected, strict=True):
+            if item.command != MAV_CMD_DO_CHANGE_SPEED:
+                assert position == pytest.approx([item.lat, item.lon, item.alt], abs=1e-3)
+        # doJumpId is the sequence number: a pattern counts the three items it sends.
+        seq, jumps = 1, []
+        for item in mission["items"]:
+            if item["type"] == "SimpleItem":
+                jumps.append((item["doJumpId"], seq))
+            seq += 1 if item["type"] == "SimpleItem" else 3
+        assert all(jump == n for jump, n in jumps)
+        landings = [i for i in mission["items"] if i["type"] == "ComplexItem"]
+        assert len(landings) == len(flights(track))
+        home = mission["plannedHomePosition"]
+        assert home[:2] == pytest.approx([track.lat[0], track.lon[0]], abs=1e-7)
+        assert home[2] == pytest.approx(track.alt_m[0], abs=1e-3) and home[2] == 510  # AMSL
         (fence,) = doc["geoFence"]["polygons"]
         assert fence["inclusion"] is False
         corners = {(round(a, 3), round(b, 3)) for a, b in fence["polygon"]}

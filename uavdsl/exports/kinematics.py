@@ -20,12 +20,11 @@ Distances are geodesic (WGS84). A leg's run ``D`` is its horizontal chord plus `
     from the ground at home (``NAV_TAKEOFF``'s altitude less ``takeoff_altitude``) to the higher
     of its two items at ``initial_climb_rate``. The **final approach** (the leg into ``NAV_LAND``)
     descends no steeper than ``glide_slope`` and follows a ``DO_LAND_START``.
-(b) **Turns** at ``R = v²/(g·tan(max_bank))`` (``v`` the faster leg): a fly-by turn of ``α``
-    begins ``R·tan(α/2)`` before the item and ends as far after it, which must fit in half of
-    each adjacent leg (the other halves belong to the neighbours' turns); at a loiter the
-    aircraft may turn on the circle instead, where the distance loitered covers the arc
-    ``R·α``.
-    Every ``NAV_LOITER_*`` radius is at least ``R``.
+(b) **Turns** at ``R = v²/(g·tan(max_bank))`` (``v`` the faster leg): a heading change ``α``
+    is an arc ``R·α``, which must fit in half of each adjacent leg (the other halves are the
+    neighbours' turns) plus the distance loitered there. A turn sharper than a fly-by can take
+    is flown over the item and back in that room, up to ``2R`` off the line. Every
+    ``NAV_LOITER_*`` radius is at least ``R``.
 (c) **Timing**: a leg takes ``T = chord/v + t``; the plan gives it ``Δτ``. The model lets the
     true speed of a band of speed ``θ`` reach ``θ/cos(π/K)`` (the slowest band's polygon radius is
     ``v̲/cos(π/K)``, :func:`~uavdsl.linear.norms.boundary_radius`), so at ``v = θ`` an aircraft
@@ -290,14 +289,12 @@ def _turns(items: Sequence[Item], legs: Sequence[_Leg], uav: UavParams) -> list[
         alpha = abs((after.course[0] - before.course[1] + 180.0) % 360.0 - 180.0)
         v = max(before.v, after.v)
         radius = turn_radius_m(v, uav.max_bank)
-        lead, half = radius * math.tan(math.radians(alpha) / 2), min(before.chord, after.chord) / 2
         arc = radius * math.radians(alpha)
-        if loitered and loitered - arc > half - lead:
-            margin, how = loitered - arc, f"an arc of {arc:.0f} m, loitering {loitered:.0f} m"
-        else:
-            margin, how = half - lead, f"{lead:.0f} m before and after it, half legs {half:.0f} m"
+        room = (before.chord + after.chord) / 2 + loitered
+        loiter = " and the loiter" if loitered else ""
+        how = f"an arc of {arc:.0f} m, the half legs{loiter} give {room:.0f} m"
         detail = f"turns {alpha:.0f}° on a {radius:.0f} m radius at {v:g} m/s: {how}"
-        out.append(Finding(n + 1, TURN, margin + DIST_TOL_M, "m", detail))
+        out.append(Finding(n + 1, TURN, room + DIST_TOL_M - arc, "m", detail))
     return out
 
 
