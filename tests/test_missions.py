@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import pytest
@@ -53,14 +54,16 @@ def test_two_types_share_the_waypoints_around_the_restricted_area() -> None:
 def test_the_geographic_mission_visits_every_site_and_exports_for_qgroundcontrol(
     tmp_path: Path,
 ) -> None:
-    """Documented: optimal in ~30 s on 2 cores; real coordinates round-trip through the plan."""
-    from uavdsl.exports.mavlink import MAV_CMD_NAV_WAYPOINT, qgc_text
+    """Documented: optimal in ~30 s on 2 cores (no clock here: the search runs to its proof);
+    real coordinates round-trip through the plan."""
+    from uavdsl.exports.mavlink import MAV_CMD_NAV_LOITER_TIME, MAV_CMD_NAV_WAYPOINT, qgc_text
     from uavdsl.exports.plan import geo_plan
     from uavdsl.mission.geo import distance_m
 
     mission = load_mission(MISSIONS / "emmen-survey.yaml")
-    sol = solve_loaded(mission, settings_for(mission, time_limit=180)).solution
-    assert sol.status in ("optimal", "feasible")
+    settings = dataclasses.replace(settings_for(mission), time_limit=None)
+    sol = solve_loaded(mission, settings).solution
+    assert sol.status == "optimal"
     assert set(sol.visited()) == {"zug-harbour", "engelberg", "fluelen-pier", "sursee-station"}
     report = verify_solution(sol, mission)
     assert report.ok, "\n".join(report.lines())
@@ -78,4 +81,6 @@ def test_the_geographic_mission_visits_every_site_and_exports_for_qgroundcontrol
     site = next(w for w in plan.waypoints if w.id == "engelberg")
     assert distance_m((site.lat, site.lon), (46.821, 8.401)) < 1.0  # type: ignore[arg-type]
     assert site.alt_m == pytest.approx(1000.0)
-    assert any(i.get("command") == MAV_CMD_NAV_WAYPOINT for i in doc["mission"]["items"])
+    # a waypoint per coarse step, or a loiter where the plan arrives early and waits there
+    positions = (MAV_CMD_NAV_WAYPOINT, MAV_CMD_NAV_LOITER_TIME)
+    assert any(i.get("command") in positions for i in doc["mission"]["items"])
