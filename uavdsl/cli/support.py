@@ -111,7 +111,8 @@ def _flags_without_placeholder() -> None:
     def display_type_rich(self: TyperOption, ctx: Any) -> str | None:
         if self.is_flag or self.count:
             return None
-        return shown(self, ctx)
+        placeholder: str | None = shown(self, ctx)
+        return placeholder
 
     display_type_rich.flags_plain = True  # type: ignore[attr-defined]
     TyperOption.display_type_rich = display_type_rich  # type: ignore[method-assign]
