@@ -270,11 +270,15 @@ class CliRun:
 
 @pytest.fixture(scope="module")
 def even2_cli(tmp_path_factory: pytest.TempPathFactory) -> CliRun:
-    """``uavdsl rcp solve EVEN2 --json --keep-going``, once for the module: the CLI test reads
-    its files, the sequential method's test its result (the CLI prints what the method found)."""
+    """``uavdsl rcp solve EVEN2 --method sequential --json --keep-going``, once for the module:
+    the CLI test reads its files, the sequential method's test its result (the CLI prints what
+    the method found)."""
     folder = tmp_path_factory.mktemp("rcp-even2")
     path, out = write(folder, EVEN2), folder / "plan"
-    code, text = cli("rcp", "solve", path, "-o", out, "--time-limit", 240, "--json", "--keep-going")
+    code, text = cli(
+        "rcp", "solve", path, "-o", out, "--time-limit", 240, "--json", "--keep-going",
+        "--method", "sequential",
+    )  # fmt: skip
     return CliRun(path, out, code, json.loads(text.splitlines()[-1]))
 
 
@@ -293,7 +297,7 @@ def _from_cli(run: CliRun) -> SequentialResult:
 @pytest.mark.parametrize(
     "family",
     [
-        EVEN2,  # through the CLI (even2_cli): the same search, 240 s per iteration
+        EVEN2,  # through the CLI (even2_cli): the same walk, 240 s in all
         # seed 3: T_min = T_lower + 1 in ~35 s (seed 1 needs ~120 s, most of it to prove
         # T = 40 infeasible; seed 2 leaves two horizons undecided at 240 s)
         RcpFamily(uavs=3, seed=3),
@@ -329,7 +333,9 @@ def test_sequential_method_finds_t_min(
 def test_rcp_solve_cli_writes_the_plan(even2_cli: CliRun) -> None:
     data, out = even2_cli.data, even2_cli.out
     assert even2_cli.code in (0, 3)
-    assert set(data) >= {"t_min", "t_lower", "t_upper", "iterations"}
+    assert set(data) >= {"t_min", "t_lower", "t_upper", "iterations", "interval"}
+    assert data["interval"][1] == data["t_best"]
+    assert json.loads((out / "rcp-search.json").read_text(encoding="utf-8")) == data
     sol = Solution.model_validate_json((out / "solution.json").read_text(encoding="utf-8"))
     assert sol.time_grid.steps == data["t_best"]
     assert (out / "trajectory.csv").exists()
@@ -352,9 +358,10 @@ def test_threads_and_workers_beyond_the_cores_are_refused(tmp_path: Path) -> Non
 
 
 @pytest.mark.slow
-def test_sigterm_ends_the_search_without_a_half_written_folder(tmp_path: Path) -> None:
-    """SIGTERM while HiGHS searches T = 40 (after T = 39 was settled: the search has begun, no
-    plan yet) ends the search with 143 and leaves neither the output folder nor a staging one.
+def test_sigterm_ends_the_walk_without_a_half_written_folder(tmp_path: Path) -> None:
+    """``--method sequential``: SIGTERM while HiGHS searches T = 40 (after T = 39 was settled:
+    the walk has begun, no plan yet) ends it with 143 and leaves neither the output folder nor
+    a staging one.
 
     The signal waits for the child's own report of T = 39 on stderr, not for a clock."""
     import signal
@@ -364,7 +371,16 @@ def test_sigterm_ends_the_search_without_a_half_written_folder(tmp_path: Path) -
     path = write(tmp_path, RcpFamily(uavs=3, seed=1))
     out = tmp_path / "plan"
     proc = subprocess.Popen(
-        [str(Path(sys.executable).parent / "uavdsl"), "rcp", "solve", str(path), "-o", str(out)],
+        [
+            str(Path(sys.executable).parent / "uavdsl"),
+            "rcp",
+            "solve",
+            str(path),
+            "-o",
+            str(out),
+            "--method",
+            "sequential",
+        ],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
         text=True,

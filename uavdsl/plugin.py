@@ -150,8 +150,9 @@ if TYPE_CHECKING:
         out,
     )
     from uavdsl.solver.extract import extract_solution
-    from uavdsl.solver.highs import SolveOutcome, SolveSettings
+    from uavdsl.solver.highs import SolveOutcome, SolveSettings, solve_model
     from uavdsl.solver.interrupts import InterruptGuard, current_guard
+    from uavdsl.solver.relaxed import Relaxed, complete, solve_relaxed
     from uavdsl.solver.start import RELAXATION_PROOF, solve_with_start
 
 #: Names that load their module when first used (it imports Pyomo, HiGHS or typer).
@@ -165,6 +166,10 @@ _LAZY = {
     "current_guard": "uavdsl.solver.interrupts",
     "RELAXATION_PROOF": "uavdsl.solver.start",
     "solve_with_start": "uavdsl.solver.start",
+    "solve_model": "uavdsl.solver.highs",
+    "Relaxed": "uavdsl.solver.relaxed",
+    "complete": "uavdsl.solver.relaxed",
+    "solve_relaxed": "uavdsl.solver.relaxed",
     "EXIT_FEASIBLE": "uavdsl.cli.support",
     "EXIT_INVALID": "uavdsl.cli.support",
     "EXIT_NO_SOLUTION": "uavdsl.cli.support",
@@ -247,6 +252,7 @@ __all__ = [
     "PluginSet",
     "PrismSpec",
     "Problem",
+    "Relaxed",
     "ReplayUav",
     "ResolvedMission",
     "Seconds",
@@ -279,6 +285,7 @@ __all__ = [
     "boxes_outside",
     "build_model",
     "check_new_file",
+    "complete",
     "control_box",
     "convert",
     "current_guard",
@@ -327,6 +334,8 @@ __all__ = [
     "shape_zone",
     "signed_depth",
     "size_grid",
+    "solve_model",
+    "solve_relaxed",
     "solve_with_start",
     "sphere_direction_count",
     "sphere_for_loss",

@@ -8,7 +8,7 @@ from __future__ import annotations
 import json
 import signal
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -114,24 +114,46 @@ def _rcp_mission(path: Path) -> LoadedMission:
     return loaded
 
 
+#: The file beside the plan that records the search: interval, attempts, bounds.
+SEARCH_FILE = "rcp-search.json"
+
+
 @app.command()
 @handled
 def solve(
     mission: Annotated[Path, typer.Argument(help="RCP mission file.", show_default=False)],
-    output: Annotated[Path, typer.Option("-o", "--output", help="Folder for the T^min plan.")],
-    time_limit: TimeLimit = 300.0,
-    threads: Annotated[int | None, typer.Option("--threads", show_default=False)] = None,
+    output: Annotated[Path, typer.Option("-o", "--output", help="Folder for the best plan.")],
+    time_limit: Annotated[
+        float,
+        typer.Option("--time-limit", help="Seconds of wall clock for the whole search."),
+    ] = 300.0,
+    method: Annotated[
+        str,
+        typer.Option(
+            "--method",
+            help="search: from both sides (construction, speed relaxation, arrival MIP); "
+            "sequential: the paper's walk up from T_lower.",
+        ),
+    ] = "search",
+    threads: Annotated[
+        int | None,
+        typer.Option("--threads", help="HiGHS threads (default: HiGHS's).", show_default=False),
+    ] = None,
     keep_going: Annotated[
         bool,
-        typer.Option("--keep-going", help="After an undecided T go on to the first feasible one."),
+        typer.Option(
+            "--keep-going",
+            help="sequential: after an undecided T go on to the first feasible one.",
+        ),
     ] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print the result as JSON.")] = False,
     force: Annotated[bool, typer.Option("--force", help="Overwrite existing outputs.")] = False,
 ) -> None:
-    """The sequential method: T from the lower bound upward until a plan is found (T^min) or an
-    iteration exhausts --time-limit (unknown, exit 5; with --keep-going: on to the first plan,
-    exit 3). Writes the plan into the folder."""
+    """T^min within --time-limit: writes the best plan found and the proven interval
+    [T_proven_infeasible + 1, T_best] (rcp-search.json) into the folder on every exit that has
+    a plan. Exit 0: T^min proven; 3: a plan, the interval still open; 5: no plan."""
     from uavdsl.plugin import InterruptGuard, OutputFolder
+    from uavdsl_plugins.rcp.search import Attempt, SearchResult, search
     from uavdsl_plugins.rcp.sequential import Iteration, solve_sequential
 
     cores = available_cores()
@@ -140,29 +162,53 @@ def solve(
             f"error: --time-limit must be > 0 and --threads within 1..{cores} (the cores here)"
         )
         raise typer.Exit(EXIT_INVALID)
+    if method not in ("search", "sequential"):
+        err.print(f"error: --method must be search or sequential, got {method!r}", markup=False)
+        raise typer.Exit(EXIT_INVALID)
     _rcp_mission(mission)
 
-    def show(it: Iteration) -> None:
+    def show(it: Attempt | Iteration) -> None:
+        if as_json:
+            return
+        if isinstance(it, Attempt):
+            what = {"plan": f"plan arriving at {it.arrival}", "infeasible": "infeasible"}
+            done = what.get(it.outcome, "undecided")
+            if it.bound is not None:
+                done += f", T^min >= {it.bound}"
+            err.print(
+                f"T = {it.t} ({it.side}, {it.how}): {done} in {it.seconds:.1f} s", markup=False
+            )
+            return
         how = f" ({it.proof})" if it.proof else ""
         start = f", start {it.start}" if it.start else ""
         err.print(f"T = {it.t}: {it.status}{how} in {it.seconds:.1f} s{start}", markup=False)
 
     # inside deferred() a signal stops HiGHS (keeping its plan) and ends the search
-    with InterruptGuard() as guard, OutputFolder(output, force) as target, guard.deferred():
-        result = solve_sequential(
-            mission, time_limit, threads, None if as_json else show, keep_going
-        )
+    with (
+        InterruptGuard() as guard,
+        OutputFolder(output, force, extra=(SEARCH_FILE,)) as target,
+        guard.deferred(),
+    ):
+        result: SearchResult | Any
+        if method == "search":
+            result = search(mission, time_limit, threads, show)
+        else:
+            result = solve_sequential(mission, time_limit, threads, show, keep_going)
+        data = result.as_dict()
         if result.solution is not None:
             target.stage()
             target.write(result.solution, result.log)
+            target.write_file(SEARCH_FILE, json.dumps(data, indent=1) + "\n")
             target.commit()
-    data = result.as_dict()
     if as_json:
         out.print(json.dumps(data), markup=False, soft_wrap=True)
     else:
+        lo, hi = data["interval"]
         found = f"T^min = {result.t_min}" if result.t_min is not None else "T^min unknown"
-        if result.t_min is None and result.t_best is not None:
-            found += f", a plan at T = {result.t_best}"
+        if result.t_min is None and hi is not None:
+            found += f", in [{lo}, {hi}]: a plan arriving at {hi}"
+        elif hi is None:
+            found += f", at least {lo}"
         out.print(
             f"{found} (T_lower {result.t_lower}, Proposition bound {result.t_upper}, "
             f"construction {result.t_construction}) in {result.seconds:.1f} s"

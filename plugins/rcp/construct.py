@@ -219,28 +219,50 @@ def fixings(ctx: BuildContext, pairs: Sequence[tuple[str, str]]) -> list[tuple[A
     the speed schedule, and per pair and step the safety face kept by the widest margin (the
     others 0). ``[]`` when ``T`` is shorter than the construction needs (:func:`model_steps`)
     or a UAV cannot keep the schedule's speeds. What is left is a linear programme."""
-    mission, model, grid = ctx.mission, ctx.model, ctx.grid
+    mission, grid = ctx.mission, ctx.grid
     steps = grid.steps
     size = model_steps(mission)
     if steps < size.steps or grid.fine_steps != 0:
         return []
     inst = Instance.from_mission(mission)
     ids = list(mission.uavs)
-    c = ctx.polygon.factor
     plans: dict[str, tuple[int, Schedule]] = {}
     paths = legs(inst, size.layers, size.speed)
     for idx, uid in enumerate(ids):
-        u = ctx.uavs[uid]
-        band = _band_at(ctx, uid, paths[idx].level)
+        band = band_at(ctx, uid, paths[idx].level)
         if band is None:
             return []
-        theta = ctx.slots.band_speed[uid][band]
-        speeds = [max(c * th, u.min_speed) for th in theta]
-        plan = schedule(paths[idx].length, speeds, steps, inst.dt)
+        plan = schedule(paths[idx].length, band_speeds(ctx, uid, band), steps, inst.dt)
         if plan is None:
             return []
         plans[uid] = (band, plan)
     built = construct(inst, steps, paths, [plans[uid][1].flown for uid in ids])
+    flights = {uid: Flight(*plans[uid], built.tracks[i]) for i, uid in enumerate(ids)}
+    return flight_fixings(ctx, pairs, inst, flights)
+
+
+@dataclass(frozen=True)
+class Flight:
+    """One UAV's planned flight for :func:`flight_fixings`: its altitude band, speed schedule
+    and the positions at every coarse step ``0..T``."""
+
+    band: int
+    schedule: Schedule
+    track: Sequence[Point3]
+
+
+def flight_fixings(
+    ctx: BuildContext,
+    pairs: Sequence[tuple[str, str]],
+    inst: Instance,
+    flights: dict[str, Flight],
+) -> list[tuple[Any, float]]:
+    """Every binary as planned ``flights`` set it (airborne until arrival, the polygon edge
+    nearest the path's direction, the bands of the schedule, per pair and step the safety face
+    kept by the widest margin); what is left is a linear programme."""
+    mission, model, grid = ctx.mission, ctx.model, ctx.grid
+    steps = grid.steps
+    ids = list(mission.uavs)
     core = ctx.core
     out: list[tuple[Any, float]] = []
 
@@ -251,8 +273,9 @@ def fixings(ctx: BuildContext, pairs: Sequence[tuple[str, str]]) -> list[tuple[A
     log = mission.spec.linearization.heading_encoding == "log"
     fly_t = set(ctx.index.fly_t)
     width = selector.bits(ctx.polygon.size)
-    for idx, uid in enumerate(ids):
-        u, (band, plan), track = ctx.uavs[uid], plans[uid], built.tracks[idx]
+    for uid in ids:
+        u, flight = ctx.uavs[uid], flights[uid]
+        band, plan, track = flight.band, flight.schedule, flight.track
         for k in range(steps):
             flying = plan.throttle[k] is not None
             put(core.b[uid, k], 1.0 if flying else 0.0)
@@ -273,10 +296,9 @@ def fixings(ctx: BuildContext, pairs: Sequence[tuple[str, str]]) -> list[tuple[A
     apart = getattr(getattr(model, "collision", None), "apart", None)
     if apart is None:
         return out
-    index = {uid: i for i, uid in enumerate(ids)}
     for a, b in pairs:
         for k in range(steps + 1):
-            ratios = face_ratios(built.tracks[index[a]][k], built.tracks[index[b]][k], inst.safety)
+            ratios = face_ratios(flights[a].track[k], flights[b].track[k], inst.safety)
             present = {f: r for f, r in ratios.items() if (a, b, k, f) in apart}
             if not present:
                 continue
@@ -288,7 +310,14 @@ def fixings(ctx: BuildContext, pairs: Sequence[tuple[str, str]]) -> list[tuple[A
     return out
 
 
-def _band_at(ctx: BuildContext, uid: str, z: float) -> int | None:
+def band_speeds(ctx: BuildContext, uid: str, band: int) -> list[float]:
+    """The true speeds (km/h) the model holds in every direction in each throttle band of an
+    altitude band: ``cos(π/K) θ``, at least the type's minimum speed."""
+    c, u = ctx.polygon.factor, ctx.uavs[uid]
+    return [max(c * th, u.min_speed) for th in ctx.slots.band_speed[uid][band]]
+
+
+def band_at(ctx: BuildContext, uid: str, z: float) -> int | None:
     """The altitude band the model may fly at altitude ``z`` (its band binaries not pruned)."""
     u, core = ctx.uavs[uid], ctx.core
     for i in range(len(u.band_names)):

@@ -1,11 +1,11 @@
 """The sequential method of Sect. 3.1: the fewest coarse steps ``T^min`` for an RCP mission.
 
 ``T`` runs upward from the lower bound ``⌈2r/(v̄Δt)⌉``; each iteration rebuilds the model for
-that horizon and asks HiGHS for any feasible plan. The first feasible ``T`` is ``T^min`` (every
-smaller one was proven infeasible); an iteration that exhausts its time limit leaves ``T^min``
-unknown and ends the search — or, with ``keep_going``, the search goes on to the first feasible
-``T`` (``t_best``, an upper bound of ``T^min``; the construction guarantees one at
-``t_construction``).
+that horizon and asks HiGHS for any feasible plan, with what is left of the whole budget. The
+first feasible ``T`` is ``T^min`` (every smaller one was proven infeasible); an iteration that
+exhausts the budget leaves ``T^min`` unknown and ends the walk — or, with ``keep_going``, the
+walk goes on to the first feasible ``T`` (``t_best``, an upper bound of ``T^min``; the
+construction guarantees one at ``t_construction``).
 
 Each iteration is one ``uavdsl solve`` of the horizon
 (:func:`uavdsl.solver.start.solve_with_start`): from ``t_construction`` on the construction is
@@ -90,11 +90,23 @@ class SequentialResult:
     def seconds(self) -> float:
         return sum(it.seconds for it in self.iterations)
 
+    @property
+    def interval(self) -> tuple[int, int | None]:
+        """``[T_proven_infeasible + 1, T_best]``: the horizons proven infeasible are the run of
+        infeasible iterations from ``T_lower`` up."""
+        lo = self.t_lower - 1
+        for it in self.iterations:
+            if it.status != "infeasible" or it.t != lo + 1:
+                break
+            lo = it.t
+        return lo + 1, self.t_best
+
     def as_dict(self) -> dict[str, Any]:
         return {
             "t_min": self.t_min,
             "t_best": self.t_best,
             "status": self.status,
+            "interval": list(self.interval),
             "t_lower": self.t_lower,
             "t_upper": self.t_upper,
             "t_construction": self.t_construction,
@@ -116,8 +128,9 @@ def solve_sequential(
     on_iteration: Callable[[Iteration], None] | None = None,
     keep_going: bool = False,
 ) -> SequentialResult:
-    """Search ``T^min`` for the RCP mission in ``path`` with ``time_limit`` seconds per
-    iteration; the result holds the ``T^min`` solution when one was found."""
+    """Search ``T^min`` for the RCP mission in ``path`` within ``time_limit`` seconds of wall
+    clock for the whole walk (each iteration gets what is left); the result holds the
+    solution of ``t_best`` when one was found."""
     base = load_mission(path)
     inst = Instance.from_mission(base)
     paper = paper_bounds(inst)
@@ -125,10 +138,13 @@ def solve_sequential(
         None, paper.t_lower, paper.t_upper, model_steps(base).steps, paper.t_corollary2
     )
     last = max(result.t_upper, result.t_construction) + BEYOND_BOUNDS
+    deadline = time.perf_counter() + time_limit
     for t in range(result.t_lower, last + 1):
         t0 = time.perf_counter()
+        if deadline - t0 <= 0:
+            break
         built = build_model(load_mission(path, steps=t))
-        settings = _settings(max(1.0, time_limit - (time.perf_counter() - t0)), threads)
+        settings = _settings(max(1.0, deadline - time.perf_counter()), threads)
         outcome = solve_with_start(built, settings)
         status = _status(outcome)
         proof = None

@@ -15,7 +15,7 @@ import json
 import os
 import shutil
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from types import TracebackType
 
@@ -95,15 +95,16 @@ def default_output_dir(mission_name: str, base: Path | None = None) -> Path:
     return candidate
 
 
-def check_output_dir(path: Path, force: bool) -> None:
+def check_output_dir(path: Path, force: bool, extra: Sequence[str] = ()) -> None:
     """Refuse a ``path`` that is a link or a file, holds a link where a result goes, or already
-    holds any of our outputs, unless ``force``."""
+    holds any of our outputs (or the ``extra`` files a command writes beside them), unless
+    ``force``."""
     refuse_symlink(path)
     if os.path.lexists(path) and not path.is_dir():
         raise OutputExistsError(f"{path} exists and is not a folder")
-    for f in RESULT_FILES:
+    for f in (*RESULT_FILES, *extra):
         refuse_symlink(path / f)
-    taken = [f for f in OUTPUT_FILES if os.path.lexists(path / f)]
+    taken = [f for f in (*OUTPUT_FILES, *extra) if os.path.lexists(path / f)]
     if taken and not force:
         raise OutputExistsError(
             f"{path} already holds {', '.join(taken)}; "
@@ -128,24 +129,27 @@ class OutputFolder:
     run leaves the old result as it was) and the lock file.
     """
 
-    def __init__(self, target: Path, force: bool) -> None:
+    def __init__(self, target: Path, force: bool, extra: Sequence[str] = ()) -> None:
         # "-o ." has no name to put a lock or staging folder beside: use the absolute path
         self.target = (
             target if target.name not in ("", ".", "..") else Path(os.path.abspath(target))
         )
         self.force = force
+        self.extra = tuple(extra)
+        """Files a command writes beside the result (:meth:`write_file`), e.g. a search record:
+        guarded, replaced and removed like the result files."""
         self.staging: Path | None = None
         self._lock_fd: int | None = None
 
     def __enter__(self) -> OutputFolder:
-        check_output_dir(self.target, self.force)  # cheap refusals first, with the clear message
+        check_output_dir(self.target, self.force, self.extra)  # cheap refusals first
         try:
             self.target.parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise cannot_write(self.target, exc) from None
         self._lock_fd = _lock(self.target)
         try:
-            check_output_dir(self.target, self.force)  # again: a run may have finished meanwhile
+            check_output_dir(self.target, self.force, self.extra)  # a run may have finished
         except BaseException:
             self._unlock()
             raise
@@ -170,6 +174,15 @@ class OutputFolder:
             except OSError as exc:
                 raise cannot_write(self.target / name, exc) from None
 
+    def write_file(self, name: str, text: str) -> None:
+        """Write one of the :attr:`extra` files into the staging folder."""
+        assert self.staging is not None, "stage() first"
+        assert name in self.extra, f"{name} is not one of this folder's extra files"
+        try:
+            write_text_atomic(self.staging / name, text)
+        except OSError as exc:
+            raise cannot_write(self.target / name, exc) from None
+
     def commit(self) -> None:
         """Replace the old result by the staged one.
 
@@ -183,7 +196,7 @@ class OutputFolder:
         try:
             if not os.path.lexists(target):
                 os.rename(staging, target)
-            elif set(os.listdir(target)) <= set(RESULT_FILES):
+            elif set(os.listdir(target)) <= {*RESULT_FILES, *self.extra}:
                 old = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.old-"))
                 os.rename(target, old / "result")
                 try:
@@ -193,7 +206,7 @@ class OutputFolder:
                     raise
                 shutil.rmtree(old, ignore_errors=True)
             else:
-                _replace_files(staging, target)
+                _replace_files(staging, target, self.extra)
         except OSError as exc:
             raise cannot_write(target, exc) from None
         self.staging = None
@@ -248,7 +261,7 @@ def _lock(target: Path) -> int:
         os.close(fd)
 
 
-def _replace_files(staging: Path, target: Path) -> None:
+def _replace_files(staging: Path, target: Path, extra: Sequence[str] = ()) -> None:
     """Move every staged file into ``target`` and drop the old result files it did not make,
     through directory descriptors opened without following links."""
     flags = os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW | os.O_CLOEXEC
@@ -258,7 +271,7 @@ def _replace_files(staging: Path, target: Path) -> None:
         new = os.listdir(src)
         for name in new:
             os.replace(name, name, src_dir_fd=src, dst_dir_fd=dst)
-        for name in set(RESULT_FILES) - set(new):
+        for name in {*RESULT_FILES, *extra} - set(new):
             with contextlib.suppress(FileNotFoundError):
                 os.unlink(name, dir_fd=dst)
     finally:
