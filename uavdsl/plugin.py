@@ -114,7 +114,13 @@ from uavdsl.mission.shapes import (
 from uavdsl.mission.units import convert
 from uavdsl.mission.visits import dwell_steps, visit_band, visit_points
 from uavdsl.mission.zones import MapZone
-from uavdsl.results.files import OutputFolder, check_new_file, write_bytes_atomic, write_text_atomic
+from uavdsl.results.files import (
+    OutputFolder,
+    check_new_file,
+    read_solution,
+    write_bytes_atomic,
+    write_text_atomic,
+)
 from uavdsl.results.report import (
     ACCELERATION_ABS_TOL,
     ACCELERATION_REL_TOL,
@@ -135,6 +141,7 @@ from uavdsl.results.report import (
 )
 from uavdsl.results.solution import Solution
 from uavdsl.safe_read import UnreadableFile, read_limited, read_text_limited
+from uavdsl.starter import with_modeline
 from uavdsl.timegrid import TimeGrid
 from uavdsl.verify.geometry import arc_depth, arc_interior, segment_depth, segment_interior
 
@@ -324,6 +331,7 @@ __all__ = [
     "range_direction_count",
     "reachable_steps",
     "read_limited",
+    "read_solution",
     "read_text_limited",
     "run_batch",
     "segment_depth",
@@ -343,6 +351,7 @@ __all__ = [
     "visit_band",
     "visit_points",
     "warning",
+    "with_modeline",
     "write_bytes_atomic",
     "write_text_atomic",
     "zone_faces",

@@ -35,9 +35,6 @@ app = typer.Typer(
 )
 
 Dim = Annotated[int, typer.Option("--dim", help="2 (Sect. 3.1) or 3 (Sect. 3.2).")]
-TimeLimit = Annotated[
-    float, typer.Option("--time-limit", help="Seconds per iteration of the sequential method.")
-]
 
 
 def _check_dim(dim: int) -> None:
@@ -57,7 +54,7 @@ def generate(
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
 ) -> None:
     """Write an RCP mission: N heron-tp on a circle, each bound for the opposite point."""
-    from uavdsl.plugin import check_new_file, write_text_atomic
+    from uavdsl.plugin import check_new_file, with_modeline, write_text_atomic
     from uavdsl_plugins.rcp.generate import GenerateError, RcpFamily
     from uavdsl_plugins.rcp.generate import generate as make
 
@@ -71,7 +68,7 @@ def generate(
     except GenerateError as exc:
         err.print(f"error: {exc}", markup=False)
         raise typer.Exit(EXIT_INVALID) from None
-    write_text_atomic(output, text)
+    write_text_atomic(output, with_modeline(text))  # the editor finds the installed schema
     out.print(f"wrote {output}", markup=False)
 
 
@@ -87,12 +84,14 @@ def bounds(
     from uavdsl_plugins.rcp.instance import Instance, paper_bounds
 
     loaded = _rcp_mission(mission)
-    b = paper_bounds(Instance.from_mission(loaded))
+    inst = Instance.from_mission(loaded)
+    b = paper_bounds(inst)
+    sizing = model_steps(loaded)
     data = {
         "t_lower": b.t_lower,
         "t_upper": b.t_upper,
         "t_corollary2": b.t_corollary2,
-        "t_construction": model_steps(loaded).steps,
+        "t_construction": sizing.steps,
         "t_prime": b.t_prime,
         "r_ub": round(b.r_ub, 6),
         "layers": None if b.layers is None else list(b.layers),
@@ -101,7 +100,31 @@ def bounds(
         out.print(json.dumps(data), markup=False, soft_wrap=True)
         return
     for key, value in data.items():
-        out.print(f"{key:15s} {value}", markup=False)
+        line = f"{key:15s} {value!s:8s} {_explain(key, inst, sizing.speed)}"
+        out.print(line, markup=False, soft_wrap=True)
+
+
+def _explain(key: str, inst: Any, held: float) -> str:
+    """What a number of ``uavdsl rcp bounds`` means, with the instance's values."""
+    r, v, dt = inst.radius, inst.fastest, inst.dt
+    prop = "Proposition 4" if inst.dim == 2 else "Proposition 5"
+    texts = {
+        "t_lower": f"T_lower = ⌈2r/(v̄Δt)⌉: the diameter 2r = {2 * r:g} km at the top speed "
+        f"v̄ = {v:g} km/h in steps of Δt = {dt:g} h; no plan is shorter",
+        "t_upper": f"{prop} at v̄ = {inst.slowest:g} km/h: straight in until a pair comes within "
+        "‖ε‖, half a circle at r_ub, straight out (a plan in the paper's model)",
+        "t_corollary2": "Corollary 2, for evenly spaced fleets only"
+        + (" (this one is not)" if not inst.evenly_spaced() else ""),
+        "t_construction": f"the same construction at the speed this model holds in every "
+        f"direction, cos(π/K) f(g) v̄ = {held:.1f} km/h: the first plan of `uavdsl rcp solve`",
+        "t_prime": "t': the last step of the straight flight in before a pair would come within "
+        "‖ε‖ (17)–(18)",
+        "r_ub": "r_ub = ‖C − r(t')‖ (km): the radius of the construction's half circle",
+        "layers": "Proposition 5: the altitude layer of each UAV"
+        if inst.dim == 3
+        else "2-D: one layer",
+    }
+    return texts[key]
 
 
 def _rcp_mission(path: Path) -> LoadedMission:
@@ -232,32 +255,47 @@ def bench(
     uavs: Annotated[str, typer.Option("--uavs", help="Fleet sizes, e.g. 2:8 or 2,4,6.")] = "2:5",
     instances: Annotated[int, typer.Option("--instances", help="Seeds 1..K per size.")] = 5,
     dim: Dim = 2,
-    time_limit: TimeLimit = 300.0,
+    time_limit: Annotated[
+        float, typer.Option("--time-limit", help="Seconds of wall clock per instance.")
+    ] = 300.0,
+    method: Annotated[
+        str, typer.Option("--method", help="search (default) or sequential, as rcp solve.")
+    ] = "search",
     workers: Annotated[
         int | None, typer.Option("--workers", help="Processes (default: one per core).")
     ] = None,
+    dask: Annotated[
+        str | None,
+        typer.Option("--dask", help="Address of a dask.distributed scheduler to spread over."),
+    ] = None,
 ) -> None:
-    """Generate instances per fleet size, run the sequential method on each in parallel, write
-    rcp-bench.csv and figures like the paper's Fig. 12, 13 and 15."""
+    """Generate instances per fleet size, search T^min on each in parallel (one HiGHS thread
+    each), write rcp-bench.csv and figures like the paper's Fig. 12, 13 and 15. Resumes: rows
+    of an earlier run in the folder with the same --dim, --time-limit and --method are kept."""
     from uavdsl_plugins.rcp.bench import figures, run_bench, summary
 
     _check_dim(dim)
     sizes = _sizes(uavs)
     cores = available_cores()
-    if instances < 1 or time_limit <= 0 or (workers is not None and not 1 <= workers <= cores):
-        err.print(
-            f"error: --instances must be >= 1, --time-limit > 0 and --workers within 1..{cores}"
-        )
+    if dask is None and workers is not None and not 1 <= workers <= cores:
+        err.print(f"error: --workers must be within 1..{cores} (the cores here)")
+        raise typer.Exit(EXIT_INVALID)
+    if instances < 1 or time_limit <= 0 or (workers is not None and workers < 1):
+        err.print("error: --instances must be >= 1, --time-limit > 0 and --workers >= 1")
+        raise typer.Exit(EXIT_INVALID)
+    if method not in ("search", "sequential"):
+        err.print(f"error: --method must be search or sequential, got {method!r}", markup=False)
         raise typer.Exit(EXIT_INVALID)
 
     def show(row: dict[str, object]) -> None:
         err.print(
             f"N = {row['uavs']} seed {row['seed']}: {row['status']} T^min {row['t_min']} "
-            f"in {row['seconds']} s {row['error'] or ''}",
+            f"in [{row['interval_low']}, {row['t_best']}] in {row['seconds']} s "
+            f"{row['error'] or ''}",
             markup=False,
         )
 
-    rows = run_bench(sizes, instances, dim, time_limit, output, workers, show)
+    rows = run_bench(sizes, instances, dim, time_limit, output, workers, show, method, dask)
     for path in figures(rows, output, dim):
         out.print(f"wrote {path}", markup=False)
     out.print(f"wrote {output / 'rcp-bench.csv'}", markup=False)
@@ -265,9 +303,61 @@ def bench(
         med = "-" if t["median_seconds"] is None else f"{t['median_seconds']:.1f}"
         out.print(
             f"N = {t['uavs']:2d}: solved {t['solved']}/{t['instances']}, median {med} s, "
-            f"median T^min {t['t_min_median']}, median bound {t['t_upper_median']}",
+            f"median T^min {t['t_min_median']}, median best plan {t['t_best_median']}, "
+            f"median bound {t['t_upper_median']}",
             markup=False,
         )
+
+
+@app.command()
+@handled
+def plot(
+    solution: Annotated[
+        Path,
+        typer.Argument(help="solution.json of an RCP plan, or its folder.", show_default=False),
+    ],
+    at: Annotated[
+        str, typer.Option("--at", help="Coarse steps to draw, e.g. 10,20,30 (the paper's Fig. 14).")
+    ],
+    output: Annotated[
+        Path | None,
+        typer.Option(
+            "-o",
+            "--output",
+            help="PNG file (default: snapshots.png next to the solution).",
+            show_default=False,
+        ),
+    ] = None,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite an existing file.")] = False,
+) -> None:
+    """Snapshots of the fleet at chosen steps: positions, tracks so far and each UAV's safety
+    square (side ε: two squares overlap exactly when the pair conflicts)."""
+    from uavdsl.plugin import check_new_file, load_mission_data, read_solution, write_bytes_atomic
+    from uavdsl_plugins.rcp.snapshots import snapshot_png
+
+    sol = read_solution(solution)
+    target = output or (solution if solution.is_dir() else solution.parent) / "snapshots.png"
+    if target.suffix.lower() != ".png":
+        err.print(f"error: {target}: the snapshots are written as .png", markup=False)
+        raise typer.Exit(EXIT_INVALID)
+    try:
+        steps = [int(x) for x in at.split(",") if x.strip()]
+    except ValueError:
+        steps = []
+    horizon = sol.time_grid.steps
+    if not steps or not all(0 <= k <= horizon for k in steps):
+        err.print(
+            f"error: --at {at!r}: give coarse steps within 0..{horizon}, e.g. 10,20,30",
+            markup=False,
+        )
+        raise typer.Exit(EXIT_INVALID)
+    mission = load_mission_data(sol.mission, f"{solution} (the plan's mission)")
+    if "rcp" not in mission.active:
+        err.print(f"error: {solution}: not the plan of a Random Circle Problem", markup=False)
+        raise typer.Exit(EXIT_INVALID)
+    check_new_file(target, force)
+    write_bytes_atomic(target, snapshot_png(sol, mission, steps))
+    out.print(f"wrote {target}", markup=False)
 
 
 def _sizes(spec: str) -> list[int]:

@@ -1,5 +1,5 @@
-"""The ``rcp`` layer of ``uavdsl plot``: the circle, the inner circle of Proposition 4, and the
-start and end points.
+"""The ``rcp`` layer of ``uavdsl plot``: the circle, the inner circle of Proposition 4, and each
+UAV's name at its end point (the core draws start ▲ and end ▼).
 
 Called by :meth:`RcpPlugin.draw`; matplotlib is imported only here.
 """
@@ -16,8 +16,8 @@ if TYPE_CHECKING:
 
 
 def draw(mission: LoadedMission, solution: Solution, cfg: RcpConfig, views: Views) -> None:
-    """The circle (solid), the circle the construction of Proposition 4 rotates on (dashed),
-    start (diamond) and end (diamond labelled with the UAV) points as in the paper's Fig. 14."""
+    """The circle (solid), the circle the construction of Proposition 4 rotates on (dashed), and
+    the UAV's name at its end point (the core's ▼)."""
     from matplotlib.patches import Circle
 
     inst = Instance.from_mission(mission)
@@ -27,6 +27,4 @@ def draw(mission: LoadedMission, solution: Solution, cfg: RcpConfig, views: View
     if r_ub > 0:
         ax.add_patch(Circle(inst.center, r_ub, fill=False, color="gray", lw=0.8, ls="--"))
     for u in mission.uavs.values():
-        ax.plot(*u.start[:2], marker="D", ms=4, color="gray", ls="none")
-        ax.plot(*u.end[:2], marker="D", ms=4, color="black", ls="none")
         ax.annotate(u.id, u.end[:2], fontsize=7, xytext=(3, 3), textcoords="offset points")

@@ -88,9 +88,12 @@ def solution_figure(
     from uavdsl.contract.resolved import plugins_of
     from uavdsl.loading.loader import EMBEDDED, load_mission_data
 
+    mission = load_mission_data(sol.mission, EMBEDDED, registry)
     if ax is None:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
 
+        # no waypoints (a Random Circle Problem): no time-window panel, the 3-D view is taller
+        sites = bool(mission.spec.waypoints)
         fig = Figure(figsize=figsize, dpi=DPI)
         FigureCanvasAgg(fig)  # a renderer for placing labels; no pyplot backend is touched
         grid = fig.add_gridspec(4, 3, width_ratios=(1.35, 1.0, 1.0), hspace=0.35, wspace=0.38)
@@ -101,13 +104,12 @@ def solution_figure(
             altitude=ax_alt,
             speed=fig.add_subplot(grid[1, 2], sharex=ax_alt),
             fuel=fig.add_subplot(grid[2, 2], sharex=ax_alt),
-            windows=fig.add_subplot(grid[2:, 1]),
-            view3d=fig.add_subplot(grid[:2, 1], projection="3d"),
+            windows=fig.add_subplot(grid[2:, 1]) if sites else None,
+            view3d=fig.add_subplot(grid[:2, 1] if sites else grid[:, 1], projection="3d"),
         )
     else:
         views = Views(map=ax)
         fig = ax.figure
-    mission = load_mission_data(sol.mission, EMBEDDED, registry)
     texts = _core_layers(sol, mission, views)
     for plugin in plugins_of(mission):
         call(plugin, "draw", mission, sol, mission.configs[plugin.name], views)
@@ -425,10 +427,11 @@ def _labels(sol: Solution, mission: LoadedMission, views: Views, legend_below: b
             Line2D([], [], marker=".", ls="", color="black", ms=4,
                    label="shared place (its markers laid out round it)")
         )  # fmt: skip
-    marks += [
-        Line2D([], [], marker="s", ls="", color="tab:green", label="waypoint, visited"),
-        Line2D([], [], marker="s", ls="", color="tab:red", label="waypoint, not visited"),
-    ]
+    if mission.spec.waypoints:
+        marks += [
+            Line2D([], [], marker="s", ls="", color="tab:green", label="waypoint, visited"),
+            Line2D([], [], marker="s", ls="", color="tab:red", label="waypoint, not visited"),
+        ]
     if legend_below:
         ax_map.figure.legend(
             handles=[*handles, *marks],
