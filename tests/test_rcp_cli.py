@@ -32,7 +32,7 @@ def test_bounds_explain_every_number(tmp_path: Path) -> None:
     assert "cos(π/K) f(g) v̄" in lines["t_construction"]
     code, text = cli("rcp", "bounds", path, "--json")
     assert json.loads(text) == {
-        "t_lower": 39, "t_upper": 50, "t_corollary2": None, "t_construction": 51,
+        "t_lower": 39, "t_upper": 50, "t_corollary2": None, "t_construction": 52,
         "t_prime": 10, "r_ub": 43.6, "layers": None,
     }  # fmt: skip
 

@@ -75,9 +75,9 @@ def test_the_prioritised_plan_keeps_every_pair_apart(tmp_path: Path, family: Rcp
 
 
 def test_the_prioritised_plan_beats_the_construction(tmp_path: Path) -> None:
-    """N = 3, seed 5 (issue 20's instance): the construction needs 51 steps, the plan fewer."""
+    """N = 3, seed 5 (issue 20's instance): the construction needs 52 steps, the plan fewer."""
     _, plan, horizon = _plan(tmp_path, RcpFamily(uavs=3, seed=5))
-    assert horizon == 51
+    assert horizon == 52
     assert max(c.arrival for c in plan) < horizon
 
 
@@ -134,7 +134,7 @@ def test_a_tiny_budget_still_writes_the_construction(tmp_path: Path) -> None:
     code, text = cli("rcp", "solve", path, "-o", out, "--time-limit", 1, "--json")
     assert code == 3, text
     data = json.loads(text.splitlines()[-1])
-    assert data["interval"] == [data["t_lower"], data["t_construction"]] == [39, 51]
+    assert data["interval"] == [data["t_lower"], data["t_construction"]] == [39, 52]
     assert json.loads((out / "rcp-search.json").read_text(encoding="utf-8")) == data
     sol = Solution.model_validate_json((out / "solution.json").read_text(encoding="utf-8"))
     assert verify_solution(sol).ok and replay_separation(sol) == []
@@ -163,7 +163,7 @@ def test_sigterm_keeps_the_best_plan(tmp_path: Path) -> None:
             seen.append(line)
             if line.startswith("T = "):
                 break
-        assert seen and "(construction, construction): plan arriving at 51" in seen[-1], seen
+        assert seen and "(construction, construction): plan arriving at 52" in seen[-1], seen
         proc.send_signal(signal.SIGTERM)
         err = "".join(seen) + proc.stderr.read()
         proc.wait(timeout=120)
@@ -174,7 +174,24 @@ def test_sigterm_keeps_the_best_plan(tmp_path: Path) -> None:
     assert proc.returncode == 143, err
     assert "interrupted by SIGTERM: kept the plan" in err
     data = json.loads((out / "rcp-search.json").read_text(encoding="utf-8"))
-    assert data["t_best"] <= 51 and data["interval"][1] == data["t_best"]
+    assert data["t_best"] <= 52 and data["interval"][1] == data["t_best"]
     sol = Solution.model_validate_json((out / "solution.json").read_text(encoding="utf-8"))
     assert verify_solution(sol).ok
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+
+
+def test_only_a_run_of_proofs_from_t_lower_raises_the_lower_end(tmp_path: Path) -> None:
+    """A plan at ``T`` passes its end points at speed and need not be one at ``T + 1``: a proof
+    at ``T`` says nothing about ``T − 1``, so ``lo`` grows only through consecutive proofs."""
+    from uavdsl_plugins.rcp.search import Attempt, _Search
+
+    s = _Search(write(tmp_path, RcpFamily(uavs=3, seed=5)), 10.0, 1, None)
+    low = s.result.t_lower
+    assert s.result.infeasible_up_to == low - 1
+    s.record(Attempt(low + 2, "upper", "infeasible", 1.0, "speed relaxation"))
+    assert s.result.infeasible_up_to == low - 1  # T_lower and T_lower + 1 still open
+    s.record(Attempt(low, "lower", "infeasible", 1.0, "speed relaxation"))
+    assert s.result.infeasible_up_to == low
+    s.record(Attempt(low + 1, "lower", "infeasible", 1.0, "speed relaxation"))
+    assert s.result.infeasible_up_to == low + 2  # the earlier proof joins the run
+    assert s.result.interval == (low + 3, None)

@@ -196,8 +196,6 @@ def solve(
         if isinstance(it, Attempt):
             what = {"plan": f"plan arriving at {it.arrival}", "infeasible": "infeasible"}
             done = what.get(it.outcome, "undecided")
-            if it.bound is not None:
-                done += f", T^min >= {it.bound}"
             err.print(
                 f"T = {it.t} ({it.side}, {it.how}): {done} in {it.seconds:.1f} s", markup=False
             )

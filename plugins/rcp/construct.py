@@ -68,9 +68,15 @@ def model_steps(mission: LoadedMission) -> Sizing:
     for _ in range(50):
         speed = model_speed(mission, steps)
         b = paper_bounds(inst, speed=speed)
-        if b.t_upper <= steps:
+        # the paths as flown keep the pairs MARGIN further apart than the bound assumes, so
+        # their inner circle is wider and the path longer: they must fit too
+        flown = max(
+            math.ceil(leg.length / (speed * inst.dt) + 0.5) for leg in legs(inst, b.layers, speed)
+        )
+        need = max(b.t_upper, flown)
+        if need <= steps:
             return Sizing(steps, speed, b.layers)
-        steps = b.t_upper
+        steps = need
     raise RuntimeError("the construction's step count does not settle")
 
 

@@ -1,9 +1,14 @@
 """The search for ``T^min`` from both sides, within one wall-clock budget.
 
 What is known at any moment is an interval ``[lo + 1, hi]``: every horizon ``T ≤ lo`` is proven
-infeasible, and a verified plan arrives at ``hi``. Both ends only move inwards, because the
-problem is monotone in ``T``: a plan for ``T`` is a plan for every larger horizon (the UAVs that
-have arrived stay stopped), so an infeasibility proof at ``T`` holds for every smaller one.
+infeasible (below ``T_lower`` by the straight flight at ``v̄``, from there on each horizon by
+its own proof), and a verified plan reaches every end point at ``hi``. The model is *not*
+monotone in ``T`` in the sense the ends could exploit: a plan for ``T`` passes its end points at
+flying speed at step ``T``, and the same flight in a longer horizon must stop there instead
+(``b⁻ = 0``, at rest), which it may not be able to. So a proof at ``T`` says nothing about
+``T − 1``, ``lo`` only grows through consecutive proofs, and a plan whose UAVs have all stopped
+by step ``A`` of its horizon counts as a plan for ``A`` (stopping is one way of arriving), never
+the other way round.
 
 1. **The construction** (Propositions 4/5 in this model, :mod:`.construct`) at
    ``t_construction``: its linear completion takes seconds and gives the first plan, so the
@@ -16,9 +21,10 @@ have arrived stay stopped), so an infeasibility proof at ``T`` holds for every s
    there proves ``T`` infeasible — and the **upper side**, the middle of what is open: a relaxed
    plan whose headings and faces complete into a full plan (:func:`uavdsl.plugin.complete`) is a
    plan at its arrival. A round that moves neither end doubles the time slice of the next.
-3. **One MIP for the rest**: ``objective: arrival`` at the horizon of the best plan, that plan as
-   its start and ``arrival ≥ lo + 1`` as a bound; its incumbents move ``hi`` down and its bound
-   moves ``lo`` up, until they meet or the budget ends. It runs once the relaxation has nothing
+3. **One MIP for the rest**: ``objective: arrival`` (the step at which the last UAV stops) at
+   the horizon of the best plan, that plan as its start and ``arrival ≥ lo + 1`` as a bound;
+   its incumbents move ``hi`` down. Its bound is one on the latest *stop*, not on ``T^min``
+   (see above), so it proves nothing here. It runs once the relaxation has nothing
    left to decide (every open horizon has a relaxed plan that does not complete) or has used its
    share of the budget.
 
@@ -29,7 +35,6 @@ between attempts and inside HiGHS, keeping the best plan.
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
@@ -87,8 +92,6 @@ class Attempt:
     ``relaxed plan, no completion``, ``arrival MIP``."""
     arrival: int | None = None
     """The latest arrival of the plan found."""
-    bound: int | None = None
-    """The arrival MIP's proven lower bound of ``T^min``."""
 
 
 @dataclass
@@ -204,6 +207,8 @@ class _Search:
         self.speeds: list[list[float]] = []
         self.relaxed_plans: set[int] = set()
         """Horizons whose relaxation has a plan that did not complete: only a MIP decides."""
+        self.proven: set[int] = set()
+        """Horizons proven infeasible, each by its own proof."""
 
     # --- bookkeeping -------------------------------------------------------------------------
     @property
@@ -221,9 +226,9 @@ class _Search:
         attempt.seconds = round(attempt.seconds, 3)
         self.result.attempts.append(attempt)
         if attempt.outcome == "infeasible":
-            self.result.infeasible_up_to = max(self.lo, attempt.t)
-        if attempt.bound is not None:
-            self.result.infeasible_up_to = max(self.lo, attempt.bound - 1)
+            self.proven.add(attempt.t)
+            while self.lo + 1 in self.proven:  # only a run of proofs from T_lower on counts
+                self.result.infeasible_up_to = self.lo + 1
         if self.on_attempt is not None:
             self.on_attempt(attempt)
 
@@ -346,7 +351,11 @@ class _Search:
         """The middle of the open horizons above ``lo + 1`` that the relaxation may decide."""
         if self.hi is None:
             return None
-        open_ = [t for t in range(self.lo + 2, self.hi) if t not in self.relaxed_plans]
+        open_ = [
+            t
+            for t in range(self.lo + 2, self.hi)
+            if t not in self.relaxed_plans and t not in self.proven
+        ]
         return open_[len(open_) // 2] if open_ else None
 
     def rounds(self) -> None:
@@ -396,15 +405,8 @@ class _Search:
         arrival = None
         if outcome.has_solution:
             arrival = self.keep(built, outcome, settings)
-        proven = None
-        if outcome.bound is not None and math.isfinite(outcome.bound):
-            proven = math.ceil(-outcome.bound - 1e-6)  # the objective is −arrival
-        if outcome.status == "optimal" and arrival is not None:
-            proven = arrival
         status: Outcome = "plan" if arrival is not None else "unknown"
-        self.record(
-            Attempt(t, "arrival", status, time.perf_counter() - t0, "arrival MIP", arrival, proven)
-        )
+        self.record(Attempt(t, "arrival", status, time.perf_counter() - t0, "arrival MIP", arrival))
 
 
 def search(
