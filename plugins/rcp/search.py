@@ -35,11 +35,14 @@ between attempts and inside HiGHS, keeping the best plan.
 
 from __future__ import annotations
 
+import itertools
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Literal
+
+import yaml
 
 from uavdsl.plugin import (
     BuiltModel,
@@ -51,6 +54,7 @@ from uavdsl.plugin import (
     current_guard,
     extract_solution,
     load_mission,
+    load_mission_data,
     solve_model,
     solve_relaxed,
 )
@@ -73,6 +77,10 @@ RELAXATION_SHARE = 0.6
 RESERVE = 2.0
 #: Share of the construction's budget (at least this many seconds) for its LP completion.
 CONSTRUCTION_SECONDS = 30.0
+#: The pairs whose own speed relaxation the lower side tries first: those whose prioritised
+#: two-UAV plan arrives latest (removing UAVs relaxes the problem, so a pair's proof is one for
+#: the fleet, and a two-UAV relaxation is far smaller).
+PAIR_PROOFS = 3
 
 Outcome = Literal["plan", "infeasible", "unknown"]
 Side = Literal["construction", "lower", "upper", "arrival"]
@@ -209,6 +217,11 @@ class _Search:
         """Horizons whose relaxation has a plan that did not complete: only a MIP decides."""
         self.proven: set[int] = set()
         """Horizons proven infeasible, each by its own proof."""
+        self.data: dict[str, Any] = yaml.safe_load(path.read_text(encoding="utf-8"))
+        self.pairs: list[tuple[str, str]] = []
+        """The hardest pairs (:data:`PAIR_PROOFS`), hardest first."""
+        self.pair_plans: set[tuple[str, str, int]] = set()
+        """(pair, horizon) whose relaxation has a plan: no proof there."""
 
     # --- bookkeeping -------------------------------------------------------------------------
     @property
@@ -321,6 +334,58 @@ class _Search:
             Attempt(t, "upper", status, time.perf_counter() - t0, "prioritised plan", arrival)
         )
 
+    def pair_mission(self, t: int, pair: tuple[str, str]) -> LoadedMission:
+        """The mission of two of its UAVs with ``t`` steps: a relaxation of the fleet's."""
+        data = dict(self.data)
+        data["uavs"] = [u for u in self.data["uavs"] if u.get("id") in pair]
+        data["time"] = {**self.data["time"], "steps": t}
+        collision = dict(data.get("collision") or {})
+        if collision.get("pairs"):
+            collision["pairs"] = [p for p in collision["pairs"] if set(p) <= set(pair)]
+            data["collision"] = collision
+        return load_mission_data(data, f"{self.path} ({pair[0]}, {pair[1]})")
+
+    def hardest_pairs(self) -> None:
+        """Rank the pairs by their own prioritised plan's latest arrival (2-D)."""
+        base = load_mission(self.path)
+        inst = Instance.from_mission(base)
+        if inst.altitude is not None or len(base.uavs) < 3 or not self.speeds:
+            return
+        ids, uavs = list(base.uavs), list(base.uavs.values())
+        horizon = self.hi or self.result.t_construction
+        ranked = []
+        for i, j in itertools.combinations(range(len(ids)), 2):
+            plan = priority.prioritised(
+                [tuple(uavs[i].start), tuple(uavs[j].start)],  # type: ignore[list-item]
+                [tuple(uavs[i].end), tuple(uavs[j].end)],  # type: ignore[list-item]
+                inst.center,
+                [self.speeds[i], self.speeds[j]],
+                horizon,
+                inst.dt,
+                inst.safety,
+            )
+            arrival = horizon + 1 if plan is None else max(c.arrival for c in plan)
+            ranked.append((arrival, (ids[i], ids[j])))
+        ranked.sort(key=lambda r: -r[0])
+        self.pairs = [pair for arrival, pair in ranked[:PAIR_PROOFS] if arrival > self.lo + 1]
+
+    def pair_proof(self, t: int, seconds: float) -> bool:
+        """A proof at ``t`` from the relaxation of one of the hardest pairs."""
+        todo = [p for p in self.pairs if (*p, t) not in self.pair_plans]
+        for pair in todo:
+            t0 = time.perf_counter()
+            built = self.build(t, self.pair_mission(t, pair))
+            left = seconds / len(todo) - (time.perf_counter() - t0)
+            relaxed = solve_relaxed(built, max(1.0, left), self.threads)
+            how = f"speed relaxation of {pair[0]} and {pair[1]}"
+            if relaxed.status == "infeasible":
+                self.record(Attempt(t, "lower", "infeasible", time.perf_counter() - t0, how))
+                return True
+            if relaxed.status == "feasible":
+                self.pair_plans.add((*pair, t))
+            self.record(Attempt(t, "lower", "unknown", time.perf_counter() - t0, how))
+        return False
+
     def relaxed(self, t: int, side: Side, seconds: float) -> bool:
         """One horizon through the speed relaxation; whether it moved an end."""
         t0 = time.perf_counter()
@@ -365,7 +430,10 @@ class _Search:
         while self.open() and self.clock.elapsed() < share:
             moved, tried = False, False
             low = self.lo + 1
-            if low not in self.relaxed_plans:
+            if any((*p, low) not in self.pair_plans for p in self.pairs):
+                tried = True
+                moved |= self.pair_proof(low, min(slice_, self.clock.left()))
+            if not moved and low not in self.relaxed_plans and self.open():
                 tried = True
                 moved |= self.relaxed(low, "lower", min(slice_, self.clock.left()))
             up = self.upper_candidate()
@@ -421,6 +489,7 @@ def search(
     s.construction()
     if s.open():
         s.prioritised()
+        s.hardest_pairs()
     if s.open():
         s.rounds()
     if s.open():
