@@ -195,3 +195,20 @@ def test_only_a_run_of_proofs_from_t_lower_raises_the_lower_end(tmp_path: Path) 
     s.record(Attempt(low + 1, "lower", "infeasible", 1.0, "speed relaxation"))
     assert s.result.infeasible_up_to == low + 2  # the earlier proof joins the run
     assert s.result.interval == (low + 3, None)
+
+
+def test_a_pairs_mission_is_the_fleets_without_the_others(tmp_path: Path) -> None:
+    """The lower side's pair relaxations: the same mission with two of its UAVs (removing UAVs
+    only drops collision rows, so a pair infeasible at ``T`` makes the fleet infeasible)."""
+    from uavdsl_plugins.rcp.search import _Search
+
+    path = write(tmp_path, RcpFamily(uavs=4, seed=2))
+    s = _Search(path, 10.0, 1, None)
+    fleet = load_mission(path)
+    pair = s.pair_mission(41, ("UAV-2", "UAV-4"))
+    assert list(pair.uavs) == ["UAV-2", "UAV-4"] and pair.grid.steps == 41
+    for uid in pair.uavs:
+        assert pair.uavs[uid].start == fleet.uavs[uid].start
+        assert pair.uavs[uid].end == fleet.uavs[uid].end
+    assert pair.configs["collision"].safety == fleet.configs["collision"].safety
+    assert pair.configs["rcp"] == fleet.configs["rcp"]
