@@ -24,7 +24,10 @@ the other way round.
 3. **One MIP for the rest**: ``objective: arrival`` (the step at which the last UAV stops) at
    the horizon of the best plan, that plan as its start and ``arrival ≥ lo + 1`` as a bound;
    its incumbents move ``hi`` down. Its bound is one on the latest *stop*, not on ``T^min``
-   (see above), so it proves nothing here. It runs once the relaxation has nothing
+   (see above), so it proves nothing here.
+4. **The full model** at ``lo + 1`` with whatever the MIP left (it may end early, optimal for
+   stops): a plan there closes the interval, a proof moves ``lo`` up and the next horizon
+   follows. It runs once the relaxation has nothing
    left to decide (every open horizon has a relaxed plan that does not complete) or has used its
    share of the budget.
 
@@ -45,6 +48,7 @@ from typing import Any, Literal
 import yaml
 
 from uavdsl.plugin import (
+    RELAXATION_PROOF,
     BuiltModel,
     LoadedMission,
     Solution,
@@ -57,6 +61,7 @@ from uavdsl.plugin import (
     load_mission_data,
     solve_model,
     solve_relaxed,
+    solve_with_start,
 )
 from uavdsl_plugins.rcp import bounds, priority
 from uavdsl_plugins.rcp.construct import (
@@ -476,6 +481,34 @@ class _Search:
         status: Outcome = "plan" if arrival is not None else "unknown"
         self.record(Attempt(t, "arrival", status, time.perf_counter() - t0, "arrival MIP", arrival))
 
+    def full_model(self) -> None:
+        """The full model at ``lo + 1`` (any feasible plan) with what is left, while it settles
+        horizons: what the arrival MIP, bounding stops rather than arrivals, cannot decide."""
+        while self.open():
+            t = self.lo + 1
+            t0 = time.perf_counter()
+            built = self.build(t)
+            left = self.clock.left() - (time.perf_counter() - t0)
+            if left <= 0:
+                return
+            settings = SolveSettings(time_limit=left, gap=1.0, threads=self.threads, start="routes")
+            outcome = solve_with_start(built, settings)
+            seconds = time.perf_counter() - t0
+            if outcome.has_solution:
+                arrival = self.keep(built, outcome, settings)
+                self.record(Attempt(t, "lower", "plan", seconds, "model", arrival))
+                return
+            if outcome.status == "infeasible":
+                how = (
+                    "speed relaxation"
+                    if outcome.termination.endswith(RELAXATION_PROOF)
+                    else "model"
+                )
+                self.record(Attempt(t, "lower", "infeasible", seconds, how))
+                continue
+            self.record(Attempt(t, "lower", "unknown", seconds, "model"))
+            return
+
 
 def search(
     path: Path,
@@ -494,5 +527,7 @@ def search(
         s.rounds()
     if s.open():
         s.arrival_mip()
+    if s.open():
+        s.full_model()
     s.result.seconds = s.clock.elapsed()
     return s.result
