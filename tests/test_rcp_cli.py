@@ -96,3 +96,32 @@ def test_snapshots_show_each_uav_and_its_square(plan: Path) -> None:
     for bad in ("x", "10,999", ""):
         code, text = cli("rcp", "plot", plan, "--at", bad, "-o", plan / "s.png")
         assert code == 2 and "--at" in text
+
+
+def test_the_benchmark_resumes_from_its_csv(tmp_path: Path) -> None:
+    """Rows of an earlier run with the same dimension, budget and method are kept, not rerun:
+    with every instance in the CSV already, nothing is solved and the rows come back."""
+    from uavdsl_plugins.rcp.bench import COLUMNS, kept_rows, run_bench, summary, to_csv
+
+    rows = [
+        {
+            "uavs": n, "seed": s, "dim": 2, "t_lower": 39, "t_min": 40 if s == 1 else None,
+            "t_best": 40 if s == 1 else 43, "t_upper": 44, "t_construction": 45,
+            "interval_low": 40 if s == 1 else 41, "status": "solved" if s == 1 else "feasible",
+            "seconds": 12.5, "first_plan_seconds": 2.0, "time_limit": 300.0, "method": "search",
+            "iteration_seconds": "45:c:p:2.0", "error": "",
+        }
+        for n in (2, 3)
+        for s in (1, 2)
+    ]  # fmt: skip
+    assert set(rows[0]) == set(COLUMNS)
+    (tmp_path / "rcp-bench.csv").write_text(to_csv(rows), encoding="utf-8")
+    assert kept_rows(tmp_path / "rcp-bench.csv", 2, 300.0, "search") == rows
+    assert kept_rows(tmp_path / "rcp-bench.csv", 2, 60.0, "search") == []  # another budget
+    assert kept_rows(tmp_path / "rcp-bench.csv", 3, 300.0, "search") == []
+    assert kept_rows(tmp_path / "rcp-bench.csv", 2, 300.0, "sequential") == []
+    again = run_bench([2, 3], 2, 2, 300.0, tmp_path, workers=1)  # would take minutes to solve
+    assert again == rows
+    table = summary(again)
+    assert [(t["uavs"], t["solved"], t["instances"]) for t in table] == [(2, 1, 2), (3, 1, 2)]
+    assert table[0]["t_best_median"] == 41.5
