@@ -264,6 +264,7 @@ def figures(rows: Sequence[dict[str, Any]], folder: Path, dim: int) -> list[Path
     a.set_ylabel("solved instances (%)")
     a.set_ylim(0, 105)
     b.plot(sizes, [t["median_seconds"] for t in table], "o-", color="tab:orange")
+    b.set_xticks(sizes)
     b.set_xlabel("UAVs")
     b.set_ylabel("median seconds to T^min (solved)")
     methods = sorted({str(r.get("method") or "sequential") for r in rows})
