@@ -3,9 +3,10 @@
 The UAVs are planned one at a time against the trajectories of those planned before them. Each
 chooses, among a small family of candidate flights, the one that arrives earliest while keeping
 every earlier UAV outside its safety box (by a margin) at every coarse step both fly: a path
-from its start through a point beside the centre (``offset`` km along the normal of its straight
-line, ``0``: straight) to its end, flown in ``A`` steps with the model's band speeds, the fast
-bands first or the slow ones first (to pass behind another). Several UAV orders are tried; the
+from its start through a point beside its straight line (``offset`` along the line's normal, at
+the centre or moved a quarter of the half line either way; ``0``: straight) to its end, flown in
+``A`` steps with the model's band speeds, the fast bands first or the slow ones first (to pass
+behind another). Several UAV orders are tried; the
 plan whose last arrival is earliest wins.
 
 Only the combinatorial part is taken from the plan (:func:`~.construct.flight_fixings`): the
