@@ -26,14 +26,14 @@ from pydantic import ValidationError
 from uavdsl.contract.plugin import CORE, call
 from uavdsl.contract.registry import Registry, discover
 from uavdsl.contract.resolved import ResolvedMission, resolve
-from uavdsl.loading.activation import active_plugins
+from uavdsl.loading.resolution import plugins_and_fleet
 from uavdsl.loading.salvage import salvaged_problems
 from uavdsl.loading.schema_model import mission_model
 from uavdsl.loading.size import size_problems
 from uavdsl.loading.solver_options import solver_problems
 from uavdsl.loading.weights import objective_weight_problems
 from uavdsl.mission.base import Section
-from uavdsl.mission.fleet import UavParams, resolve_type_specs, resolve_uav
+from uavdsl.mission.fleet import resolve_type_specs, resolve_uav
 from uavdsl.mission.geo import (
     AREA_KEY,
     BASE_KEY,
@@ -149,19 +149,8 @@ def _load(
         raise MissionError(file, place(doc.source, problems))
     problems += notes
 
-    unknown = [n for n in disabled if n not in registry]
-    problems += [error((), f"--disable {n}: no plugin of that name") for n in unknown]
-    active, more = active_plugins(spec, registry, set(disabled) - set(unknown))
+    active, uavs, more = plugins_and_fleet(spec, registry, disabled)
     problems += more
-
-    types_, type_problems = resolve_type_specs(spec.uav_types)
-    problems += type_problems
-    uavs: dict[str, UavParams] = {}
-    for idx, u in enumerate(spec.uavs):
-        params, found = resolve_uav(u, types_, spec.uav_types, ("uavs", idx))
-        problems += found
-        if params is not None and u.id not in uavs:
-            uavs[u.id] = params
     grid = TimeGrid(spec.time.steps, spec.time.dt, spec.time.fine_steps)
     configs: dict[str, Any] = {}
     for p in registry.ordered(active):

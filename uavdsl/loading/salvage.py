@@ -35,11 +35,11 @@ from pydantic import ValidationError
 
 from uavdsl.contract.plugin import CORE, call
 from uavdsl.contract.registry import Registry
-from uavdsl.loading.activation import active_plugins
-from uavdsl.mission.fleet import UavParams, builtin_type_names, resolve_type_specs, resolve_uav
+from uavdsl.loading.resolution import plugins_and_fleet
+from uavdsl.mission.fleet import builtin_type_names
 from uavdsl.mission.loaded import LoadedMission
 from uavdsl.mission.model import CoreMission
-from uavdsl.mission.problems import Problem, YamlPath, error
+from uavdsl.mission.problems import Problem, YamlPath
 from uavdsl.mission.source import SourceMap
 from uavdsl.mission.validation_errors import pydantic_problems
 from uavdsl.timegrid import TimeGrid
@@ -351,18 +351,7 @@ def _semantic(
     resolved and adjusted by the active plugins, the core plugin's checks; the other plugins'
     checks (which may assume a complete fleet) only when the fleet and the time grid are as
     written and the core found no error, each on its own (one that trips is left out)."""
-    unknown = [n for n in disabled if n not in registry]
-    problems = [error((), f"--disable {n}: no plugin of that name") for n in unknown]
-    active, found = active_plugins(spec, registry, set(disabled) - set(unknown))
-    problems += found
-    types_, found = resolve_type_specs(spec.uav_types)
-    problems += found
-    uavs: dict[str, UavParams] = {}
-    for idx, u in enumerate(spec.uavs):
-        params, found = resolve_uav(u, types_, spec.uav_types, ("uavs", idx))
-        problems += found
-        if params is not None and u.id not in uavs:
-            uavs[u.id] = params
+    active, uavs, problems = plugins_and_fleet(spec, registry, disabled)
     configs: dict[str, Any] = {}
     for p in registry.ordered(active):
         section = getattr(spec, p.name, None)
