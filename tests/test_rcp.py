@@ -352,6 +352,11 @@ def test_absurd_fleet_is_refused_at_once() -> None:
 def test_threads_and_workers_beyond_the_cores_are_refused(tmp_path: Path) -> None:
     code, text = cli("rcp", "solve", SHIPPED, "-o", tmp_path / "o", "--threads", 10_000)
     assert code == 2 and "--threads" in text
+    for absurd in ("nan", "inf", "-1", "0"):  # a budget that never ends is a hang
+        code, text = cli("rcp", "solve", SHIPPED, "-o", tmp_path / "o", "--time-limit", absurd)
+        assert code == 2 and "--time-limit" in text, absurd
+        code, text = cli("rcp", "bench", "-o", tmp_path / "b", "--time-limit", absurd)
+        assert code == 2 and "--time-limit" in text, absurd
     code, text = cli("rcp", "bench", "-o", tmp_path / "b", "--workers", 10_000)
     assert code == 2 and "--workers" in text
     assert not (tmp_path / "o").exists() and not (tmp_path / "b").exists()

@@ -6,6 +6,7 @@ Registered through the ``uavdsl.commands`` entry-point group, like any third-par
 from __future__ import annotations
 
 import json
+import math
 import signal
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -180,9 +181,10 @@ def solve(
     from uavdsl_plugins.rcp.sequential import Iteration, solve_sequential
 
     cores = available_cores()
-    if time_limit <= 0 or (threads is not None and not 1 <= threads <= cores):
+    if not 0 < time_limit < math.inf or (threads is not None and not 1 <= threads <= cores):
         err.print(
-            f"error: --time-limit must be > 0 and --threads within 1..{cores} (the cores here)"
+            f"error: --time-limit must be a finite number > 0 and --threads within 1..{cores} "
+            "(the cores here)"
         )
         raise typer.Exit(EXIT_INVALID)
     if method not in ("search", "sequential"):
@@ -278,8 +280,8 @@ def bench(
     if dask is None and workers is not None and not 1 <= workers <= cores:
         err.print(f"error: --workers must be within 1..{cores} (the cores here)")
         raise typer.Exit(EXIT_INVALID)
-    if instances < 1 or time_limit <= 0 or (workers is not None and workers < 1):
-        err.print("error: --instances must be >= 1, --time-limit > 0 and --workers >= 1")
+    if instances < 1 or not 0 < time_limit < math.inf or (workers is not None and workers < 1):
+        err.print("error: --instances must be >= 1, --time-limit finite and > 0 and --workers >= 1")
         raise typer.Exit(EXIT_INVALID)
     if method not in ("search", "sequential"):
         err.print(f"error: --method must be search or sequential, got {method!r}", markup=False)
